@@ -1,0 +1,126 @@
+# The ray caster course kit: the engine and skeleton students get, the
+# reference solution, and the grader.
+#
+#   make            build everything (viewers, grader, probes)
+#   make test       run every test
+#   make demo       grade the bundled sample submissions into build/demo
+#   make bench      time the renderer, the grader and a batch
+#   make dist       write the student kit to dist/raycaster-student (and a .tar.gz)
+#   make handout    render the handout's figures from the reference
+#   make clean      remove build/ and dist/
+
+CC ?= cc
+CFLAGS ?= -std=gnu99 -O2 -g -Wall -Wextra
+BUILD := build
+PYTHON ?= python3
+
+ENGINE_DIR := skeleton/engine
+KIT_INCLUDES := -Iskeleton -I$(ENGINE_DIR)
+ENGINE_SOURCES := $(wildcard $(ENGINE_DIR)/*.c)
+ENGINE_OBJECTS := $(patsubst $(ENGINE_DIR)/%.c,$(BUILD)/engine/%.o,$(ENGINE_SOURCES))
+STUDENT_FILES := linalg player raycaster renderer
+GRADED_FILES := linalg player raycaster
+
+VIEWERS := $(BUILD)/reference/raycaster $(BUILD)/skeleton/raycaster
+
+all: $(VIEWERS) grader
+.PHONY: all grader test demo bench dist handout clean
+
+# --- The viewers: one engine, two sets of student files ----------------------
+
+$(BUILD)/engine/%.o: $(ENGINE_DIR)/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(KIT_INCLUDES) -MMD -MP -c $< -o $@
+
+$(BUILD)/reference/%.o: reference/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(KIT_INCLUDES) -MMD -MP -c $< -o $@
+
+$(BUILD)/skeleton/%.o: skeleton/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(KIT_INCLUDES) -MMD -MP -c $< -o $@
+
+$(BUILD)/%/raycaster: $(ENGINE_OBJECTS) $(STUDENT_FILES:%=$(BUILD)/\%/%.o)
+	$(CC) $(CFLAGS) -o $@ $(ENGINE_OBJECTS) $(STUDENT_FILES:%=$(BUILD)/$*/%.o) -lm
+
+# --- The grader ---------------------------------------------------------------
+
+GRADER_INCLUDES := $(addprefix -Igrader/,core probe sandbox build oracle checks reports batch kit compare) $(KIT_INCLUDES)
+# Shared by the grader and the student kit's self-check.
+COMMON_SOURCES := $(wildcard grader/core/*.c grader/sandbox/*.c grader/reports/*.c) \
+                  grader/build/compile.c grader/build/objectfile.c grader/kit/vectors.c
+# The grader's alone: the oracle, the generators, batches, comparisons.
+GRADER_SOURCES := $(COMMON_SOURCES) $(wildcard grader/oracle/*.c grader/checks/*.c grader/batch/*.c \
+                  grader/compare/*.c) grader/main.c
+GRADER_OBJECTS := $(GRADER_SOURCES:%.c=$(BUILD)/%.o)
+
+$(BUILD)/grader/%.o: grader/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(GRADER_INCLUDES) -MMD -MP -c $< -o $@
+
+$(BUILD)/grade: $(GRADER_OBJECTS)
+	$(CC) $(CFLAGS) -o $@ $^ -ldl -lm
+
+# Probes. The probe for function F holds the reference's code for every other
+# student function, exported so that the student's library binds to it, and F
+# itself undefined, so that every call to F reaches the student's.
+UNDEFINE := $(BUILD)/grader/tools/undefine
+$(UNDEFINE): $(BUILD)/grader/build/undefine.o $(BUILD)/grader/build/objectfile.o
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -o $@ $^
+
+# Compiled without optimisation, so that every call stays a call that can be redirected.
+$(BUILD)/grader/reference/%.o: reference/%.c
+	@mkdir -p $(@D)
+	$(CC) -std=gnu99 -O0 -g -fPIC -ffunction-sections -Wall -Wextra $(KIT_INCLUDES) -MMD -MP -c $< -o $@
+
+PROBE_OBJECTS := $(BUILD)/grader/probe/probe.o $(BUILD)/grader/sandbox/seccomp.o $(BUILD)/grader/core/functions.o \
+                 $(BUILD)/engine/globals.o $(BUILD)/engine/grid.o $(BUILD)/engine/linalg_given.o
+PROBE_LDFLAGS := -rdynamic -Wl,--gc-sections -Wl,-z,lazy -Wl,--unresolved-symbols=ignore-in-object-files
+REFERENCE_PROBE_OBJECTS := $(GRADED_FILES:%=$(BUILD)/grader/reference/%.o)
+
+FUNCTIONS_linalg := homogeneousVectorSubtract homogeneousVectorScale normalizeHomogeneousVector \
+                    homogeneousVectorDotProduct homogeneousVectorProjection \
+                    homogeneousReciprocalVectorProjection matrixVectorMultiply
+FUNCTIONS_player := rotatePlayer
+FUNCTIONS_raycaster := setupRaycaster initializeRayDirections findInitialVerticalRayStepVector \
+                       findInitialHorizontalRayStepVector findVerticalRayStepVector \
+                       findHorizontalRayStepVector raycast
+
+define PROBE_RULES
+$(BUILD)/grader/without/$(1)/$(2).o: $(BUILD)/grader/reference/$(2).o $(UNDEFINE)
+	@mkdir -p $$(@D)
+	$(UNDEFINE) $$< $$@ $(1)
+
+$(BUILD)/grader/probes/$(1): $(PROBE_OBJECTS) $(BUILD)/grader/without/$(1)/$(2).o \
+                             $(filter-out $(BUILD)/grader/reference/$(2).o,$(REFERENCE_PROBE_OBJECTS))
+	@mkdir -p $$(@D)
+	$(CC) $(PROBE_LDFLAGS) -o $$@ $$^ -ldl -lm
+
+PROBES += $(BUILD)/grader/probes/$(1)
+endef
+$(foreach f,$(FUNCTIONS_linalg),$(eval $(call PROBE_RULES,$(f),linalg)))
+$(foreach f,$(FUNCTIONS_player),$(eval $(call PROBE_RULES,$(f),player)))
+$(foreach f,$(FUNCTIONS_raycaster),$(eval $(call PROBE_RULES,$(f),raycaster)))
+
+# The unedited student files as loadable libraries: what a missing file counts as.
+$(BUILD)/grader/skeleton/%.o: skeleton/%.c
+	@mkdir -p $(@D)
+	$(CC) -std=gnu99 -O0 -fPIC -fsemantic-interposition -Wall -Wextra $(KIT_INCLUDES) -c $< -o $@
+
+$(BUILD)/grader/skeleton/%.so: $(BUILD)/grader/skeleton/%.o
+	$(CC) -shared -nostdlib -Wl,-z,noexecstack -o $@ $< -lgcc
+
+SKELETON_LIBRARIES := $(STUDENT_FILES:%=$(BUILD)/grader/skeleton/%.so)
+
+grader: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES)
+
+# --- Tests, demo, benchmarks ---------------------------------------------------
+
+test: all
+	@tests/run-tests
+
+clean:
+	rm -rf $(BUILD) dist
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -1,0 +1,122 @@
+/*
+ * rays.c - the checks of stage 4: initializeRayDirections spreads the rays.
+ *
+ * The globals are set to any facing, either handedness of viewplaneDir and
+ * any viewplane distance, so that only code which reads them passes. rays[]
+ * starts as NaN in the probe, so a ray left unset is seen.
+ */
+#include <math.h>
+#include "generate.h"
+
+typedef enum { RAYS_RIGHT, RAYS_MIRRORED, RAYS_UNNORMALIZED, RAYS_UNSCALED, RAYS_SWAPPED, RAYS_OFF_BY_ONE } RaySet;
+
+/* The rays a solution (or a known mistake, by `kind`) gives for these globals. */
+static Interval *rayAnswer(Arena *arena, const ProbeCase *input, RaySet kind)
+{
+    Vec2 player = vec2FromFloat(input->playerDir), right = vec2FromFloat(input->viewplaneDir);
+    double distance = input->distFromViewplane;
+    Interval *answer = newIntervals(arena, 2 * VIEWPLANE_LENGTH);
+    for (int n = 0; n < VIEWPLANE_LENGTH; n++) {
+        Vec2 ray;
+        double tolerance = 1e-5;
+        switch (kind) {
+        case RAYS_MIRRORED:
+            ray = oracleRayDirection(player, right, distance, VIEWPLANE_LENGTH - n);
+            break;
+        case RAYS_UNNORMALIZED:
+            ray = vec2Subtract(vec2Scale(player, distance), vec2Scale(right, VIEWPLANE_LENGTH / 2 - n));
+            tolerance = floatTolerance(vec2Length(ray));
+            break;
+        case RAYS_UNSCALED:
+            ray = oracleRayDirection(player, right, 1, n);
+            break;
+        case RAYS_SWAPPED:
+            ray = oracleRayDirection(right, player, distance, n);
+            break;
+        case RAYS_OFF_BY_ONE:
+            ray = oracleRayDirection(player, right, distance, n + 1);
+            break;
+        default:
+            ray = oracleRayDirection(player, right, distance, n);
+            break;
+        }
+        answer[2 * n] = around(ray.x, tolerance);
+        answer[2 * n + 1] = around(ray.y, tolerance);
+    }
+    return answer;
+}
+
+static void expectRays(Arena *arena, TestCase *test)
+{
+    addAccepted(&test->expect, rayAnswer(arena, &test->input, RAYS_RIGHT));
+    addMistake(&test->expect, rayAnswer(arena, &test->input, RAYS_MIRRORED),
+               "rays are mirrored: check the sign of (VIEWPLANE_LENGTH / 2 - n), and that vn is subtracted from vdd");
+    addMistake(&test->expect, rayAnswer(arena, &test->input, RAYS_UNNORMALIZED),
+               "normalize each ray: rays[n].vec must be a unit vector");
+    addMistake(&test->expect, rayAnswer(arena, &test->input, RAYS_UNSCALED),
+               "vdd is playerDir scaled by distFromViewplane");
+    addMistake(&test->expect, rayAnswer(arena, &test->input, RAYS_SWAPPED),
+               "playerDir and viewplaneDir are swapped: vdd runs along playerDir, vn along viewplaneDir");
+    addMistake(&test->expect, rayAnswer(arena, &test->input, RAYS_OFF_BY_ONE),
+               "the rays are one off: ray n uses (VIEWPLANE_LENGTH / 2 - n), for n from 0 to VIEWPLANE_LENGTH - 1");
+}
+
+static void describeGlobals(Arena *arena, TestCase *test)
+{
+    test->description = arenaPrintf(arena, "playerDir = (%.7g, %.7g), viewplaneDir = (%.7g, %.7g), "
+                                           "distFromViewplane = %.7g",
+                                    test->input.playerDir.x, test->input.playerDir.y, test->input.viewplaneDir.x,
+                                    test->input.viewplaneDir.y, test->input.distFromViewplane);
+}
+
+/* A random camera; mirrored puts viewplaneDir on the other side. */
+static void randomCamera(Random *random, ProbeCase *input, int mirrored)
+{
+    baseCase(input);
+    input->playerDir = randomUnitVector(random);
+    double side = mirrored ? -1 : 1;
+    input->viewplaneDir = floatVector(-side * input->playerDir.y, side * input->playerDir.x, 1);
+    input->distFromViewplane = (float)uniform(random, 100, 2000);
+}
+
+void addRayDirectionChecks(Generator *g)
+{
+    Arena *arena = g->set->arena;
+    Check *check = beginCheck(g, "rayinit.start", "initializeRayDirections spreads the rays at the start pose",
+                              FN_RAY_DIRECTIONS, ASPECT_RAYS, 1, NULL, NULL, 1, 1);
+    TestCase *test = &check->cases[0];
+    baseCase(&test->input);
+    describeGlobals(arena, test);
+    expectRays(arena, test);
+
+    check = beginCheck(g, "rayinit.random", "initializeRayDirections follows any camera and viewplane distance",
+                       FN_RAY_DIRECTIONS, ASPECT_RAYS, 2, NULL, NULL, 10, 3);
+    for (int i = 0; i < check->caseCount; i++) {
+        test = &check->cases[i];
+        randomCamera(&g->random, &test->input, 0);
+        describeGlobals(arena, test);
+        expectRays(arena, test);
+    }
+
+    check = beginCheck(g, "rayinit.mirrored-camera",
+                       "initializeRayDirections spreads the rays along viewplaneDir, whichever way it points",
+                       FN_RAY_DIRECTIONS, ASPECT_RAYS, 0.5, "rayinit.random",
+                       "build each ray from both playerDir and viewplaneDir, as vdd - vn", 3, 1);
+    for (int i = 0; i < check->caseCount; i++) {
+        test = &check->cases[i];
+        randomCamera(&g->random, &test->input, 1);
+        describeGlobals(arena, test);
+        expectRays(arena, test);
+    }
+
+    check = beginCheck(g, "rayinit.z", "initializeRayDirections gives every ray z = 1", FN_RAY_DIRECTIONS,
+                       ASPECT_RAYS_Z, 0.25, "rayinit.start",
+                       "every ray is a homogeneous vector with z = 1", 1, 1);
+    test = &check->cases[0];
+    baseCase(&test->input);
+    describeGlobals(arena, test);
+    Interval *ones = newIntervals(arena, VIEWPLANE_LENGTH);
+    for (int n = 0; n < VIEWPLANE_LENGTH; n++)
+        ones[n] = exactly(1);
+    addAccepted(&test->expect, ones);
+}

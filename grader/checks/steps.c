@@ -1,0 +1,160 @@
+/*
+ * steps.c - the checks of stage 5: the four step vectors.
+ *
+ * Rays point anywhere but near an axis for the main checks; rays exactly
+ * along an axis, whose answer MAKE_NONZERO makes huge, and starts exactly on
+ * a grid line, where two conventions are equally right, are small checks of
+ * their own.
+ */
+#include <math.h>
+#include "generate.h"
+
+typedef struct {
+    const char *prefix;          /* id prefix, e.g. "steps.initial-vertical" */
+    const char *name;            /* the function's C name */
+    FunctionId function;
+    int vertical;                /* crosses vertical lines (x = k * WALL_SIZE) */
+    int initial;                 /* from rayStart to the first line, rather than line to line */
+} StepFunction;
+
+static const StepFunction STEP_FUNCTIONS[] = {
+    {"steps.initial-vertical", "findInitialVerticalRayStepVector", FN_INITIAL_VERTICAL, 1, 1},
+    {"steps.initial-horizontal", "findInitialHorizontalRayStepVector", FN_INITIAL_HORIZONTAL, 0, 1},
+    {"steps.vertical", "findVerticalRayStepVector", FN_VERTICAL_STEP, 1, 0},
+    {"steps.horizontal", "findHorizontalRayStepVector", FN_HORIZONTAL_STEP, 0, 0},
+};
+
+/* SPEC's S: the way across, along the axis the lines cross, signed by the ray. */
+static double across(const StepFunction *f, Vec2 ray, Vec2 start, int flipSign)
+{
+    double direction = (f->vertical ? ray.x : ray.y) * (flipSign ? -1 : 1);
+    if (!f->initial)
+        return direction < 0 ? -WALL_SIZE : WALL_SIZE;
+    double coordinate = f->vertical ? start.x : start.y;
+    double before = floor(coordinate / WALL_SIZE) * WALL_SIZE;
+    return direction < 0 ? before - coordinate : before + WALL_SIZE - coordinate;
+}
+
+static Vec2 acrossVector(const StepFunction *f, double amount)
+{
+    return f->vertical ? vec2(amount, 0) : vec2(0, amount);
+}
+
+static Interval *stepAnswer(Arena *arena, Vec2 step)
+{
+    Interval *answer = newIntervals(arena, 2);
+    double size = vec2Length(step);
+    answer[0] = around(step.x, 1e-4 * (fabs(step.x) + 1e-3 * size) + 1e-4);
+    answer[1] = around(step.y, 1e-4 * (fabs(step.y) + 1e-3 * size) + 1e-4);
+    return answer;
+}
+
+static void describeStep(Arena *arena, const StepFunction *f, TestCase *test)
+{
+    if (f->initial)
+        test->description = arenaPrintf(arena, "rayVec = (%.7g, %.7g), rayStart = (%.7g, %.7g)", test->input.v1.x,
+                                        test->input.v1.y, test->input.v2.x, test->input.v2.y);
+    else
+        test->description = arenaPrintf(arena, "rayVec = (%.7g, %.7g)", test->input.v1.x, test->input.v1.y);
+}
+
+static void expectStep(Arena *arena, const StepFunction *f, TestCase *test)
+{
+    Vec2 ray = vec2FromFloat(test->input.v1), start = vec2FromFloat(test->input.v2);
+    Vec2 s = acrossVector(f, across(f, ray, start, 0));
+    addAccepted(&test->expect, stepAnswer(arena, oracleReciprocalProjection(s, ray)));
+    const char *axis = f->vertical ? "x" : "y";
+    addMistake(&test->expect, stepAnswer(arena, oracleReciprocalProjection(acrossVector(f, across(f, ray, start, 1)), ray)),
+               arenaPrintf(arena, "choose S by the sign of rayVec.%s: the ray goes %s", axis,
+                           f->vertical ? (ray.x < 0 ? "west (rayVec.x < 0)" : "east (rayVec.x >= 0)")
+                                       : (ray.y < 0 ? "north (rayVec.y < 0)" : "south (rayVec.y >= 0)")));
+    addMistake(&test->expect, stepAnswer(arena, oracleProjection(s, ray)), "the step must use the reciprocal projection");
+    addMistake(&test->expect, stepAnswer(arena, s),
+               arenaPrintf(arena, "S only crosses to the line; stretch it along the ray with "
+                                  "homogeneousReciprocalVectorProjection(S, rayVec)"));
+    if (f->initial) {
+        double coordinate = f->vertical ? start.x : start.y;
+        double before = floor(coordinate / WALL_SIZE) * WALL_SIZE - coordinate;
+        addMistake(&test->expect, stepAnswer(arena, oracleReciprocalProjection(acrossVector(f, before), ray)),
+                   arenaPrintf(arena, "a ray going %s first meets %s + WALL_SIZE", f->vertical ? "east" : "south",
+                               f->vertical ? "westX" : "northY"));
+    }
+}
+
+/* A ray parallel to the lines the function looks for never meets one: a huge vector along the ray. */
+static void expectFarAlongRay(Arena *arena, TestCase *test)
+{
+    Interval *answer = newIntervals(arena, 3);
+    answer[0] = exactly(1);
+    answer[1] = around(1, 1e-3);
+    answer[2] = atLeast(4); /* at least 10^4 long: over ten times the size of the world */
+    addAccepted(&test->expect, answer);
+}
+
+static void addChecksFor(Generator *g, const StepFunction *f)
+{
+    Arena *arena = g->set->arena;
+    const char *lines = f->vertical ? "vertical" : "horizontal";
+    Check *check = beginCheck(
+        g, f->prefix,
+        f->initial ? arenaPrintf(arena, "%s reaches the first %s grid line along the ray", f->name, lines)
+                   : arenaPrintf(arena, "%s steps from one %s grid line to the next", f->name, lines),
+        f->function, ASPECT_VECTOR_XY, 1, NULL, NULL, 24, 8);
+    for (int i = 0; i < check->caseCount; i++) {
+        TestCase *test = &check->cases[i];
+        baseCase(&test->input);
+        test->input.v1 = randomSlantedRay(&g->random, 0.02);
+        test->input.v2 = randomOpenPoint(&g->random, test->input.grid, 0.5);
+        describeStep(arena, f, test);
+        expectStep(arena, f, test);
+    }
+
+    check = beginCheck(g, arenaPrintf(arena, "%s.parallel", f->prefix),
+                       arenaPrintf(arena, "%s gives a huge, finite vector along a ray parallel to the %s lines",
+                                   f->name, lines),
+                       f->function, ASPECT_FAR_ALONG_RAY, 0.25, f->prefix,
+                       "the divisor (S . rayVec) is 0 here: divide through MAKE_NONZERO, so that the result "
+                       "is finite and points along the ray",
+                       4, 2);
+    for (int i = 0; i < check->caseCount; i++) {
+        TestCase *test = &check->cases[i];
+        baseCase(&test->input);
+        double sign = i % 2 ? -1 : 1;
+        test->input.v1 = f->vertical ? floatVector(0, sign, 1) : floatVector(sign, 0, 1);
+        test->input.v2 = randomOpenPoint(&g->random, test->input.grid, 0.5);
+        describeStep(arena, f, test);
+        expectFarAlongRay(arena, test);
+    }
+
+    if (!f->initial)
+        return;
+    check = beginCheck(g, arenaPrintf(arena, "%s.on-line", f->prefix),
+                       arenaPrintf(arena, "%s from a start exactly on a %s grid line", f->name, lines), f->function,
+                       ASPECT_VECTOR_XY, 0.25, f->prefix, NULL, 6, 2);
+    for (int i = 0; i < check->caseCount; i++) {
+        TestCase *test = &check->cases[i];
+        baseCase(&test->input);
+        test->input.v1 = randomSlantedRay(&g->random, 0.05);
+        Vector3f start = randomOpenPoint(&g->random, test->input.grid, 0.5);
+        double line = WALL_SIZE * (double)randomInt(&g->random, 1, 8);
+        if (f->vertical)
+            start.x = (float)line;
+        else
+            start.y = (float)line;
+        test->input.v2 = start;
+        describeStep(arena, f, test);
+        /* On the line, "the first line the ray crosses" is that line (distance 0) or the next one:
+           SPEC's formula gives 0 going west or north and a whole cell going east or south. */
+        Vec2 ray = vec2FromFloat(test->input.v1);
+        double direction = f->vertical ? ray.x : ray.y;
+        addAccepted(&test->expect, stepAnswer(arena, vec2(0, 0)));
+        addAccepted(&test->expect,
+                    stepAnswer(arena, oracleReciprocalProjection(acrossVector(f, direction < 0 ? -WALL_SIZE : WALL_SIZE), ray)));
+    }
+}
+
+void addStepChecks(Generator *g)
+{
+    for (size_t i = 0; i < sizeof STEP_FUNCTIONS / sizeof STEP_FUNCTIONS[0]; i++)
+        addChecksFor(g, &STEP_FUNCTIONS[i]);
+}

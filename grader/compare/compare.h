@@ -1,0 +1,21 @@
+/*
+ * compare.h - the student's ray caster beside the reference's, in pictures
+ * and numbers.
+ */
+#ifndef GRADER_COMPARE_H
+#define GRADER_COMPARE_H
+
+#include "compile.h"
+
+typedef struct {
+    const char *dir;          /* the student's files */
+    const char *outDir;
+    const char *keys;         /* key script, or NULL */
+    const char *mapPath;      /* map file, or NULL */
+    const char *programDir;   /* where the grader's own files are */
+} CompareOptions;
+
+/* Returns 0 when the comparison was written, -1 with a message otherwise. */
+int runComparison(const CompareOptions *options, const BuildOptions *build, char *error, size_t errorSize);
+
+#endif

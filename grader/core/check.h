@@ -1,0 +1,43 @@
+/*
+ * check.h - a check: one named thing a student function must do, with the
+ * cases that test it. The grader makes checks from its seeded generators and
+ * oracle (grader/checks); the student kit reads the public ones from a file
+ * (grader/kit). Both judge answers the same way (expect.h).
+ */
+#ifndef GRADER_CHECK_H
+#define GRADER_CHECK_H
+
+#include "arena.h"
+#include "expect.h"
+#include "functions.h"
+#include "protocol.h"
+
+typedef struct {
+    ProbeCase input;
+    Expectation expect;
+    const char *description; /* the input in words: "v1 = (1, 2, 1), v2 = (3, 4, 1)" */
+} TestCase;
+
+typedef struct {
+    const char *id;          /* stable and unique: "linalg.dot.ignores-z"; the mark scheme names checks by it */
+    const char *name;        /* what it checks, as the report says it */
+    FunctionId function;
+    Aspect aspect;
+    double weight;           /* relative to the other checks of its stage */
+    const char *dependsOn;   /* a check of the same function that must pass first, or NULL */
+    const char *hint;        /* said when a case fails and no known mistake matches; may be NULL */
+    int caseCount;
+    TestCase *cases;
+} Check;
+
+typedef struct {
+    Check *checks;
+    int count, capacity;
+    Arena *arena;
+} CheckSet;
+
+void initCheckSet(CheckSet *set, Arena *arena);
+Check *addCheck(CheckSet *set);
+const Check *findCheck(const CheckSet *set, const char *id);
+
+#endif

@@ -1,0 +1,73 @@
+/*
+ * functions.h - the student functions the grader knows: their names, the file
+ * and stage each belongs to, and the signature the kit's headers give them.
+ * The order of FunctionId is the order of the report.
+ */
+#ifndef GRADER_FUNCTIONS_H
+#define GRADER_FUNCTIONS_H
+
+typedef enum {
+    FN_SUBTRACT,
+    FN_SCALE,
+    FN_NORMALIZE,
+    FN_DOT,
+    FN_PROJECTION,
+    FN_RECIPROCAL,
+    FN_MATRIX_VECTOR,
+    FN_SETUP,
+    FN_ROTATE,
+    FN_RAY_DIRECTIONS,
+    FN_INITIAL_VERTICAL,
+    FN_INITIAL_HORIZONTAL,
+    FN_VERTICAL_STEP,
+    FN_HORIZONTAL_STEP,
+    FN_RAYCAST,
+    FUNCTION_COUNT
+} FunctionId;
+
+typedef enum {
+    STAGE_LINALG,
+    STAGE_SETUP,
+    STAGE_ROTATION,
+    STAGE_RAYINIT,
+    STAGE_STEPS,
+    STAGE_RAYCAST,
+    STAGE_COUNT
+} StageId;
+
+typedef enum { FILE_LINALG, FILE_PLAYER, FILE_RAYCASTER, FILE_RENDERER, STUDENT_FILE_COUNT } StudentFileId;
+
+typedef struct {
+    const char *name;        /* C name, e.g. "raycast" */
+    StudentFileId file;      /* where the kit expects it */
+    StageId stage;
+    const char *signature;   /* as in the kit's header, for messages */
+} StudentFunction;
+
+typedef struct {
+    const char *id;          /* "linalg": the JSON id and the mark-scheme key */
+    const char *title;       /* "Stage 1: linear algebra" */
+    double defaultMarks;
+} Stage;
+
+extern const StudentFunction STUDENT_FUNCTIONS[FUNCTION_COUNT];
+extern const Stage STAGES[STAGE_COUNT];
+extern const char *const STUDENT_FILE_NAMES[STUDENT_FILE_COUNT];
+
+/* Returns the function with that C name, or -1. */
+int findStudentFunction(const char *name);
+
+/* Returns the stage with that id, or -1. */
+int findStage(const char *id);
+
+/*
+ * The student functions a solution normally calls from this one (the handout's
+ * way). The self-check, where a stage runs on the student's own earlier work,
+ * uses them to say "fix linalg first" rather than pile up failures.
+ */
+int functionPrerequisites(FunctionId function, FunctionId *prerequisites, int capacity);
+
+/* TRUE for the names of the functions and globals the engine provides (never graded). */
+int isProvidedName(const char *name);
+
+#endif

@@ -1,0 +1,284 @@
+/*
+ * grade.c - build, run, judge, add up.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "grade.h"
+#include "text.h"
+
+#define OUTPUT_KEPT 4096
+
+const char *statusName(SubmissionStatus status)
+{
+    static const char *const names[] = {"graded", "no-files", "compile-error", "timeout", "crashed"};
+    return names[status];
+}
+
+double roundMarks(double marks)
+{
+    return round(marks * 100) / 100;
+}
+
+/* "expected A (or B, or C: more than one answer is right here)". */
+static void describeAccepted(const Check *check, const Expectation *expect, int focus, Text *text, Arena *arena)
+{
+    int size = aspectSize(check->aspect);
+    double *values = arenaAlloc(arena, sizeof(double) * (size_t)size);
+    char words[600];
+    for (int i = 0; i < expect->accepted; i++) {
+        midpoints(expect->answers[i], size, values);
+        describeValues(check->aspect, values, focus, words, sizeof words);
+        textPrintf(text, "%s%s", i == 0 ? "" : i == 1 ? " (or " : ", or ", words);
+    }
+    if (expect->accepted > 1)
+        textAppend(text, ": the ray passes so close to a corner or an edge that each is right)");
+}
+
+static const char *describeFailure(const Check *check, const TestCase *test, const CaseOutcome *outcome,
+                                   const double *values, const char **hint, Arena *arena)
+{
+    Text text = {0};
+    textPrintf(&text, "input: %s\n", test->description ? test->description : "(see the check)");
+    if (outcome->status != CASE_ANSWERED) {
+        textPrintf(&text, "%s", outcome->note ? outcome->note : "no answer");
+        *hint = NULL;
+    } else {
+        int focus = test->expect.accepted ? firstMisfit(check->aspect, test->expect.answers[0], values) : 0;
+        char got[600];
+        describeValues(check->aspect, values, focus, got, sizeof got);
+        textAppend(&text, "expected ");
+        describeAccepted(check, &test->expect, focus, &text, arena);
+        textPrintf(&text, ", got %s", got);
+        *hint = matchMistake(&test->expect, check->aspect, values);
+        if (!*hint)
+            *hint = check->hint;
+        if (*hint)
+            textPrintf(&text, "\nhint: %s", *hint);
+    }
+    const char *message = arenaStrdup(arena, text.data);
+    textFree(&text);
+    return message;
+}
+
+static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckResult *result, Arena *arena)
+{
+    int size = aspectSize(check->aspect);
+    double *values = arenaAlloc(arena, sizeof(double) * (size_t)size);
+    int failures = 0;
+    result->total = check->caseCount;
+    for (int i = 0; i < check->caseCount; i++) {
+        const TestCase *test = &check->cases[i];
+        const CaseOutcome *outcome = &outcomes[i];
+        int accepted = 0;
+        if (outcome->status == CASE_ANSWERED) {
+            observe(check->aspect, &test->input, &outcome->result, outcome->rays, values);
+            accepted = answerAccepted(&test->expect, check->aspect, values);
+        }
+        if (accepted) {
+            result->passedCases++;
+        } else if (failures++ == 0) {
+            result->message = describeFailure(check, test, outcome, values, &result->hint, arena);
+        }
+    }
+    result->passed = result->total > 0 && result->passedCases == result->total;
+    if (failures > 1 || (failures == 1 && result->total > 1))
+        result->message = arenaPrintf(arena, "%s\n(%d of %d cases failed; this is the first)", result->message,
+                                      failures, result->total);
+}
+
+/* Runs or refuses every case of the checks of one function. */
+static int runFunction(const GradeOptions *options, FunctionId function, const Check **checks, int count,
+                       CaseOutcome *outcomes, GradeResult *result, double deadline, Arena *arena, char *error,
+                       size_t errorSize)
+{
+    int total = 0;
+    for (int c = 0; c < count; c++)
+        total += checks[c]->caseCount;
+    const char *problem = result->build.functionProblem[function];
+    if (problem[0]) {
+        for (int i = 0; i < total; i++) {
+            outcomes[i].status = CASE_NOT_RUN;
+            outcomes[i].note = arenaPrintf(arena, "not run: %s", problem);
+        }
+        return 0;
+    }
+    const char *libraries[STUDENT_FILE_COUNT];
+    char probe[1200];
+    RunOptions run;
+    memset(&run, 0, sizeof run);
+    run.libraryCount = buildLibraries(&result->build, libraries, STUDENT_FILE_COUNT);
+    run.libraries = libraries;
+    if (options->probeDir)
+        formatText(probe, sizeof probe, "%s/%s", options->probeDir, STUDENT_FUNCTIONS[function].name);
+    else
+        formatText(probe, sizeof probe, "%s", options->probePath);
+    run.probePath = probe;
+    run.workDir = result->build.workDir;
+    run.caseSeconds = options->caseSeconds > 0 ? options->caseSeconds : 0.5;
+    run.deadline = deadline;
+    run.crashesPerCheck = 5;
+    run.timeoutsPerFunction = 2;
+    captureInit(&result->output[function], OUTPUT_KEPT);
+    return runFunctionCases(&run, function, checks, count, outcomes, &result->output[function],
+                            &result->runs[function], arena, error, errorSize);
+}
+
+/* Splits a stage's marks over its checks in hundredths, so that the parts add up exactly. */
+static void shareMarks(const MarkScheme *scheme, StageResult *stage, double marks)
+{
+    long hundredths = lround(marks * 100);
+    double totalWeight = 0;
+    for (int c = 0; c < stage->checkCount; c++)
+        totalWeight += stage->checks[c].weight = checkWeight(scheme, stage->checks[c].check);
+    long given = 0;
+    size_t count = stage->checkCount > 0 ? (size_t)stage->checkCount : 1;
+    double *remainders = calloc(count, sizeof(double));
+    long *parts = calloc(count, sizeof(long));
+    for (int c = 0; c < stage->checkCount && totalWeight > 0; c++) {
+        double exact = hundredths * stage->checks[c].weight / totalWeight;
+        parts[c] = (long)floor(exact);
+        remainders[c] = exact - parts[c];
+        given += parts[c];
+    }
+    /* Largest remainders first get the hundredths that rounding down left over. */
+    while (totalWeight > 0 && given < hundredths) {
+        int best = 0;
+        for (int c = 1; c < stage->checkCount; c++)
+            if (remainders[c] > remainders[best])
+                best = c;
+        parts[best]++;
+        remainders[best] = -1;
+        given++;
+    }
+    long scored = 0;
+    for (int c = 0; c < stage->checkCount; c++) {
+        CheckResult *check = &stage->checks[c];
+        long part = parts[c];
+        long earned = check->skipped || check->total == 0 ? 0
+                    : check->passed ? part
+                                    : (long)floor((double)part * check->passedCases / check->total);
+        check->maxScore = part / 100.0;
+        check->score = earned / 100.0;
+        scored += earned;
+    }
+    stage->maxScore = hundredths / 100.0;
+    stage->score = scored / 100.0;
+    free(remainders);
+    free(parts);
+}
+
+static void applyDependencies(StageResult *stage, Arena *arena)
+{
+    for (int c = 0; c < stage->checkCount; c++) {
+        CheckResult *check = &stage->checks[c];
+        const char *needs = check->check->dependsOn;
+        for (int d = 0; needs && d < stage->checkCount; d++) {
+            CheckResult *other = &stage->checks[d];
+            if (strcmp(other->check->id, needs) == 0 && !other->passed && !check->skipped) {
+                check->skipped = 1;
+                check->passed = 0;
+                check->message = arenaPrintf(arena, "not checked: it needs \"%s\", which failed",
+                                             other->check->name);
+                check->hint = NULL;
+            }
+        }
+    }
+}
+
+static SubmissionStatus decideStatus(const GradeResult *result)
+{
+    int submitted = 0, broken = 0, timeouts = 0, crashes = 0;
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
+        FileOutcome outcome = result->build.files[f].outcome;
+        submitted += outcome == FILE_COMPILED || outcome == FILE_FAILED || outcome == FILE_REFUSED;
+        broken += outcome == FILE_FAILED || outcome == FILE_REFUSED;
+    }
+    for (int f = 0; f < FUNCTION_COUNT; f++) {
+        timeouts += result->runs[f].timeouts;
+        crashes += result->runs[f].crashes;
+    }
+    if (!submitted)
+        return STATUS_NO_FILES;
+    if (broken)
+        return STATUS_COMPILE_ERROR;
+    if (timeouts)
+        return STATUS_TIMEOUT;
+    return crashes ? STATUS_CRASHED : STATUS_GRADED;
+}
+
+int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *options, uint64_t seed,
+                    GradeResult *result, Arena *arena, char *error, size_t errorSize)
+{
+    memset(result, 0, sizeof *result);
+    result->submission = dir;
+    result->seed = seed;
+    double start = monotonicSeconds();
+    if (buildSubmission(dir, &options->build, &result->build, error, errorSize) != 0)
+        return -1;
+    result->buildSeconds = monotonicSeconds() - start;
+    double deadline = monotonicSeconds() + (options->submissionSeconds > 0 ? options->submissionSeconds : 8);
+
+    for (int s = 0; s < STAGE_COUNT; s++) {
+        StageResult *stage = &result->stages[s];
+        stage->checks = arenaAlloc(arena, sizeof(CheckResult) * (size_t)(set->count + 1));
+        for (int c = 0; c < set->count; c++)
+            if ((int)STUDENT_FUNCTIONS[set->checks[c].function].stage == s)
+                stage->checks[stage->checkCount++].check = &set->checks[c];
+    }
+    const Check **checks = arenaAlloc(arena, sizeof(Check *) * (size_t)(set->count + 1));
+    for (int f = 0; f < FUNCTION_COUNT; f++) {
+        StageId stageId = STUDENT_FUNCTIONS[f].stage;
+        StageResult *stage = &result->stages[stageId];
+        int count = 0, total = 0;
+        for (int c = 0; c < stage->checkCount; c++)
+            if ((int)stage->checks[c].check->function == f) {
+                checks[count++] = stage->checks[c].check;
+                total += stage->checks[c].check->caseCount;
+            }
+        if (count == 0)
+            continue;
+        int wanted = options->onlyStage < 0 || options->onlyStage == (int)stageId;
+        CaseOutcome *outcomes = arenaAlloc(arena, sizeof(CaseOutcome) * (size_t)(total + 1));
+        if (wanted && runFunction(options, (FunctionId)f, checks, count, outcomes, result, deadline, arena, error,
+                                  errorSize) != 0)
+            return -1;
+        for (int c = 0, at = 0; c < stage->checkCount; c++) {
+            CheckResult *check = &stage->checks[c];
+            if ((int)check->check->function != f)
+                continue;
+            if (wanted) {
+                judgeCheck(check->check, outcomes + at, check, arena);
+            } else {
+                check->skipped = 1;
+                check->total = check->check->caseCount;
+                check->message = "not run: only another stage was asked for (--stage)";
+            }
+            at += check->check->caseCount;
+        }
+    }
+    for (int s = 0; s < STAGE_COUNT; s++) {
+        StageResult *stage = &result->stages[s];
+        applyDependencies(stage, arena);
+        shareMarks(options->scheme, stage, options->scheme->stageMarks[s]);
+        stage->passed = stage->checkCount > 0;
+        for (int c = 0; c < stage->checkCount; c++)
+            stage->passed &= stage->checks[c].passed;
+        result->score += stage->score;
+        result->maxScore += stage->maxScore;
+    }
+    result->score = roundMarks(result->score);
+    result->maxScore = roundMarks(result->maxScore);
+    result->status = decideStatus(result);
+    result->totalSeconds = monotonicSeconds() - start;
+    result->runSeconds = result->totalSeconds - result->buildSeconds;
+    return 0;
+}
+
+void freeGradeResult(GradeResult *result)
+{
+    for (int f = 0; f < FUNCTION_COUNT; f++)
+        captureFree(&result->output[f]);
+    freeBuild(&result->build);
+}

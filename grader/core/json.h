@@ -1,0 +1,24 @@
+/*
+ * json.h - writing JSON: strings escaped so that any bytes at all (a
+ * student's output, garbage in a file name) come out as valid JSON.
+ */
+#ifndef GRADER_JSON_H
+#define GRADER_JSON_H
+
+#include "text.h"
+
+/* Appends a JSON string literal: quotes, escapes, and U+FFFD for bytes that are not UTF-8. */
+void jsonString(Text *out, const char *value);
+
+/* Appends a number as JSON ("null" for NaN or infinity); marks keep two decimals at most. */
+void jsonNumber(Text *out, double value);
+
+/*
+ * Appends text safe to show in a terminal or a text file: valid UTF-8 is
+ * kept, control characters other than newline and tab, invalid bytes and
+ * the invisible Unicode controls that reorder text are shown as \xNN or
+ * \u{NNNN}, so that no byte a student controls can move the cursor or hide a line.
+ */
+void appendSafeText(Text *out, const char *value, size_t length);
+
+#endif

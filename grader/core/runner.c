@@ -1,0 +1,260 @@
+/*
+ * runner.c - probes started, fed and watched; see runner.h for the rules.
+ */
+#define _GNU_SOURCE
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include "runner.h"
+#include "text.h"
+
+#define START_SECONDS 5.0 /* loading the libraries, before the first case */
+
+typedef struct {
+    const RunOptions *options;
+    FunctionId function;
+    const ProbeCase **cases;    /* all cases, flattened */
+    const int *checkOfCase;
+    int count;
+    CaseOutcome *outcomes;
+    Capture *output;
+    RunSummary *summary;
+    Arena *arena;
+    char requestPath[1024];
+} Run;
+
+/* Writes the request file: the header, then every case (the probe skips those before firstCase). */
+static int writeRequest(Run *run, int firstCase, char *error, size_t errorSize)
+{
+    FILE *file = fopen(run->requestPath, "wb");
+    if (!file) {
+        formatText(error, errorSize, "cannot write %s: %s", run->requestPath, strerror(errno));
+        return -1;
+    }
+    ProbeRequestHeader header = {PROBE_MAGIC, PROBE_VERSION, (uint32_t)run->function, (uint32_t)run->count,
+                                 (uint32_t)firstCase};
+    int ok = fwrite(&header, sizeof header, 1, file) == 1;
+    for (int i = 0; ok && i < run->count; i++)
+        ok = fwrite(run->cases[i], sizeof(ProbeCase), 1, file) == 1;
+    if (fclose(file) != 0 || !ok) {
+        formatText(error, errorSize, "cannot write %s", run->requestPath);
+        return -1;
+    }
+    return 0;
+}
+
+static int startProbe(Run *run, int firstCase, Child *child, char *error, size_t errorSize)
+{
+    if (writeRequest(run, firstCase, error, errorSize) != 0)
+        return -1;
+    int request = open(run->requestPath, O_RDONLY | O_CLOEXEC);
+    if (request < 0) {
+        formatText(error, errorSize, "cannot read %s: %s", run->requestPath, strerror(errno));
+        return -1;
+    }
+    char *argv[16];
+    int argc = 0;
+    argv[argc++] = "probe";
+    for (int i = 0; i < run->options->libraryCount && argc < 15; i++)
+        argv[argc++] = (char *)run->options->libraries[i];
+    argv[argc] = NULL;
+    SpawnSpec spec;
+    memset(&spec, 0, sizeof spec);
+    spec.path = run->options->probePath;
+    spec.argv = argv;
+    spec.workDir = run->options->workDir;
+    spec.stdinFd = request;
+    spec.outputFd = -1;
+    spec.wantResultPipe = 1;
+    spec.limits.cpuSeconds = 5;
+    spec.limits.memoryBytes = (size_t)512 << 20;
+    spec.limits.fileBytes = 0;
+    spec.limits.openFiles = 32;
+    spec.confinement = CONFINE_PROBE;
+    int started = spawnChild(&spec, child, error, errorSize);
+    close(request);
+    return started;
+}
+
+/* Tells what became of a probe that stopped answering. */
+static const char *describeEnd(Run *run, Child *child, ReadOutcome outcome)
+{
+    if (outcome == READ_TIMEOUT) {
+        killChild(child);
+        return arenaPrintf(run->arena, "no answer within %.1f s (an endless loop?)", run->options->caseSeconds);
+    }
+    int timedOut;
+    waitForChild(child, monotonicSeconds() + 1, run->output, &timedOut);
+    char how[160];
+    describeWaitStatus(child->status, how, sizeof how);
+    if (WIFEXITED(child->status))
+        return arenaPrintf(run->arena, "the program ended during the call (%s): does the code call exit()?", how);
+    return arenaPrintf(run->arena, "the program crashed: %s", how);
+}
+
+static void markRest(Run *run, int from, int onlyCheck, CaseStatus status, const char *note)
+{
+    for (int i = from; i < run->count; i++) {
+        if (onlyCheck >= 0 && run->checkOfCase[i] != onlyCheck)
+            break;
+        run->outcomes[i].status = status;
+        run->outcomes[i].note = note;
+    }
+}
+
+/* The first case after `index` that belongs to a later check. */
+static int nextCheckStart(const Run *run, int index)
+{
+    int check = run->checkOfCase[index];
+    while (index < run->count && run->checkOfCase[index] == check)
+        index++;
+    return index;
+}
+
+/*
+ * Reads one record. Returns 1 for a good record of the expected kind and case,
+ * 0 when the probe stopped (outcome says how), -1 for a corrupt channel.
+ */
+static int readRecord(Run *run, Child *child, RecordKind kind, int caseIndex, void *payload, size_t size,
+                      double deadline, ReadOutcome *outcome)
+{
+    RecordHeader header;
+    *outcome = readFromChild(child, &header, sizeof header, deadline, run->output);
+    if (*outcome != READ_OK)
+        return 0;
+    if (header.magic != PROBE_MAGIC || header.kind != (uint32_t)kind || header.length != size ||
+        (kind == RECORD_RESULT && header.caseIndex != (uint32_t)caseIndex)) {
+        if (header.magic == PROBE_MAGIC && header.kind == RECORD_LOAD_FAILED && kind == RECORD_READY &&
+            header.length <= PROBE_MESSAGE_LIMIT) {
+            char message[PROBE_MESSAGE_LIMIT + 1] = {0};
+            if (readFromChild(child, message, header.length, deadline, run->output) == READ_OK) {
+                /* From the child, so only printable ASCII is kept. */
+                for (char *c = message; *c; c++)
+                    if (*c < 0x20 || *c > 0x7e)
+                        *c = '?';
+                formatText(run->summary->loadFailure, sizeof run->summary->loadFailure, "%s", message);
+            }
+            return -2;
+        }
+        return -1;
+    }
+    *outcome = size ? readFromChild(child, payload, size, deadline, run->output) : READ_OK;
+    return *outcome == READ_OK ? 1 : 0;
+}
+
+/* Runs one probe from case `first` until it finishes or stops; returns the next case to run, or -1. */
+static int runProbeFrom(Run *run, int first, char *error, size_t errorSize)
+{
+    Child child;
+    if (startProbe(run, first, &child, error, errorSize) != 0)
+        return -2;
+    ReadOutcome outcome;
+    int got = readRecord(run, &child, RECORD_READY, 0, NULL, 0, monotonicSeconds() + START_SECONDS, &outcome);
+    if (got != 1) {
+        const char *note = got == -2 ? arenaPrintf(run->arena, "not run: %s", run->summary->loadFailure)
+                         : got == 0 ? arenaPrintf(run->arena, "not run: the code could not be started (%s)",
+                                                  describeEnd(run, &child, outcome))
+                                    : "not run: the probe's channel was corrupted while loading";
+        killChild(&child);
+        if (got != -2)
+            formatText(run->summary->loadFailure, sizeof run->summary->loadFailure, "%s", note + 9);
+        markRest(run, first, -1, CASE_NOT_RUN, note);
+        return -1;
+    }
+    int withRays = run->function == FN_RAY_DIRECTIONS;
+    size_t payloadSize = sizeof(ProbeResult) + (withRays ? sizeof(Ray) * VIEWPLANE_LENGTH : 0);
+    char *payload = malloc(payloadSize);
+    int next = -1;
+    for (int i = first; i < run->count; i++) {
+        if (monotonicSeconds() > run->options->deadline) {
+            markRest(run, i, -1, CASE_NOT_RUN, "not run: the submission used up its time");
+            break;
+        }
+        double deadline = monotonicSeconds() + run->options->caseSeconds;
+        got = readRecord(run, &child, RECORD_RESULT, i, payload, payloadSize, deadline, &outcome);
+        if (got == 1) {
+            CaseOutcome *case_ = &run->outcomes[i];
+            case_->status = CASE_ANSWERED;
+            memcpy(&case_->result, payload, sizeof(ProbeResult));
+            if (withRays) {
+                case_->rays = arenaAlloc(run->arena, sizeof(Ray) * VIEWPLANE_LENGTH);
+                memcpy(case_->rays, payload + sizeof(ProbeResult), sizeof(Ray) * VIEWPLANE_LENGTH);
+            }
+            continue;
+        }
+        run->outcomes[i].status = got == 0 && outcome == READ_TIMEOUT ? CASE_TIMED_OUT : CASE_CRASHED;
+        run->outcomes[i].note = got < 0 ? "the result channel was corrupted: the code wrote to the grader's "
+                                          "file descriptor 3"
+                                        : describeEnd(run, &child, outcome);
+        next = i + 1;
+        break;
+    }
+    free(payload);
+    killChild(&child);
+    return next;
+}
+
+int runFunctionCases(const RunOptions *options, FunctionId function, const Check *const *checks, int checkCount,
+                     CaseOutcome *outcomes, Capture *output, RunSummary *summary, Arena *arena, char *error,
+                     size_t errorSize)
+{
+    Run run;
+    memset(&run, 0, sizeof run);
+    memset(summary, 0, sizeof *summary);
+    run.options = options;
+    run.function = function;
+    run.outcomes = outcomes;
+    run.output = output;
+    run.summary = summary;
+    run.arena = arena;
+    for (int c = 0; c < checkCount; c++)
+        run.count += checks[c]->caseCount;
+    run.cases = arenaAlloc(arena, sizeof *run.cases * (size_t)(run.count + 1));
+    int *checkOfCase = arenaAlloc(arena, sizeof(int) * (size_t)(run.count + 1));
+    run.checkOfCase = checkOfCase;
+    for (int c = 0, at = 0; c < checkCount; c++)
+        for (int i = 0; i < checks[c]->caseCount; i++, at++) {
+            run.cases[at] = &checks[c]->cases[i].input;
+            checkOfCase[at] = c;
+        }
+    formatText(run.requestPath, sizeof run.requestPath, "%s/request-%s.bin", options->workDir,
+               STUDENT_FUNCTIONS[function].name);
+    double started = monotonicSeconds();
+    int crashesInCheck = 0, lastCheck = -1, timedOutChecks = 0;
+    int next = run.count ? 0 : -1;
+    while (next >= 0 && next < run.count) {
+        int result = runProbeFrom(&run, next, error, errorSize);
+        if (result == -2)
+            return -1;
+        if (result < 0)
+            break;
+        summary->restarts++;
+        int failed = result - 1, check = run.checkOfCase[failed];
+        if (check != lastCheck)
+            crashesInCheck = 0, lastCheck = check;
+        if (outcomes[failed].status == CASE_TIMED_OUT) {
+            summary->timeouts++;
+            /* A hang costs its check; two hangs cost the function: waiting is what makes hostile code slow. */
+            if (++timedOutChecks >= options->timeoutsPerFunction) {
+                markRest(&run, result, -1, CASE_NOT_RUN, "not run: the function hung on earlier cases");
+                break;
+            }
+            markRest(&run, result, check, CASE_NOT_RUN, "not run: the function hung on an earlier case of this check");
+            result = nextCheckStart(&run, failed);
+        } else {
+            summary->crashes++;
+            if (++crashesInCheck >= options->crashesPerCheck) {
+                markRest(&run, result, check, CASE_NOT_RUN, "not run: the function crashed on earlier cases of this check");
+                result = nextCheckStart(&run, failed);
+            }
+        }
+        next = result;
+    }
+    unlink(run.requestPath);
+    summary->seconds = monotonicSeconds() - started;
+    return 0;
+}

@@ -1,0 +1,27 @@
+/*
+ * text.h - strings for messages and reports: a growable buffer, and a
+ * bounded format that truncates quietly (a long path in a message is cut,
+ * never overflowed).
+ */
+#ifndef GRADER_TEXT_H
+#define GRADER_TEXT_H
+
+#include <stdarg.h>
+#include <stddef.h>
+
+typedef struct {
+    char *data;      /* always NUL-terminated once anything is appended */
+    size_t length;
+    size_t capacity;
+} Text;
+
+void textAppend(Text *text, const char *string);
+void textAppendBytes(Text *text, const char *bytes, size_t count);
+void textPrintf(Text *text, const char *format, ...) __attribute__((format(printf, 2, 3)));
+void textFree(Text *text);
+
+/* Like snprintf; returns the length written, or -1 when the output was cut to fit. */
+int formatText(char *out, size_t size, const char *format, ...) __attribute__((format(printf, 3, 4)));
+int formatTextV(char *out, size_t size, const char *format, va_list arguments);
+
+#endif

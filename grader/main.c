@@ -1,0 +1,289 @@
+/*
+ * main.c - build/grade, the instructor's grader.
+ *
+ *   grade [--format F] [--stage ID] [--seed N] [--scheme FILE] [--show-output] DIR
+ *   grade --batch DIR --out OUT [-j N] [--force] [--seed N] [--scheme FILE]
+ *   grade --compare DIR --out OUT [--keys KEYS] [--map FILE]
+ *   grade --list-checks | --write-public-vectors FILE | --help
+ */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include "batch.h"
+#include "compare.h"
+#include "generate.h"
+#include "paths.h"
+#include "reports.h"
+#include "vectors.h"
+
+#define DEFAULT_SEED 373u
+#define PUBLIC_SEED 2015u
+
+#define USAGE "usage: grade [--format text|json|gradescope|prairielearn] [--stage ID] [--seed N]\n" \
+              "             [--scheme FILE] [--show-output] DIR\n" \
+              "       grade --batch DIR --out OUT [-j N] [--force] [--seed N] [--scheme FILE]\n" \
+              "       grade --compare DIR --out OUT [--keys KEYS] [--map FILE]\n" \
+              "       grade --list-checks | --help\n"
+
+static const char HELP[] =
+    "grade - marks ray caster submissions, stage by stage.\n\n" USAGE
+    "\n"
+    "DIR holds a student's linalg.c, player.c and raycaster.c (any of them; a missing\n"
+    "file counts as the unedited skeleton's). Each file is compiled on its own in a\n"
+    "sandbox; each stage is checked against the reference's versions of everything\n"
+    "else, so a bug costs marks in its own stage only. Hidden cases are made from the\n"
+    "seed: the same submission and seed always give the same marks.\n"
+    "\n"
+    "Options:\n"
+    "  --format F       text (default: a report to act on), json (one object, as the\n"
+    "                   kit's SPEC says), gradescope or prairielearn (their results.json)\n"
+    "  --stage ID       check one stage only: linalg setup rotation rayinit steps raycast\n"
+    "  --seed N         the seed of the hidden cases (default 373); use your own\n"
+    "  --scheme FILE    stage marks and check weights (see --list-checks; the default\n"
+    "                   is linalg 2, setup 1, rotation 1, rayinit 2, steps 2, raycast 2)\n"
+    "  --show-output    show (escaped) what the student's code printed\n"
+    "  --batch DIR      grade every folder in DIR into --out OUT: marks.csv, summary.txt,\n"
+    "                   and per submission report.txt, result.json, results.json;\n"
+    "                   a rerun skips what is graded and unchanged (--force regrades)\n"
+    "  -j N             submissions graded at once in a batch (default: the cores)\n"
+    "  --compare DIR    render the student's build and the reference with the same key\n"
+    "                   script, write both frames, a diff and rays.csv into --out OUT\n"
+    "  --list-checks    every check's id, stage and weight, for mark schemes\n"
+    "\n"
+    "Exit status: 0 when grading finished (whatever the marks), 2 for a usage error,\n"
+    "1 when the grader itself failed.\n";
+
+typedef enum { FORMAT_TEXT, FORMAT_JSON, FORMAT_GRADESCOPE, FORMAT_PRAIRIELEARN } Format;
+
+typedef struct {
+    Format format;
+    int stage;
+    unsigned long long seed;
+    const char *schemePath;
+    int showOutput;
+    const char *batchDir, *compareDir, *outDir, *keys, *mapPath, *vectorsPath, *dir;
+    int jobs, force, listChecks;
+} Options;
+
+static int usage(const char *message, const char *detail)
+{
+    fprintf(stderr, "grade: %s%s\n%sTry 'grade --help' for more.\n", message, detail ? detail : "", USAGE);
+    return 2;
+}
+
+static int parseWhole(const char *text, unsigned long long *value)
+{
+    char *end;
+    errno = 0;
+    if (!text[0] || text[0] == '-')
+        return -1;
+    *value = strtoull(text, &end, 10);
+    return *end || errno ? -1 : 0;
+}
+
+static int parseFormat(const char *name, Format *format)
+{
+    static const char *const names[] = {"text", "json", "gradescope", "prairielearn"};
+    for (int i = 0; i < 4; i++)
+        if (strcmp(name, names[i]) == 0) {
+            *format = (Format)i;
+            return 0;
+        }
+    return -1;
+}
+
+/* Returns 0 to go on, 1 after --help, or 2 after a usage error. */
+static int parseOptions(int argc, char **argv, Options *options)
+{
+    memset(options, 0, sizeof *options);
+    options->stage = -1;
+    options->seed = DEFAULT_SEED;
+    for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i];
+        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
+            fputs(HELP, stdout);
+            return 1;
+        }
+        if (strcmp(arg, "--show-output") == 0) {
+            options->showOutput = 1;
+            continue;
+        }
+        if (strcmp(arg, "--force") == 0) {
+            options->force = 1;
+            continue;
+        }
+        if (strcmp(arg, "--list-checks") == 0) {
+            options->listChecks = 1;
+            continue;
+        }
+        if (arg[0] != '-') {
+            if (options->dir)
+                return usage("one submission folder at a time; extra argument ", arg);
+            options->dir = arg;
+            continue;
+        }
+        static const char *const valued[] = {"--format", "--stage", "--seed", "--scheme", "--batch", "--out", "-j",
+                                             "--compare", "--keys", "--map", "--write-public-vectors"};
+        int known = 0;
+        for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
+            known |= strcmp(arg, valued[k]) == 0;
+        if (!known)
+            return usage("unknown option ", arg);
+        if (i + 1 >= argc)
+            return usage(arg, " needs a value");
+        const char *value = argv[++i];
+        unsigned long long number;
+        if (strcmp(arg, "--format") == 0) {
+            if (parseFormat(value, &options->format) != 0)
+                return usage("--format takes text, json, gradescope or prairielearn, not ", value);
+        } else if (strcmp(arg, "--stage") == 0) {
+            if ((options->stage = findStage(value)) < 0)
+                return usage("--stage takes linalg, setup, rotation, rayinit, steps or raycast, not ", value);
+        } else if (strcmp(arg, "--seed") == 0) {
+            if (parseWhole(value, &options->seed) != 0)
+                return usage("--seed takes a whole number, not ", value);
+        } else if (strcmp(arg, "-j") == 0) {
+            if (parseWhole(value, &number) != 0 || number < 1 || number > 64)
+                return usage("-j takes a number of jobs from 1 to 64, not ", value);
+            options->jobs = (int)number;
+        } else if (strcmp(arg, "--scheme") == 0) {
+            options->schemePath = value;
+        } else if (strcmp(arg, "--batch") == 0) {
+            options->batchDir = value;
+        } else if (strcmp(arg, "--out") == 0) {
+            options->outDir = value;
+        } else if (strcmp(arg, "--compare") == 0) {
+            options->compareDir = value;
+        } else if (strcmp(arg, "--keys") == 0) {
+            options->keys = value;
+        } else if (strcmp(arg, "--map") == 0) {
+            options->mapPath = value;
+        } else {
+            options->vectorsPath = value;
+        }
+    }
+    int modes = !!options->batchDir + !!options->compareDir + !!options->dir + options->listChecks +
+                !!options->vectorsPath;
+    if (modes == 0)
+        return usage("which submission? give a folder (DIR), --batch DIR or --compare DIR", NULL);
+    if (modes > 1)
+        return usage("give one of DIR, --batch, --compare, --list-checks", NULL);
+    if ((options->batchDir || options->compareDir) && !options->outDir)
+        return usage(options->batchDir ? "--batch" : "--compare", " needs --out OUT");
+    if (options->outDir && !options->batchDir && !options->compareDir)
+        return usage("--out goes with --batch or --compare", NULL);
+    if ((options->keys || options->mapPath) && !options->compareDir)
+        return usage("--keys and --map go with --compare", NULL);
+    const char *dir = options->dir ? options->dir : options->batchDir ? options->batchDir : options->compareDir;
+    if (dir && !isDirectory(dir)) {
+        fprintf(stderr, "grade: %s: not a folder (%s)\n", dir, access(dir, F_OK) == 0 ? "a file" : "no such folder");
+        return 2;
+    }
+    return 0;
+}
+
+static void listChecks(const CheckSet *set)
+{
+    printf("%-40s %-9s %-7s %s\n", "id", "stage", "weight", "what it checks");
+    for (int i = 0; i < set->count; i++) {
+        const Check *check = &set->checks[i];
+        printf("%-40s %-9s %-7g %s\n", check->id, STAGES[STUDENT_FUNCTIONS[check->function].stage].id, check->weight,
+               check->name);
+    }
+}
+
+static int writeResult(const GradeResult *result, const Options *options)
+{
+    Text out = {0};
+    TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), options->showOutput, 0, NULL};
+    text.compareHint = "grade --compare DIR --out OUT";
+    switch (options->format) {
+    case FORMAT_TEXT: writeTextReport(result, &text, &out); break;
+    case FORMAT_JSON: writeJsonReport(result, &out); break;
+    case FORMAT_GRADESCOPE: writeGradescopeReport(result, &out); break;
+    case FORMAT_PRAIRIELEARN: writePrairieLearnReport(result, &out); break;
+    }
+    int failed = fwrite(out.data, 1, out.length, stdout) != out.length || fflush(stdout) != 0;
+    textFree(&out);
+    return failed ? 1 : 0;
+}
+
+int main(int argc, char **argv)
+{
+    Options options;
+    int parsed = parseOptions(argc, argv, &options);
+    if (parsed)
+        return parsed == 1 ? 0 : 2;
+
+    char here[1024], root[1200], kit[1300], compat[1300], probes[1300], skeletons[1300];
+    if (programDirectory(argv[0], here, sizeof here) != 0) {
+        fprintf(stderr, "grade: cannot find where the grader is installed\n");
+        return 1;
+    }
+    formatText(root, sizeof root, "%s/..", here);
+    formatText(kit, sizeof kit, "%s/skeleton", root);
+    formatText(compat, sizeof compat, "%s/grader/compat", root);
+    formatText(probes, sizeof probes, "%s/grader/probes", here);
+    formatText(skeletons, sizeof skeletons, "%s/grader/skeleton", here);
+    if (!isDirectory(kit) || !isDirectory(probes)) {
+        fprintf(stderr, "grade: the kit or the probes are missing beside %s: run make first\n", here);
+        return 1;
+    }
+
+    Arena arena = {0};
+    CheckSet set;
+    initCheckSet(&set, &arena);
+    generateChecks(&set, options.vectorsPath ? PUBLIC_SEED : options.seed, options.vectorsPath != NULL);
+    if (options.listChecks) {
+        listChecks(&set);
+        arenaFree(&arena);
+        return 0;
+    }
+    MarkScheme scheme;
+    defaultMarkScheme(&scheme);
+    char error[1024];
+    if (options.schemePath && readMarkScheme(options.schemePath, &set, &scheme, error, sizeof error) != 0) {
+        fprintf(stderr, "grade: %s\n", error);
+        return 2;
+    }
+
+    GradeOptions grade;
+    memset(&grade, 0, sizeof grade);
+    defaultBuildOptions(&grade.build);
+    grade.build.kitDir = kit;
+    grade.build.compatDir = compat;
+    grade.build.skeletonLibDir = skeletons;
+    grade.probeDir = probes;
+    grade.isolated = 1;
+    grade.scheme = &scheme;
+    grade.onlyStage = options.stage;
+
+    int status = 0;
+    if (options.vectorsPath) {
+        status = writePublicVectors(options.vectorsPath, &set, &grade, root, error, sizeof error);
+    } else if (options.batchDir) {
+        BatchOptions batch = {options.batchDir, options.outDir, options.jobs, options.force, options.seed,
+                              options.schemePath, argv[0]};
+        status = runBatch(&batch, &set, &grade, error, sizeof error);
+    } else if (options.compareDir) {
+        CompareOptions compare = {options.compareDir, options.outDir, options.keys, options.mapPath, here};
+        status = runComparison(&compare, &grade.build, error, sizeof error);
+    } else {
+        GradeResult result;
+        if (gradeSubmission(options.dir, &set, &grade, options.seed, &result, &arena, error, sizeof error) != 0) {
+            status = -1;
+        } else {
+            status = writeResult(&result, &options) ? -1 : 0;
+            if (status)
+                formatText(error, sizeof error, "cannot write the report: %s", strerror(errno));
+            freeGradeResult(&result);
+        }
+    }
+    if (status < 0)
+        fprintf(stderr, "grade: %s\n", error);
+    freeMarkScheme(&scheme);
+    arenaFree(&arena);
+    return status < 0 ? 1 : status;
+}

@@ -1,0 +1,233 @@
+/*
+ * probe.c - the child that runs student code for the grader.
+ *
+ * It is started inside the sandbox with the student's shared libraries as
+ * arguments and a request on standard input. It loads the libraries (which
+ * the grader has checked run no code while loading), finds the function under
+ * test, locks itself down with seccomp, and only then calls student code:
+ * once per case, from a state set entirely by the case, writing back raw
+ * results on file descriptor 3.
+ *
+ * In the grader's probes every other student function is the reference's,
+ * linked into this executable and exported, so the student's code calls
+ * those; the function under test is left undefined here, so that calls to it,
+ * from anywhere, reach the student's. The student kit's probe holds no
+ * reference at all, and student code calls its own functions.
+ */
+#include <dlfcn.h>
+#include <errno.h>
+#include <math.h>
+#include <string.h>
+#include <unistd.h>
+#include "functions.h"
+#include "player.h"
+#include "protocol.h"
+#include "raycaster.h"
+#include "seccomp.h"
+
+#define MAX_LIBRARIES 8
+
+static int writeAll(const void *data, size_t size)
+{
+    const char *at = data;
+    while (size > 0) {
+        ssize_t wrote = write(PROBE_RESULT_FD, at, size);
+        if (wrote < 0 && errno == EINTR)
+            continue;
+        if (wrote <= 0)
+            return -1;
+        at += wrote;
+        size -= (size_t)wrote;
+    }
+    return 0;
+}
+
+static int readAll(void *data, size_t size)
+{
+    char *at = data;
+    while (size > 0) {
+        ssize_t got = read(0, at, size);
+        if (got < 0 && errno == EINTR)
+            continue;
+        if (got <= 0)
+            return -1;
+        at += got;
+        size -= (size_t)got;
+    }
+    return 0;
+}
+
+static void sendRecord(RecordKind kind, uint32_t caseIndex, const void *payload, uint32_t length,
+                       const void *extra, uint32_t extraLength)
+{
+    RecordHeader header = {PROBE_MAGIC, kind, caseIndex, length + extraLength};
+    if (writeAll(&header, sizeof header) != 0 || writeAll(payload, length) != 0 ||
+        writeAll(extra, extraLength) != 0)
+        _exit(3);
+}
+
+static void sendFailure(const char *what, const char *detail)
+{
+    char message[PROBE_MESSAGE_LIMIT];
+    size_t used = 0;
+    const char *parts[2] = {what, detail};
+    for (int p = 0; p < 2; p++)
+        for (const char *c = parts[p]; *c && used + 1 < sizeof message; c++)
+            message[used++] = *c;
+    sendRecord(RECORD_LOAD_FAILED, 0, message, (uint32_t)used, NULL, 0);
+    _exit(0);
+}
+
+/*
+ * Loads every library. A library can refer to data another defines, so one
+ * that fails is tried again after the others, until no pass makes progress.
+ */
+static void loadLibraries(int count, char **paths, void **handles)
+{
+    int loaded = 0, progress = 1;
+    const char *lastError = "";
+    while (loaded < count && progress) {
+        progress = 0;
+        for (int i = 0; i < count; i++) {
+            if (handles[i])
+                continue;
+            handles[i] = dlopen(paths[i], RTLD_LAZY | RTLD_GLOBAL);
+            if (handles[i]) {
+                loaded++;
+                progress = 1;
+            } else {
+                const char *message = dlerror();
+                lastError = message ? message : "unknown error";
+            }
+        }
+    }
+    if (loaded < count)
+        sendFailure("cannot load the compiled code: ", lastError);
+}
+
+static void *findFunction(int count, void **handles, const char *name)
+{
+    for (int i = 0; i < count; i++) {
+        void *found = dlsym(handles[i], name);
+        if (found)
+            return found;
+    }
+    return NULL;
+}
+
+static void setState(const ProbeCase *input, FunctionId function)
+{
+    playerPos = input->playerPos;
+    playerDir = input->playerDir;
+    viewplaneDir = input->viewplaneDir;
+    distFromViewplane = input->distFromViewplane;
+    memcpy(clockwiseRotation, input->clockwiseRotation, sizeof(Matrix3f));
+    memcpy(counterClockwiseRotation, input->counterClockwiseRotation, sizeof(Matrix3f));
+    memcpy(WORLD_GRID, input->grid, sizeof WORLD_GRID);
+    if (function == FN_RAY_DIRECTIONS) {
+        /* Rays the function forgets to set must not look right by accident. */
+        Vector3f unset = {NAN, NAN, NAN};
+        for (int n = 0; n < VIEWPLANE_LENGTH; n++) {
+            rays[n].vec = unset;
+            rays[n].intersectionType = (RayType)-1;
+        }
+    }
+}
+
+static void collectState(const ProbeCase *input, ProbeResult *result)
+{
+    result->playerPos = playerPos;
+    result->playerDir = playerDir;
+    result->viewplaneDir = viewplaneDir;
+    result->distFromViewplane = distFromViewplane;
+    memcpy(result->clockwiseRotation, clockwiseRotation, sizeof(Matrix3f));
+    memcpy(result->counterClockwiseRotation, counterClockwiseRotation, sizeof(Matrix3f));
+    result->gridChanged = memcmp(WORLD_GRID, input->grid, sizeof WORLD_GRID) != 0;
+}
+
+typedef Vector3f (*TwoVectorsToVector)(Vector3f, Vector3f);
+typedef Vector3f (*VectorToVector)(Vector3f);
+typedef Vector3f (*VectorAndScalarToVector)(Vector3f, float);
+typedef float (*TwoVectorsToScalar)(Vector3f, Vector3f);
+typedef void (*MatrixAndVector)(Matrix3f *, Vector3f *);
+typedef void (*MatrixOnly)(Matrix3f *);
+typedef void (*NoArguments)(void);
+typedef Ray (*RayAndStartToRay)(Ray, Vector3f);
+
+/* Calls the function under test as the case says; fills the returned values in *result. */
+static void callFunction(FunctionId function, void *code, const ProbeCase *input, ProbeResult *result)
+{
+    Matrix3f matrix;
+    memcpy(matrix, input->m, sizeof matrix);
+    Vector3f vector = input->v2;
+    int repeat = input->repeat > 0 ? input->repeat : 1;
+    switch (function) {
+    case FN_SUBTRACT: case FN_PROJECTION: case FN_RECIPROCAL:
+    case FN_INITIAL_VERTICAL: case FN_INITIAL_HORIZONTAL:
+        result->vec = ((TwoVectorsToVector)code)(input->v1, input->v2);
+        break;
+    case FN_SCALE:
+        result->vec = ((VectorAndScalarToVector)code)(input->v1, input->s);
+        break;
+    case FN_NORMALIZE: case FN_VERTICAL_STEP: case FN_HORIZONTAL_STEP:
+        result->vec = ((VectorToVector)code)(input->v1);
+        break;
+    case FN_DOT:
+        result->scalar = ((TwoVectorsToScalar)code)(input->v1, input->v2);
+        break;
+    case FN_MATRIX_VECTOR:
+        ((MatrixAndVector)code)(&matrix, &vector);
+        break;
+    case FN_ROTATE:
+        for (int i = 0; i < repeat; i++)
+            ((MatrixOnly)code)(&matrix);
+        break;
+    case FN_SETUP: case FN_RAY_DIRECTIONS:
+        ((NoArguments)code)();
+        break;
+    case FN_RAYCAST:
+        result->ray = ((RayAndStartToRay)code)(input->ray, input->v2);
+        break;
+    default:
+        break;
+    }
+    result->v2 = vector;
+    memcpy(result->m, matrix, sizeof matrix);
+}
+
+int main(int argc, char **argv)
+{
+    ProbeRequestHeader request;
+    if (argc < 2 || argc - 1 > MAX_LIBRARIES || readAll(&request, sizeof request) != 0 ||
+        request.magic != PROBE_MAGIC || request.version != PROBE_VERSION ||
+        request.function >= FUNCTION_COUNT)
+        sendFailure("the probe was started wrongly", "");
+
+    void *handles[MAX_LIBRARIES] = {0};
+    loadLibraries(argc - 1, argv + 1, handles);
+    FunctionId function = (FunctionId)request.function;
+    void *code = findFunction(argc - 1, handles, STUDENT_FUNCTIONS[function].name);
+    if (!code)
+        sendFailure("the compiled code does not define ", STUDENT_FUNCTIONS[function].name);
+    if (installLockdownFilter() != 0 && seccompAvailable())
+        sendFailure("cannot lock the sandbox down: ", strerror(errno));
+    sendRecord(RECORD_READY, 0, NULL, 0, NULL, 0);
+
+    for (uint32_t index = 0; index < request.caseCount; index++) {
+        ProbeCase input;
+        if (readAll(&input, sizeof input) != 0)
+            _exit(4);
+        if (index < request.firstCase)
+            continue;
+        ProbeResult result;
+        memset(&result, 0, sizeof result);
+        setState(&input, function);
+        callFunction(function, code, &input, &result);
+        collectState(&input, &result);
+        int withRays = function == FN_RAY_DIRECTIONS;
+        sendRecord(RECORD_RESULT, index, &result, sizeof result, withRays ? (const void *)rays : NULL,
+                   withRays ? (uint32_t)sizeof rays : 0);
+    }
+    sendRecord(RECORD_DONE, 0, NULL, 0, NULL, 0);
+    _exit(0);
+}

@@ -1,0 +1,70 @@
+/*
+ * protocol.h - what the grader and a probe say to each other.
+ *
+ * A probe is the child process that runs student code. It reads a request
+ * from its standard input (a file the grader wrote: a header, then cases)
+ * and writes records to file descriptor 3. Records are raw numbers only: the
+ * grader compares them with its own expectations, so nothing the child sends
+ * can be a mark. Both sides are built by the same compiler in the same build,
+ * so the structs travel as they are.
+ */
+#ifndef GRADER_PROTOCOL_H
+#define GRADER_PROTOCOL_H
+
+#include <stdint.h>
+#include "linalg.h"
+#include "raycaster.h"
+
+#define PROBE_MAGIC 0x52435052u /* "RCPR" */
+#define PROBE_VERSION 1u
+#define PROBE_RESULT_FD 3
+#define PROBE_MESSAGE_LIMIT 512
+
+typedef struct {
+    uint32_t magic, version;
+    uint32_t function;   /* FunctionId of the function under test */
+    uint32_t caseCount;  /* cases that follow the header */
+    uint32_t firstCase;  /* the probe skips cases before this one (a rerun after a crash) */
+} ProbeRequestHeader;
+
+/* Everything one call needs: the globals the function may read, then its arguments. */
+typedef struct {
+    Vector3f playerPos, playerDir, viewplaneDir;
+    float distFromViewplane;
+    Matrix3f clockwiseRotation, counterClockwiseRotation;
+    short grid[WORLD_GRID_ROWS][WORLD_GRID_COLUMNS];
+    Vector3f v1, v2;     /* vector arguments (rayVec, rayStart for the ray functions) */
+    float s;             /* the scalar argument */
+    Matrix3f m;          /* the matrix argument */
+    Ray ray;             /* raycast's ray */
+    int32_t repeat;      /* how many times to call (rotatePlayer's full turn); 0 means 1 */
+} ProbeCase;
+
+/* What one call left behind: the globals and arguments after it, and its return value. */
+typedef struct {
+    Vector3f playerPos, playerDir, viewplaneDir;
+    float distFromViewplane;
+    Matrix3f clockwiseRotation, counterClockwiseRotation;
+    Vector3f v2;         /* matrixVectorMultiply's *v after the call */
+    Matrix3f m;          /* the matrix argument after the call */
+    Vector3f vec;        /* a returned vector */
+    float scalar;        /* a returned float */
+    Ray ray;             /* raycast's returned ray */
+    int32_t gridChanged; /* TRUE if WORLD_GRID differs from the case's grid after the call */
+} ProbeResult;
+
+typedef enum {
+    RECORD_READY = 1,     /* loaded; the function is there; the sandbox is on */
+    RECORD_LOAD_FAILED,   /* payload: a message (text, not trusted) */
+    RECORD_RESULT,        /* payload: ProbeResult, then rays[] for initializeRayDirections */
+    RECORD_DONE           /* every case answered */
+} RecordKind;
+
+typedef struct {
+    uint32_t magic;
+    uint32_t kind;        /* RecordKind */
+    uint32_t caseIndex;   /* for RECORD_RESULT */
+    uint32_t length;      /* bytes of payload that follow */
+} RecordHeader;
+
+#endif

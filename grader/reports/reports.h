@@ -1,0 +1,34 @@
+/*
+ * reports.h - one graded submission, written for people and for programs.
+ *
+ *   text          the report a student acts on: every check, and for each failure
+ *                 the input, the expected value, what the code returned and a hint
+ *   json          SPEC's shape, exactly
+ *   gradescope    the results.json Gradescope's autograder reads
+ *   prairielearn  the results.json PrairieLearn's external grader reads
+ *
+ * Nothing the student's code printed goes into a report unescaped; in the
+ * instructor's reports it is left out unless asked for.
+ */
+#ifndef GRADER_REPORTS_H
+#define GRADER_REPORTS_H
+
+#include "grade.h"
+#include "text.h"
+
+typedef struct {
+    int color;        /* ANSI colours for PASS and FAIL */
+    int showOutput;   /* include (escaped) what the code printed */
+    int selfCheck;    /* the student kit: public checks, stages on the student's own earlier stages */
+    const char *compareHint; /* where comparison pictures are, or how to make them; NULL for none */
+} TextReportOptions;
+
+void writeTextReport(const GradeResult *result, const TextReportOptions *options, Text *out);
+void writeJsonReport(const GradeResult *result, Text *out);
+void writeGradescopeReport(const GradeResult *result, Text *out);
+void writePrairieLearnReport(const GradeResult *result, Text *out);
+
+/* TRUE when every check of the function passed. */
+int functionPassed(const GradeResult *result, FunctionId function);
+
+#endif
