@@ -118,7 +118,14 @@ grader: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES)
 # --- Tests, demo, benchmarks ---------------------------------------------------
 
 test: all
-	@tests/run-tests
+	@tests/run-tests $(SUITES)
+
+# Each benchmark script prints its own medians; see tests/bench/.
+bench: all
+	@for script in tests/bench/*.sh; do sh "$$script" || exit 1; done
+
+# The handout's figures (handout/handout.mk).
+-include handout/handout.mk
 
 clean:
 	rm -rf $(BUILD) dist

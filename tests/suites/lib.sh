@@ -1,0 +1,33 @@
+# lib.sh - helpers shared by the test suites (sourced, not run).
+# Every check prints one line; fail stops the suite with a reason.
+
+fail() {
+    echo "FAIL: $*"
+    exit 1
+}
+
+ok() {
+    echo "ok: $*"
+}
+
+# Runs a command that must exit with the given status; its output is in $OUT.
+expect_status() {
+    want=$1
+    shift
+    OUT=$("$@" 2>&1)
+    got=$?
+    [ "$got" -eq "$want" ] || fail "'$*' exited $got, wanted $want; it said: $(printf '%s' "$OUT" | head -5)"
+}
+
+# Fails unless $OUT contains the text.
+expect_output() {
+    printf '%s' "$OUT" | grep -qF -- "$1" || fail "expected output containing '$1', got: $(printf '%s' "$OUT" | head -5)"
+}
+
+# A fresh scratch folder under build/, removed by the next run of the same suite.
+scratch() {
+    dir="build/test-scratch/$1"
+    rm -rf "$dir"
+    mkdir -p "$dir"
+    echo "$dir"
+}
