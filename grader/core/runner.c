@@ -132,10 +132,14 @@ static int readRecord(Run *run, Child *child, RecordKind kind, int caseIndex, vo
             header.length <= PROBE_MESSAGE_LIMIT) {
             char message[PROBE_MESSAGE_LIMIT + 1] = {0};
             if (readFromChild(child, message, header.length, deadline, run->output) == READ_OK) {
-                /* From the child, so only printable ASCII is kept. */
+                /* From the child, so only printable ASCII is kept; the work folder is left out. */
                 for (char *c = message; *c; c++)
                     if (*c < 0x20 || *c > 0x7e)
                         *c = '?';
+                char *folder = strstr(message, run->options->workDir);
+                size_t skip = strlen(run->options->workDir) + 1;
+                if (folder)
+                    memmove(folder, folder + skip, strlen(folder + skip) + 1);
                 formatText(run->summary->loadFailure, sizeof run->summary->loadFailure, "%s", message);
             }
             return -2;

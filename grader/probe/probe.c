@@ -17,6 +17,7 @@
 #include <dlfcn.h>
 #include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 #include <unistd.h>
 #include "functions.h"
@@ -81,11 +82,14 @@ static void sendFailure(const char *what, const char *detail)
 /*
  * Loads every library. A library can refer to data another defines, so one
  * that fails is tried again after the others, until no pass makes progress.
+ * A library that still fails is left out: only the functions it holds are
+ * lost. Returns the last loader message, or NULL when all loaded.
  */
-static void loadLibraries(int count, char **paths, void **handles)
+static const char *loadLibraries(int count, char **paths, void **handles)
 {
     int loaded = 0, progress = 1;
-    const char *lastError = "";
+    static char lastError[PROBE_MESSAGE_LIMIT];
+    lastError[0] = '\0';
     while (loaded < count && progress) {
         progress = 0;
         for (int i = 0; i < count; i++) {
@@ -97,12 +101,11 @@ static void loadLibraries(int count, char **paths, void **handles)
                 progress = 1;
             } else {
                 const char *message = dlerror();
-                lastError = message ? message : "unknown error";
+                snprintf(lastError, sizeof lastError, "%s", message ? message : "unknown error");
             }
         }
     }
-    if (loaded < count)
-        sendFailure("cannot load the compiled code: ", lastError);
+    return loaded < count ? lastError : NULL;
 }
 
 static void *findFunction(int count, void **handles, const char *name)
@@ -204,13 +207,16 @@ int main(int argc, char **argv)
         sendFailure("the probe was started wrongly", "");
 
     void *handles[MAX_LIBRARIES] = {0};
-    loadLibraries(argc - 1, argv + 1, handles);
-    FunctionId function = (FunctionId)request.function;
-    void *code = findFunction(argc - 1, handles, STUDENT_FUNCTIONS[function].name);
-    if (!code)
-        sendFailure("the compiled code does not define ", STUDENT_FUNCTIONS[function].name);
+    const char *loadError = loadLibraries(argc - 1, argv + 1, handles);
+    /* Looking a name up can run code (an indirect function's resolver), so lock down first. */
     if (installLockdownFilter() != 0 && seccompAvailable())
         sendFailure("cannot lock the sandbox down: ", strerror(errno));
+    FunctionId function = (FunctionId)request.function;
+    void *code = findFunction(argc - 1, handles, STUDENT_FUNCTIONS[function].name);
+    if (!code && loadError)
+        sendFailure("cannot load the compiled code: ", loadError);
+    if (!code)
+        sendFailure("the compiled code does not define ", STUDENT_FUNCTIONS[function].name);
     sendRecord(RECORD_READY, 0, NULL, 0, NULL, 0);
 
     for (uint32_t index = 0; index < request.caseCount; index++) {
@@ -223,6 +229,8 @@ int main(int argc, char **argv)
         memset(&result, 0, sizeof result);
         setState(&input, function);
         callFunction(function, code, &input, &result);
+        /* The student's own prints, written now rather than lost at _exit. */
+        fflush(NULL);
         collectState(&input, &result);
         int withRays = function == FN_RAY_DIRECTIONS;
         sendRecord(RECORD_RESULT, index, &result, sizeof result, withRays ? (const void *)rays : NULL,

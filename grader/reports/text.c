@@ -75,6 +75,9 @@ static void writeFiles(const GradeResult *result, const TextReportOptions *optio
         }
         if (file->definesMain)
             textPrintf(out, "               %s defines main(); the grader ignores it (the engine has its own)\n", name);
+        if (file->undefinedNames[0])
+            textPrintf(out, "               uses %s, which neither the kit nor the C library defines: "
+                            "a function that uses it cannot work\n", file->undefinedNames);
         if (file->renamedNames[0])
             textPrintf(out, "               declares %s with a different signature from the kit's headers\n",
                        file->renamedNames);
