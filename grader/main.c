@@ -12,6 +12,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "batch.h"
+#include "files.h"
 #include "compare.h"
 #include "generate.h"
 #include "paths.h"
@@ -44,6 +45,8 @@ static const char HELP[] =
     "  --scheme FILE    stage marks and check weights (see --list-checks; the default\n"
     "                   is linalg 2, setup 1, rotation 1, rayinit 2, steps 2, raycast 2)\n"
     "  --show-output    show (escaped) what the student's code printed\n"
+    "  --report-dir OUT write report.txt, result.json (this JSON), results.json (Gradescope's)\n"
+    "                   and marks.txt into OUT instead of printing (what a batch does)\n"
     "  --batch DIR      grade every folder in DIR into --out OUT: marks.csv, summary.txt,\n"
     "                   and per submission report.txt, result.json, results.json;\n"
     "                   a rerun skips what is graded and unchanged (--force regrades)\n"
@@ -63,7 +66,7 @@ typedef struct {
     unsigned long long seed;
     const char *schemePath;
     int showOutput;
-    const char *batchDir, *compareDir, *outDir, *keys, *mapPath, *vectorsPath, *dir;
+    const char *batchDir, *compareDir, *outDir, *keys, *mapPath, *vectorsPath, *dir, *reportDir;
     int jobs, force, listChecks;
 } Options;
 
@@ -125,7 +128,8 @@ static int parseOptions(int argc, char **argv, Options *options)
             continue;
         }
         static const char *const valued[] = {"--format", "--stage", "--seed", "--scheme", "--batch", "--out", "-j",
-                                             "--compare", "--keys", "--map", "--write-public-vectors"};
+                                             "--compare", "--keys", "--map", "--write-public-vectors",
+                                             "--report-dir"};
         int known = 0;
         for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
             known |= strcmp(arg, valued[k]) == 0;
@@ -160,6 +164,8 @@ static int parseOptions(int argc, char **argv, Options *options)
             options->keys = value;
         } else if (strcmp(arg, "--map") == 0) {
             options->mapPath = value;
+        } else if (strcmp(arg, "--report-dir") == 0) {
+            options->reportDir = value;
         } else {
             options->vectorsPath = value;
         }
@@ -172,6 +178,8 @@ static int parseOptions(int argc, char **argv, Options *options)
         return usage("give one of DIR, --batch, --compare, --list-checks", NULL);
     if ((options->batchDir || options->compareDir) && !options->outDir)
         return usage(options->batchDir ? "--batch" : "--compare", " needs --out OUT");
+    if (options->reportDir && !options->dir)
+        return usage("--report-dir goes with a single submission DIR", NULL);
     if (options->outDir && !options->batchDir && !options->compareDir)
         return usage("--out goes with --batch or --compare", NULL);
     if ((options->keys || options->mapPath) && !options->compareDir)
@@ -192,6 +200,37 @@ static void listChecks(const CheckSet *set)
         printf("%-40s %-9s %-7g %s\n", check->id, STAGES[STUDENT_FUNCTIONS[check->function].stage].id, check->weight,
                check->name);
     }
+}
+
+/* Writes every report of one submission into a folder, each file atomically. */
+static int writeReportFolder(const GradeResult *result, const char *dir, char *error, size_t errorSize)
+{
+    if (makeDirectories(dir) != 0) {
+        formatText(error, errorSize, "%s: cannot make the folder: %s", dir, strerror(errno));
+        return -1;
+    }
+    TextReportOptions plain = {0, 0, 0, "grade --compare DIR --out OUT"};
+    static const char *const names[] = {"report.txt", "result.json", "results.json", "marks.txt"};
+    for (int i = 0; i < 4; i++) {
+        Text out = {0};
+        if (i == 0)
+            writeTextReport(result, &plain, &out);
+        else if (i == 1)
+            writeJsonReport(result, &out);
+        else if (i == 2)
+            writeGradescopeReport(result, &out);
+        else
+            writeMarksRecord(result, &out);
+        char path[4200];
+        formatText(path, sizeof path, "%s/%s", dir, names[i]);
+        int failed = writeFileAtomically(path, out.data, out.length);
+        textFree(&out);
+        if (failed) {
+            formatText(error, errorSize, "cannot write %s: %s", path, strerror(errno));
+            return -1;
+        }
+    }
+    return 0;
 }
 
 static int writeResult(const GradeResult *result, const Options *options)
@@ -275,9 +314,13 @@ int main(int argc, char **argv)
         if (gradeSubmission(options.dir, &set, &grade, options.seed, &result, &arena, error, sizeof error) != 0) {
             status = -1;
         } else {
-            status = writeResult(&result, &options) ? -1 : 0;
-            if (status)
-                formatText(error, sizeof error, "cannot write the report: %s", strerror(errno));
+            if (options.reportDir) {
+                status = writeReportFolder(&result, options.reportDir, error, sizeof error);
+            } else {
+                status = writeResult(&result, &options) ? -1 : 0;
+                if (status)
+                    formatText(error, sizeof error, "cannot write the report: %s", strerror(errno));
+            }
             freeGradeResult(&result);
         }
     }

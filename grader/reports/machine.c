@@ -124,3 +124,15 @@ void writePrairieLearnReport(const GradeResult *result, Text *out)
     textAppend(out, "]}\n");
     textFree(&summary);
 }
+
+void writeMarksRecord(const GradeResult *result, Text *out)
+{
+    textPrintf(out, "status %s\n", statusName(result->status));
+    for (int s = 0; s < STAGE_COUNT; s++)
+        textPrintf(out, "score %s %.2f %.2f\n", STAGES[s].id, result->stages[s].score, result->stages[s].maxScore);
+    textPrintf(out, "total %.2f %.2f\n", result->score, result->maxScore);
+    for (int s = 0; s < STAGE_COUNT; s++)
+        for (int c = 0; c < result->stages[s].checkCount; c++)
+            if (!result->stages[s].checks[c].passed)
+                textPrintf(out, "failed %s %s\n", STAGES[s].id, result->stages[s].checks[c].check->name);
+}

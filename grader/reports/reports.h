@@ -28,6 +28,12 @@ void writeJsonReport(const GradeResult *result, Text *out);
 void writeGradescopeReport(const GradeResult *result, Text *out);
 void writePrairieLearnReport(const GradeResult *result, Text *out);
 
+/*
+ * The batch's record of one submission, a line a fact:
+ *   status graded | score linalg 2 | ... | total 10 | failed linalg NAME OF CHECK
+ */
+void writeMarksRecord(const GradeResult *result, Text *out);
+
 /* TRUE when every check of the function passed. */
 int functionPassed(const GradeResult *result, FunctionId function);
 

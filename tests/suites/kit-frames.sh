@@ -39,4 +39,6 @@ while IFS= read -r line || [ -n "$line" ]; do
     frames=$((frames + 1))
 done <"$list"
 [ "$frames" -ge 6 ] || fail "only $frames frames in $list"
-ok "$frames frames checked"
+repeated=$(grep -v '^#' "$list" | awk 'NF >= 3 { print $3 }' | sort | uniq -d)
+[ -z "$repeated" ] || fail "two frames of $list have the same pixels ($repeated): a key script that changes nothing?"
+ok "$frames frames checked, each different from every other"
