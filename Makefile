@@ -51,7 +51,7 @@ COMMON_SOURCES := $(wildcard grader/core/*.c grader/sandbox/*.c grader/reports/*
                   grader/build/compile.c grader/build/objectfile.c grader/kit/vectors.c
 # The grader's alone: the oracle, the generators, batches, comparisons.
 GRADER_SOURCES := $(COMMON_SOURCES) $(wildcard grader/oracle/*.c grader/checks/*.c grader/batch/*.c \
-                  grader/compare/*.c) grader/main.c
+                  grader/compare/*.c) grader/kit/publish.c grader/main.c
 GRADER_OBJECTS := $(GRADER_SOURCES:%.c=$(BUILD)/%.o)
 
 $(BUILD)/grader/%.o: grader/%.c
@@ -114,6 +114,31 @@ $(BUILD)/grader/skeleton/%.so: $(BUILD)/grader/skeleton/%.o
 SKELETON_LIBRARIES := $(STUDENT_FILES:%=$(BUILD)/grader/skeleton/%.so)
 
 grader: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES)
+
+# --- The student kit -------------------------------------------------------------
+
+# The self-check's sources: what the grader and the kit share, and nothing of
+# the reference, the oracle or the generators.
+DIST := dist/raycaster-student
+SELFCHECK_FILES := $(wildcard grader/core/*.[ch] grader/sandbox/*.[ch] grader/reports/*.[ch]) \
+                   grader/build/compile.c grader/build/compile.h grader/build/objectfile.c grader/build/objectfile.h \
+                   grader/kit/vectors.c grader/kit/vectors.h grader/kit/check.c grader/probe/probe.c \
+                   grader/probe/protocol.h
+
+dist: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES)
+	rm -rf $(DIST) dist/raycaster-student.tar.gz
+	mkdir -p $(DIST)/selfcheck/src
+	cp -R skeleton/*.h skeleton/*.c skeleton/Makefile $(DIST)/
+	mkdir -p $(DIST)/engine && cp $(ENGINE_DIR)/*.c $(ENGINE_DIR)/*.h $(DIST)/engine/
+	for file in $(SELFCHECK_FILES); do \
+	    mkdir -p $(DIST)/selfcheck/src/$$(basename $$(dirname $$file)) && \
+	    cp $$file $(DIST)/selfcheck/src/$$(basename $$(dirname $$file))/ || exit 1; \
+	done
+	cp grader/kit/selfcheck.mk $(DIST)/selfcheck/selfcheck.mk
+	cp grader/kit/README-student.md $(DIST)/README.md
+	$(BUILD)/grade --write-public-vectors $(DIST)/selfcheck/public-vectors.txt
+	tar -czf dist/raycaster-student.tar.gz -C dist raycaster-student
+	@echo "wrote $(DIST)/ and dist/raycaster-student.tar.gz"
 
 # --- Tests, demo, benchmarks ---------------------------------------------------
 

@@ -17,7 +17,7 @@
 #include "generate.h"
 #include "paths.h"
 #include "reports.h"
-#include "vectors.h"
+#include "publish.h"
 
 #define DEFAULT_SEED 373u
 #define PUBLIC_SEED 2015u

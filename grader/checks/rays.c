@@ -46,13 +46,16 @@ static Interval *rayAnswer(Arena *arena, const ProbeCase *input, RaySet kind)
     return answer;
 }
 
-static void expectRays(Arena *arena, TestCase *test)
+/* The kit carries the two commonest mistakes only: each is 1280 numbers a case. */
+static void expectRays(Arena *arena, TestCase *test, int publicOnly)
 {
     addAccepted(&test->expect, rayAnswer(arena, &test->input, RAYS_RIGHT));
     addMistake(&test->expect, rayAnswer(arena, &test->input, RAYS_MIRRORED),
                "rays are mirrored: check the sign of (VIEWPLANE_LENGTH / 2 - n), and that vn is subtracted from vdd");
     addMistake(&test->expect, rayAnswer(arena, &test->input, RAYS_UNNORMALIZED),
                "normalize each ray: rays[n].vec must be a unit vector");
+    if (publicOnly)
+        return;
     addMistake(&test->expect, rayAnswer(arena, &test->input, RAYS_UNSCALED),
                "vdd is playerDir scaled by distFromViewplane");
     addMistake(&test->expect, rayAnswer(arena, &test->input, RAYS_SWAPPED),
@@ -87,7 +90,7 @@ void addRayDirectionChecks(Generator *g)
     TestCase *test = &check->cases[0];
     baseCase(&test->input);
     describeGlobals(arena, test);
-    expectRays(arena, test);
+    expectRays(arena, test, g->publicOnly);
 
     check = beginCheck(g, "rayinit.random", "initializeRayDirections follows any camera and viewplane distance",
                        FN_RAY_DIRECTIONS, ASPECT_RAYS, 2, NULL, NULL, 10, 3);
@@ -95,7 +98,7 @@ void addRayDirectionChecks(Generator *g)
         test = &check->cases[i];
         randomCamera(&g->random, &test->input, 0);
         describeGlobals(arena, test);
-        expectRays(arena, test);
+        expectRays(arena, test, g->publicOnly);
     }
 
     check = beginCheck(g, "rayinit.mirrored-camera",
@@ -106,7 +109,7 @@ void addRayDirectionChecks(Generator *g)
         test = &check->cases[i];
         randomCamera(&g->random, &test->input, 1);
         describeGlobals(arena, test);
-        expectRays(arena, test);
+        expectRays(arena, test, g->publicOnly);
     }
 
     check = beginCheck(g, "rayinit.z", "initializeRayDirections gives every ray z = 1", FN_RAY_DIRECTIONS,

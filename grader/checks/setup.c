@@ -44,10 +44,11 @@ static void addRotationMatrixCheck(Generator *g, const char *id, const char *nam
                "clockwiseRotation and counterClockwiseRotation are swapped: the clockwise one has +s "
                "in the top row (the names follow y-up mathematics)");
     oracleRotation(3, clockwise, m);
-    addMistake(&test->expect, matrixAnswer(arena, m), "PLAYER_ROT_SPEED is already in radians: do not convert it");
+    addMistake(&test->expect, matrixAnswer(arena, m),
+               "cos and sin take radians: use PLAYER_ROT_SPEED (3 degrees in radians), not the number 3");
     oracleRotation(3, !clockwise, m);
     addMistake(&test->expect, matrixAnswer(arena, m),
-               "PLAYER_ROT_SPEED is already in radians, and the two matrices are swapped");
+               "cos and sin take radians (use PLAYER_ROT_SPEED, not 3), and the two matrices are swapped");
     oracleRotation(3 * DEGREES * DEGREES, clockwise, m);
     addMistake(&test->expect, matrixAnswer(arena, m),
                "PLAYER_ROT_SPEED is already in radians: it was converted a second time");

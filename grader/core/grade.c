@@ -214,6 +214,7 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
     memset(result, 0, sizeof *result);
     result->submission = dir;
     result->seed = seed;
+    result->onlyStage = options->onlyStage;
     double start = monotonicSeconds();
     if (buildSubmission(dir, &options->build, &result->build, error, errorSize) != 0)
         return -1;

@@ -61,6 +61,7 @@ typedef struct {
     Capture output[FUNCTION_COUNT];  /* what the student's code printed, per function */
     RunSummary runs[FUNCTION_COUNT];
     SubmissionStatus status;
+    int onlyStage;                   /* the one stage checked, or -1 */
     double buildSeconds, runSeconds, totalSeconds;
 } GradeResult;
 

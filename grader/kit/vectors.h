@@ -2,21 +2,23 @@
  * vectors.h - the public checks as a file: cases and expected answers that
  * the student kit carries instead of the oracle and the reference.
  *
- * The grader writes them (from its own generators and oracle, with the
- * public seed), and before writing checks that the reference passes every
- * one of them as the file will store them. The kit reads them back.
+ * A text file, a fact a line, so that a diff of two versions is readable:
+ *   raycaster-public-vectors 1
+ *   check ID / name TEXT / function NAME / aspect NAME / weight W / depends ID|- / hint TEXT|- / cases N
+ *   case / describe TEXT / input NUMBERS / grid NUMBERS / answer INTERVALS / mistake HINT / values INTERVALS / end
+ * INTERVALS is a list of midpoints; "t=H" sets the half-width of those that
+ * follow, "ge=L" is an interval from L up, "any" is any number at all.
  */
 #ifndef GRADER_VECTORS_H
 #define GRADER_VECTORS_H
 
 #include "check.h"
-#include "grade.h"
+#include "text.h"
 
-/* Writes the set to path after grading the reference (in repoRoot/reference) against it. */
-int writePublicVectors(const char *path, const CheckSet *set, const GradeOptions *grade, const char *repoRoot,
-                       char *error, size_t errorSize);
+/* Appends the set in the format above. */
+void formatPublicVectors(const CheckSet *set, Text *out);
 
-/* Reads a set written by writePublicVectors. Returns 0, or -1 with "FILE:LINE: message". */
+/* Reads a set in that format. Returns 0, or -1 with "FILE:LINE: message". */
 int readPublicVectors(const char *path, CheckSet *set, char *error, size_t errorSize);
 
 #endif

@@ -157,7 +157,7 @@ void writeTextReport(const GradeResult *result, const TextReportOptions *options
     int anyFailed = 0;
     for (int s = 0; s < STAGE_COUNT; s++) {
         const StageResult *stage = &result->stages[s];
-        if (!stage->checkCount)
+        if (!stage->checkCount || (result->onlyStage >= 0 && result->onlyStage != s))
             continue;
         int width = (int)strlen(STAGES[s].title);
         textPrintf(out, "%s%s%s%*s%5.2f / %.2f\n", paint(options, "\033[1m"), STAGES[s].title,
@@ -171,7 +171,8 @@ void writeTextReport(const GradeResult *result, const TextReportOptions *options
     writeOutputs(result, options, out);
     if (anyFailed && options->compareHint)
         textPrintf(out, "To see where your rays depart from the reference, in pictures: %s\n\n", options->compareHint);
-    textPrintf(out, "%sTotal%s%69s%5.2f / %.2f\n", paint(options, "\033[1m"), paint(options, "\033[0m"), "",
-               result->score, result->maxScore);
+    if (result->onlyStage < 0)
+        textPrintf(out, "%sTotal%s%69s%5.2f / %.2f\n", paint(options, "\033[1m"), paint(options, "\033[0m"), "",
+                   result->score, result->maxScore);
     textPrintf(out, "(built in %.2f s, checked in %.2f s)\n", result->buildSeconds, result->runSeconds);
 }

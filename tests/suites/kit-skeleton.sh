@@ -10,7 +10,8 @@ viewer=build/skeleton/raycaster
 [ -x "$viewer" ] || fail "no $viewer; run make first"
 scratchdir=$(scratch kit-skeleton)
 
-# renders VIEWER TAG: every view, three ways, each a PNG of the right size.
+# renders VIEWER TAG [decode]: every view, three ways, exit 0 each time; with
+# "decode", each PNG must decode to an image of the right size.
 renders() {
     for view in scene map both; do
         size=640x480
@@ -24,13 +25,15 @@ renders() {
             else
                 expect_status 0 "$1" --png "$png" --view $view --keys "$keys"
             fi
-            result=$(python3 tests/kit/png_pixels.py --size $size "$png") || fail "$2, --view $view: $result"
+            if [ "${3:-}" = decode ]; then
+                result=$(python3 tests/kit/png_pixels.py --size $size "$png") || fail "$2, --view $view: $result"
+            fi
         done
-        ok "$2: --view $view renders a $size PNG plain, after a key script, and with --ray-scale 50"
+        ok "$2: --view $view renders${3:+ a $size PNG} plain, after a key script, and with --ray-scale 50"
     done
 }
 
-renders "$viewer" built
+renders "$viewer" built decode
 expect_status 0 "$viewer" --print-state --keys wwwww
 expect_output "playerPos 160.0000 185.0000"
 ok "$viewer: walking works before any stage is done (the movement is the engine's)"
@@ -44,6 +47,8 @@ cp -R skeleton "$kit" || fail "cannot copy skeleton/"
 (cd "$kit" && make) >"$scratchdir/make.log" 2>&1 || fail "cd skeleton && make failed: $(tail -n 20 "$scratchdir/make.log")"
 [ -x "$kit/raycaster" ] || fail "cd skeleton && make did not build ./raycaster"
 grep -i 'warning' "$scratchdir/make.log" && fail "cd skeleton && make gave warnings (see $scratchdir/make.log)"
+grep -n -e '\.\./' -e "$(pwd)" "$scratchdir/make.log" &&
+    fail "cd skeleton && make reached outside the skeleton folder (see $scratchdir/make.log)"
 ok "cd skeleton && make builds ./raycaster from the skeleton folder alone, without warnings"
 (cd "$kit" && make) >"$scratchdir/make-again.log" 2>&1 || fail "a second make failed"
 grep -q "up to date\|Nothing to be done" "$scratchdir/make-again.log" ||
@@ -55,7 +60,7 @@ for png in "$scratchdir"/built-*.png; do
     cmp -s "$png" "$scratchdir/skeleton-alone-${png#"$scratchdir"/built-}" ||
         fail "the skeleton folder's ./raycaster drew ${png#"$scratchdir"/built-} differently from $viewer"
 done
-ok "the skeleton folder's ./raycaster draws the same frames as $viewer"
+ok "the skeleton folder's ./raycaster draws byte-identical frames to $viewer"
 (cd "$kit" && make clean) >/dev/null 2>&1 || fail "make clean failed"
 [ ! -e "$kit/raycaster" ] && [ -z "$(find "$kit" -name '*.o')" ] || fail "make clean left build products behind"
 ok "make clean removes ./raycaster and the objects"

@@ -1,0 +1,108 @@
+/*
+ * check.c - the student kit's self-check: ./check (and make check).
+ *
+ * It builds the student's files exactly as the grader does, in the same
+ * sandbox, and runs the public checks that ship with the kit. Unlike the
+ * grader, it holds no reference: every stage runs on the student's own
+ * earlier stages, so when one of those fails it says "fix that first"
+ * rather than listing the failures it causes.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include "paths.h"
+#include "reports.h"
+#include "vectors.h"
+
+#define USAGE "usage: ./check [--stage ID] [--format text|json] [--quiet-output] [--help]\n"
+
+static const char HELP[] =
+    "check - the public checks of your ray caster, stage by stage.\n\n" USAGE
+    "\n"
+    "It compiles your linalg.c, player.c and raycaster.c (each on its own, as the\n"
+    "grader does), runs them in a sandbox on the public cases, and tells you for\n"
+    "each check what was given, what was expected, what your code returned, and a\n"
+    "hint where the mistake is a known one. The grader's own cases are different\n"
+    "(hidden, from a seed), so a solution that only fits these cases will not pass.\n"
+    "\n"
+    "  --stage ID        one stage: linalg setup rotation rayinit steps raycast\n"
+    "  --format F        text (default) or json\n"
+    "  --quiet-output    do not show what your code printed while it was checked\n"
+    "\n"
+    "It always exits 0 once it has checked, whatever the marks; 2 for a bad argument.\n";
+
+int main(int argc, char **argv)
+{
+    int stage = -1, json = 0, showOutput = 1;
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            fputs(HELP, stdout);
+            return 0;
+        } else if (strcmp(argv[i], "--quiet-output") == 0) {
+            showOutput = 0;
+        } else if (strcmp(argv[i], "--stage") == 0 && i + 1 < argc) {
+            if ((stage = findStage(argv[++i])) < 0) {
+                fprintf(stderr, "check: --stage takes linalg, setup, rotation, rayinit, steps or raycast, not %s\n%s",
+                        argv[i], USAGE);
+                return 2;
+            }
+        } else if (strcmp(argv[i], "--format") == 0 && i + 1 < argc) {
+            const char *format = argv[++i];
+            if (strcmp(format, "json") != 0 && strcmp(format, "text") != 0) {
+                fprintf(stderr, "check: --format takes text or json, not %s\n%s", format, USAGE);
+                return 2;
+            }
+            json = strcmp(format, "json") == 0;
+        } else {
+            fprintf(stderr, "check: %s '%s'\n%s", i + 1 >= argc && argv[i][0] == '-' ? "a value is missing after"
+                                                                                     : "unknown argument", argv[i], USAGE);
+            return 2;
+        }
+    }
+    char kit[1024], vectors[1200], probe[1200];
+    if (programDirectory(argv[0], kit, sizeof kit) != 0) {
+        fprintf(stderr, "check: cannot find the kit's folder\n");
+        return 1;
+    }
+    formatText(vectors, sizeof vectors, "%s/selfcheck/public-vectors.txt", kit);
+    formatText(probe, sizeof probe, "%s/selfcheck/probe", kit);
+    if (access(probe, X_OK) != 0) {
+        fprintf(stderr, "check: %s is missing: run make check\n", probe);
+        return 1;
+    }
+    Arena arena = {0};
+    CheckSet set;
+    initCheckSet(&set, &arena);
+    char error[1024];
+    if (readPublicVectors(vectors, &set, error, sizeof error) != 0) {
+        fprintf(stderr, "check: %s\n", error);
+        return 1;
+    }
+    MarkScheme scheme;
+    defaultMarkScheme(&scheme);
+    GradeOptions options;
+    memset(&options, 0, sizeof options);
+    defaultBuildOptions(&options.build);
+    options.build.kitDir = kit;
+    options.probePath = probe;
+    options.scheme = &scheme;
+    options.onlyStage = stage;
+    GradeResult result;
+    if (gradeSubmission(kit, &set, &options, 0, &result, &arena, error, sizeof error) != 0) {
+        fprintf(stderr, "check: %s\n", error);
+        return 1;
+    }
+    result.submission = json ? "." : "your files";
+    Text out = {0};
+    TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), showOutput, 1, "make compare"};
+    if (json)
+        writeJsonReport(&result, &out);
+    else
+        writeTextReport(&result, &text, &out);
+    fwrite(out.data, 1, out.length, stdout);
+    textFree(&out);
+    freeGradeResult(&result);
+    arenaFree(&arena);
+    return 0;
+}
