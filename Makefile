@@ -58,7 +58,8 @@ $(BUILD)/grader/%.o: grader/%.c
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(GRADER_INCLUDES) -MMD -MP -c $< -o $@
 
-$(BUILD)/grade: $(GRADER_OBJECTS)
+# The grader writes PNGs (comparisons) with the engine's encoder.
+$(BUILD)/grade: $(filter-out $(BUILD)/grader/compare/render_probe.o,$(GRADER_OBJECTS)) $(BUILD)/engine/png.o
 	$(CC) $(CFLAGS) -o $@ $^ -ldl -lm
 
 # Probes. The probe for function F holds the reference's code for every other
@@ -113,7 +114,22 @@ $(BUILD)/grader/skeleton/%.so: $(BUILD)/grader/skeleton/%.o
 
 SKELETON_LIBRARIES := $(STUDENT_FILES:%=$(BUILD)/grader/skeleton/%.so)
 
-grader: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES)
+# The comparison: the engine as a probe, and the reference as loadable libraries.
+RENDER_PROBE := $(BUILD)/grader/render-probe
+RENDER_ENGINE := $(filter-out $(BUILD)/engine/main.o $(BUILD)/engine/terminal.o $(BUILD)/engine/png.o,$(ENGINE_OBJECTS))
+$(RENDER_PROBE): $(BUILD)/grader/compare/render_probe.o $(BUILD)/grader/sandbox/seccomp.o $(RENDER_ENGINE)
+	$(CC) $(PROBE_LDFLAGS) -o $@ $^ -ldl -lm
+
+$(BUILD)/grader/reference-libs/%.o: reference/%.c
+	@mkdir -p $(@D)
+	$(CC) -std=gnu99 -O2 -fPIC -Wall -Wextra $(KIT_INCLUDES) -c $< -o $@
+
+$(BUILD)/grader/reference-libs/%.so: $(BUILD)/grader/reference-libs/%.o
+	$(CC) -shared -nostdlib -Wl,-z,noexecstack -o $@ $< -lgcc
+
+REFERENCE_LIBRARIES := $(STUDENT_FILES:%=$(BUILD)/grader/reference-libs/%.so)
+
+grader: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES) $(RENDER_PROBE) $(REFERENCE_LIBRARIES)
 
 # --- The student kit -------------------------------------------------------------
 

@@ -202,6 +202,11 @@ def shape_problems(result):
     return problems
 
 
+def one_line(text):
+    """A message on one line: its line breaks become ' / '."""
+    return " / ".join(part.strip() for part in text.splitlines() if part.strip())
+
+
 def describe(stage):
     return f"{stage['score']:g}/{stage['max_score']:g}"
 
@@ -237,7 +242,7 @@ def compare(name, result, expect, status=None):
     messages = [check["message"] for stage in result["stages"] for check in stage["checks"] if not check["passed"]]
     for text, line in expect["hints"]:
         if not any(text in message for message in messages):
-            shown = "; ".join(m for m in messages if m)[:300]
+            shown = " | ".join(one_line(m) for m in messages if m)[:300]
             problems.append(f"{name}: no failed check's message contains \"{text}\" (EXPECT line {line}); "
                             f"messages: {shown if shown else 'none'}")
     if status is not None and expect["status"] is not None and status != expect["status"]:
@@ -339,6 +344,9 @@ def self_test():
         ("hint that matches", buggy, lost_raycast + 'hint "shorter of vray and hray"\n', 0, "ok "),
         ("hint with a trailing comment", buggy, lost_raycast + 'hint "shorter of vray" # the hint\n', 0, "ok "),
         ("hint that is absent", buggy, lost_raycast + 'hint "longer"\n', 1, "no failed check's message"),
+        ("a mismatch is one line, whatever the messages hold",
+         make_result({"raycast": 1}, {"raycast": ("raycast x", "input: a\nexpected b\nhint: c")}),
+         lost_raycast + 'hint "nowhere"\n', 1, "messages: input: a / expected b / hint: c\n"),
         ("hint is case-sensitive", buggy, lost_raycast + 'hint "Shorter"\n', 1, "no failed check's message"),
         ("escaped quotes", make_result({"linalg": 1}, {"linalg": ("dot", 'say "hi" \\ there')}),
          with_line(ALL_FULL, "linalg full", "linalg lost") + 'hint "say \\"hi\\" \\\\ there"\n', 0, "ok "),

@@ -1,8 +1,109 @@
+/*
+ * compare.c - build/grade --compare: the student's files and the reference,
+ * built into the same engine, play the same key script in the sandbox; the
+ * two runs are compared in pictures and numbers (diff.h).
+ */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 #include "compare.h"
+#include "diff.h"
+#include "files.h"
 #include "text.h"
-int runComparison(const CompareOptions *options, const BuildOptions *build, char *error, size_t errorSize)
+
+static RenderRun studentRun, referenceRun; /* 2.5 MB each: not for the stack */
+
+/* The libraries to play with: the student's, with the skeleton's file wherever theirs cannot be used. */
+static int studentLibraries(const Build *build, const char *skeletonDir, const char *referenceDir, char paths[][4200],
+                            const char **list, Text *notes)
 {
-    (void)options; (void)build;
-    formatText(error, errorSize, "compare: not yet");
-    return -1;
+    int count = 0;
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
+        const FileBuild *file = &build->files[f];
+        if (f == FILE_RENDERER && file->outcome == FILE_NOT_SUBMITTED) {
+            /* Part 1 students have not written a renderer yet: the reference's draws their rays. */
+            formatText(paths[count], sizeof paths[count], "%s/renderer.so", referenceDir);
+            textAppend(notes, "  renderer.c was not submitted: the reference's renderer draws your rays\n");
+        } else if (file->outcome == FILE_COMPILED || file->outcome == FILE_NOT_SUBMITTED) {
+            formatText(paths[count], sizeof paths[count], "%s", file->libraryPath);
+            if (file->outcome == FILE_NOT_SUBMITTED)
+                textPrintf(notes, "  %s was not submitted: the unedited skeleton's stands in\n", STUDENT_FILE_NAMES[f]);
+        } else {
+            char base[32];
+            formatText(base, sizeof base, "%.*s", (int)strlen(STUDENT_FILE_NAMES[f]) - 2, STUDENT_FILE_NAMES[f]);
+            formatText(paths[count], sizeof paths[count], "%s/%s.so", skeletonDir, base);
+            textPrintf(notes, "  %s: %s; the unedited skeleton's stands in\n", STUDENT_FILE_NAMES[f], file->reason);
+        }
+        list[count] = paths[count];
+        count++;
+    }
+    return count;
+}
+
+int runComparison(const CompareOptions *options, const BuildOptions *buildOptions, char *error, size_t errorSize)
+{
+    char *mapText = NULL;
+    if (options->mapPath && !(mapText = readWholeFile(options->mapPath, 1 << 20, NULL))) {
+        fprintf(stderr, "grade: --map %s: cannot read it: %s\n", options->mapPath, strerror(errno));
+        return 2;
+    }
+    char probe[4200], referenceDir[4200], skeletonDir[4200];
+    formatText(probe, sizeof probe, "%s/grader/render-probe", options->programDir);
+    formatText(referenceDir, sizeof referenceDir, "%s/grader/reference-libs", options->programDir);
+    formatText(skeletonDir, sizeof skeletonDir, "%s/grader/skeleton", options->programDir);
+
+    BuildOptions withRenderer = *buildOptions;
+    withRenderer.withRenderer = 1;
+    Build build;
+    if (buildSubmission(options->dir, &withRenderer, &build, error, errorSize) != 0) {
+        free(mapText);
+        return -1;
+    }
+    char studentPaths[STUDENT_FILE_COUNT][4200], referencePaths[STUDENT_FILE_COUNT][4200];
+    const char *studentList[STUDENT_FILE_COUNT], *referenceList[STUDENT_FILE_COUNT];
+    Text notes = {0}, summary = {0};
+    int studentCount = studentLibraries(&build, skeletonDir, referenceDir, studentPaths, studentList, &notes);
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
+        formatText(referencePaths[f], sizeof referencePaths[f], "%s/%.*s.so", referenceDir,
+                   (int)strlen(STUDENT_FILE_NAMES[f]) - 2, STUDENT_FILE_NAMES[f]);
+        referenceList[f] = referencePaths[f];
+    }
+    int status = runRenderProbe(probe, referenceList, STUDENT_FILE_COUNT, options->keys, mapText, build.workDir,
+                                &referenceRun, error, errorSize);
+    if (status == 0 && !referenceRun.finished) {
+        /* The reference only fails on the request itself: a bad key script or map. */
+        fprintf(stderr, "grade: %s\n", referenceRun.failure);
+        status = 2;
+    }
+    if (status == 0)
+        status = runRenderProbe(probe, studentList, studentCount, options->keys, mapText, build.workDir, &studentRun,
+                                error, errorSize);
+    if (status == 0) {
+        textPrintf(&summary, "Comparison of %s with the reference (key script \"%s\", %d frames, %s)\n", options->dir,
+                   options->keys ? options->keys : "", referenceRun.framesTotal,
+                   options->mapPath ? options->mapPath : "the default map");
+        if (notes.data)
+            textAppend(&summary, notes.data);
+        Comparison comparison;
+        status = writeComparison(&studentRun, &referenceRun, options->outDir, &comparison, &summary, error, errorSize);
+    }
+    if (status == 0) {
+        textPrintf(&summary, "Written to %s: student-scene.png reference-scene.png diff-scene.png (the band on top: "
+                             "red columns' rays differ), student-map.png reference-map.png diff-map.png, rays.csv\n",
+                   options->outDir);
+        char path[4200];
+        formatText(path, sizeof path, "%s/summary.txt", options->outDir);
+        if (writeFileAtomically(path, summary.data, summary.length) != 0) {
+            formatText(error, errorSize, "cannot write %s: %s", path, strerror(errno));
+            status = -1;
+        } else {
+            fputs(summary.data, stdout);
+        }
+    }
+    textFree(&notes);
+    textFree(&summary);
+    freeBuild(&build);
+    free(mapText);
+    return status;
 }

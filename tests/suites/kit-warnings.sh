@@ -59,7 +59,7 @@ for cc in $compilers; do
     ok "$cc: all $count grader/**/*.c compile with $flags"
 done
 
-# Same compiler, same sources: both compilers' reference viewers must draw the same frame.
+# Two compilers, the same sources: both' reference viewers must draw the same frame.
 set -- $compilers
 if [ $# -eq 2 ]; then
     cmp -s "$scratchdir/$1/reference.png" "$scratchdir/$2/reference.png" ||

@@ -1,0 +1,148 @@
+/*
+ * render_probe.c - the engine as a probe: plays a key script with the
+ * student functions of the libraries it is given, then reports the pose,
+ * the rays and the pictures on file descriptor 3 (see render.h).
+ *
+ * Like the grader's probes it loads the libraries (checked to run nothing
+ * while loading), locks itself down with seccomp, and only then calls
+ * student code.
+ */
+#include <dlfcn.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include "map.h"
+#include "protocol.h"
+#include "render.h"
+#include "renderer.h"
+#include "seccomp.h"
+#include "session.h"
+
+static void writeAll(const void *data, size_t size)
+{
+    const char *at = data;
+    while (size > 0) {
+        ssize_t wrote = write(PROBE_RESULT_FD, at, size);
+        if (wrote < 0 && errno == EINTR)
+            continue;
+        if (wrote <= 0)
+            _exit(3);
+        at += wrote;
+        size -= (size_t)wrote;
+    }
+}
+
+static void sendRecord(RenderRecordKind kind, uint32_t index, const void *payload, uint32_t length)
+{
+    RecordHeader header = {RENDER_MAGIC, kind, index, length};
+    writeAll(&header, sizeof header);
+    if (length)
+        writeAll(payload, length);
+    fflush(NULL); /* the student's own prints, before anything else can go wrong */
+}
+
+static void fail(const char *what, const char *detail)
+{
+    char message[PROBE_MESSAGE_LIMIT];
+    snprintf(message, sizeof message, "%s%s", what, detail ? detail : "");
+    sendRecord(RENDER_FAILED, 0, message, (uint32_t)strlen(message));
+    _exit(0);
+}
+
+static char *readExactly(size_t length)
+{
+    char *data = calloc(length + 1, 1);
+    size_t got = 0;
+    while (data && got < length) {
+        ssize_t n = read(0, data + got, length - got);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            return NULL;
+        got += (size_t)n;
+    }
+    return data;
+}
+
+static void sendState(void)
+{
+    RenderState state;
+    state.playerPos = playerPos;
+    state.playerDir = playerDir;
+    state.viewplaneDir = viewplaneDir;
+    state.distFromViewplane = distFromViewplane;
+    memcpy(state.clockwiseRotation, clockwiseRotation, sizeof(Matrix3f));
+    memcpy(state.counterClockwiseRotation, counterClockwiseRotation, sizeof(Matrix3f));
+    sendRecord(RENDER_STATE, 0, &state, sizeof state);
+}
+
+/* The final frame, taken apart so that each stage's output is seen on its own. */
+static void sendFinalFrame(void)
+{
+    static Vector3f directions[VIEWPLANE_LENGTH];
+    static Vector3f steps[VIEWPLANE_LENGTH][STEP_KINDS];
+    static uint32_t pixels[RENDER_PIXELS];
+    sendState();
+    initializeRayDirections();
+    for (int n = 0; n < VIEWPLANE_LENGTH; n++)
+        directions[n] = rays[n].vec;
+    sendRecord(RENDER_DIRECTIONS, 0, directions, sizeof directions);
+    for (int n = 0; n < VIEWPLANE_LENGTH; n++) {
+        steps[n][0] = findInitialVerticalRayStepVector(directions[n], playerPos);
+        steps[n][1] = findInitialHorizontalRayStepVector(directions[n], playerPos);
+        steps[n][2] = findVerticalRayStepVector(directions[n]);
+        steps[n][3] = findHorizontalRayStepVector(directions[n]);
+    }
+    sendRecord(RENDER_STEPS, 0, steps, sizeof steps);
+    for (int n = 0; n < VIEWPLANE_LENGTH; n++)
+        rays[n] = raycast(rays[n], playerPos);
+    sendRecord(RENDER_HITS, 0, rays, sizeof rays);
+    renderView(VIEW_SCENE, 1, pixels);
+    sendRecord(RENDER_SCENE, 0, pixels, sizeof pixels);
+    renderView(VIEW_MAP, 1, pixels);
+    sendRecord(RENDER_MAP, 0, pixels, sizeof pixels);
+}
+
+int main(int argc, char **argv)
+{
+    RenderRequest request;
+    char *header = readExactly(sizeof request);
+    if (!header)
+        fail("the render probe was started wrongly", NULL);
+    memcpy(&request, header, sizeof request);
+    if (request.magic != RENDER_MAGIC || request.keysLength > (1u << 20) || request.mapLength > (1u << 20))
+        fail("the render probe was started wrongly", NULL);
+    char *keys = readExactly(request.keysLength), *map = readExactly(request.mapLength);
+    char error[256];
+    if (!keys || !map)
+        fail("the render probe's request is short", NULL);
+    long frames = validateKeyScript(keys, error, sizeof error);
+    if (frames < 0)
+        fail(error, NULL);
+    if (request.mapLength && parseWorldMap(map, request.mapLength, "the map", error, sizeof error) != 0)
+        fail(error, NULL);
+    for (int i = 1; i < argc; i++)
+        if (!dlopen(argv[i], RTLD_LAZY | RTLD_GLOBAL)) {
+            const char *why = dlerror();
+            fail("cannot load the compiled code: ", why ? why : "unknown error");
+        }
+    if (installLockdownFilter() != 0 && seccompAvailable())
+        fail("cannot lock the sandbox down: ", strerror(errno));
+
+    sendRecord(RENDER_BEGIN, (uint32_t)frames, NULL, 0);
+    prepareTextures();
+    setupRaycaster();
+    setupPlayer();
+    updateRaycaster();
+    size_t cursor = 0;
+    FrameControls frame;
+    for (uint32_t played = 1; readKeyFrame(keys, &cursor, &frame, error, sizeof error) == 1; played++) {
+        playFrame(frame);
+        sendRecord(RENDER_FRAME, played, NULL, 0);
+    }
+    sendFinalFrame();
+    sendRecord(RENDER_DONE, 0, NULL, 0);
+    _exit(0);
+}

@@ -1,0 +1,55 @@
+#!/bin/sh
+# submissions: every sample submission gets the marks its EXPECT file names.
+# First the checker is tested on crafted JSON/EXPECT pairs (--self-test); then
+# every tests/submissions/*/ folder with an EXPECT file is graded with
+# `build/grade --format json` (two at a time), which must exit 0, and its JSON
+# is checked against the EXPECT by tests/check_expectations.py. Folders are
+# found, not listed, so that new samples (hostile-*, bad-*, ...) are covered.
+. tests/suites/lib.sh
+
+grade=build/grade
+checker=tests/check_expectations.py
+[ -x "$grade" ] || fail "no $grade; run make first"
+scratchdir=$(scratch submissions)
+
+expect_status 0 python3 "$checker" --self-test
+ok "$checker --self-test: $(printf '%s\n' "$OUT" | tail -n 1)"
+
+# The folders to grade, one a line (names of sample folders hold no newlines).
+list="$scratchdir/folders"
+for expect in tests/submissions/*/EXPECT; do
+    [ -f "$expect" ] && dirname "$expect"
+done >"$list"
+count=$(wc -l <"$list" | tr -d ' ')
+[ "$count" -gt 0 ] || fail "no tests/submissions/*/EXPECT files"
+
+# Grades one folder (the last argument xargs adds) into SCRATCH/NAME.json, its
+# exit status into NAME.status and its stderr into NAME.err; two at a time.
+start=$(date +%s)
+tr '\n' '\0' <"$list" | xargs -0 -n 1 -P 2 sh -c '
+    name=$(basename "$3")
+    "$1" --format json "$3" >"$2/$name.json" 2>"$2/$name.err"
+    echo $? >"$2/$name.status"
+' grade-one "$grade" "$scratchdir" ||
+    fail "xargs could not run the grader on every folder"
+seconds=$(($(date +%s) - start))
+
+failed=""
+while IFS= read -r dir; do
+    name=$(basename "$dir")
+    status=$(cat "$scratchdir/$name.status" 2>/dev/null)
+    if [ "$status" != 0 ]; then
+        echo "FAIL: $grade --format json $dir exited ${status:-(not run)}, wanted 0: $(head -c 300 "$scratchdir/$name.err")"
+        failed="$failed $name"
+        continue
+    fi
+    if python3 "$checker" "$scratchdir/$name.json" "$dir/EXPECT" >"$scratchdir/$name.check" 2>&1; then
+        cat "$scratchdir/$name.check"
+    else
+        sed 's/^/FAIL: /' "$scratchdir/$name.check"
+        failed="$failed $name"
+    fi
+done <"$list"
+
+[ -z "$failed" ] || fail "$(echo $failed | wc -w | tr -d ' ') of $count sample submissions did not get their expected marks:$failed"
+ok "all $count sample submissions got the marks their EXPECT names (graded in $seconds s, two at a time)"
