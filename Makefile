@@ -138,10 +138,11 @@ grader: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES) $(RENDER_PROBE) $(REFEREN
 DIST := dist/raycaster-student
 SELFCHECK_FILES := $(wildcard grader/core/*.[ch] grader/sandbox/*.[ch] grader/reports/*.[ch]) \
                    grader/build/compile.c grader/build/compile.h grader/build/objectfile.c grader/build/objectfile.h \
-                   grader/kit/vectors.c grader/kit/vectors.h grader/kit/check.c grader/probe/probe.c \
-                   grader/probe/protocol.h
+                   grader/kit/vectors.c grader/kit/vectors.h grader/kit/check.c grader/kit/compare_kit.c \
+                   grader/probe/probe.c grader/probe/protocol.h \
+                   $(addprefix grader/compare/,render.c render.h render_probe.c diff.c diff.h stored.c stored.h)
 
-dist: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES)
+dist: grader
 	rm -rf $(DIST) dist/raycaster-student.tar.gz
 	mkdir -p $(DIST)/selfcheck/src
 	cp -R skeleton/*.h skeleton/*.c skeleton/Makefile $(DIST)/
@@ -153,6 +154,7 @@ dist: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES)
 	cp grader/kit/selfcheck.mk $(DIST)/selfcheck/selfcheck.mk
 	cp grader/kit/README-student.md $(DIST)/README.md
 	$(BUILD)/grade --write-public-vectors $(DIST)/selfcheck/public-vectors.txt
+	$(BUILD)/grade --write-compare-fixtures $(DIST)/selfcheck/compare
 	tar -czf dist/raycaster-student.tar.gz -C dist raycaster-student
 	@echo "wrote $(DIST)/ and dist/raycaster-student.tar.gz"
 
@@ -160,6 +162,12 @@ dist: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES)
 
 test: all
 	@tests/run-tests $(SUITES)
+
+# The main job on the bundled samples: a class's batch, and the reference's frame.
+demo: all
+	$(BUILD)/grade --batch tests/submissions --out $(BUILD)/demo -j 2
+	$(BUILD)/reference/raycaster --png $(BUILD)/demo/frame.png --view both
+	@echo "demo: marks in $(BUILD)/demo/marks.csv, reports in $(BUILD)/demo/*/report.txt, the frame in $(BUILD)/demo/frame.png"
 
 # Each benchmark script prints its own medians; see tests/bench/.
 bench: all

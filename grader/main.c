@@ -54,6 +54,7 @@ static const char HELP[] =
     "  --compare DIR    render the student's build and the reference with the same key\n"
     "                   script, write both frames, a diff and rays.csv into --out OUT\n"
     "  --list-checks    every check's id, stage and weight, for mark schemes\n"
+    "  --timings        also print where the time went (compile, link, runs) on stderr\n"
     "\n"
     "Exit status: 0 when grading finished (whatever the marks), 2 for a usage error,\n"
     "1 when the grader itself failed.\n";
@@ -66,8 +67,8 @@ typedef struct {
     unsigned long long seed;
     const char *schemePath;
     int showOutput;
-    const char *batchDir, *compareDir, *outDir, *keys, *mapPath, *vectorsPath, *dir, *reportDir;
-    int jobs, force, listChecks;
+    const char *batchDir, *compareDir, *outDir, *keys, *mapPath, *vectorsPath, *dir, *reportDir, *fixturesPath;
+    int jobs, force, listChecks, timings;
 } Options;
 
 static int usage(const char *message, const char *detail)
@@ -117,6 +118,10 @@ static int parseOptions(int argc, char **argv, Options *options)
             options->force = 1;
             continue;
         }
+        if (strcmp(arg, "--timings") == 0) {
+            options->timings = 1;
+            continue;
+        }
         if (strcmp(arg, "--list-checks") == 0) {
             options->listChecks = 1;
             continue;
@@ -129,7 +134,7 @@ static int parseOptions(int argc, char **argv, Options *options)
         }
         static const char *const valued[] = {"--format", "--stage", "--seed", "--scheme", "--batch", "--out", "-j",
                                              "--compare", "--keys", "--map", "--write-public-vectors",
-                                             "--report-dir"};
+                                             "--report-dir", "--write-compare-fixtures"};
         int known = 0;
         for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
             known |= strcmp(arg, valued[k]) == 0;
@@ -166,12 +171,14 @@ static int parseOptions(int argc, char **argv, Options *options)
             options->mapPath = value;
         } else if (strcmp(arg, "--report-dir") == 0) {
             options->reportDir = value;
+        } else if (strcmp(arg, "--write-compare-fixtures") == 0) {
+            options->fixturesPath = value;
         } else {
             options->vectorsPath = value;
         }
     }
     int modes = !!options->batchDir + !!options->compareDir + !!options->dir + options->listChecks +
-                !!options->vectorsPath;
+                !!options->vectorsPath + !!options->fixturesPath;
     if (modes == 0)
         return usage("which submission? give a folder (DIR), --batch DIR or --compare DIR", NULL);
     if (modes > 1)
@@ -300,7 +307,9 @@ int main(int argc, char **argv)
     grade.onlyStage = options.stage;
 
     int status = 0;
-    if (options.vectorsPath) {
+    if (options.fixturesPath) {
+        status = writeCompareFixtures(options.fixturesPath, here, &grade.build, error, sizeof error);
+    } else if (options.vectorsPath) {
         status = writePublicVectors(options.vectorsPath, &set, &grade, root, error, sizeof error);
     } else if (options.batchDir) {
         BatchOptions batch = {options.batchDir, options.outDir, options.jobs, options.force, options.seed,
@@ -314,6 +323,10 @@ int main(int argc, char **argv)
         if (gradeSubmission(options.dir, &set, &grade, options.seed, &result, &arena, error, sizeof error) != 0) {
             status = -1;
         } else {
+            if (options.timings)
+                fprintf(stderr, "timings: compile %.3f s, link %.3f s, runs %.3f s, total %.3f s\n",
+                        result.build.compilePhaseSeconds, result.build.linkPhaseSeconds, result.runSeconds,
+                        result.totalSeconds);
             if (options.reportDir) {
                 status = writeReportFolder(&result, options.reportDir, error, sizeof error);
             } else {

@@ -79,8 +79,8 @@ static uint64_t hashFile(uint64_t hash, const char *path)
     return hash;
 }
 
-/* What the marks depend on: the student's files, the seed, the scheme, the checks and the grader itself. */
-static void fingerprint(const Batch *batch, Entry *entry)
+/* What every submission's marks depend on: the seed, the scheme, the checks and the grader itself. */
+static uint64_t fingerprintOfGrading(const Batch *batch)
 {
     uint64_t hash = 1469598103934665603ull;
     char seed[32];
@@ -90,7 +90,13 @@ static void fingerprint(const Batch *batch, Entry *entry)
         hash = hashFile(hash, batch->options->schemePath);
     for (int i = 0; i < batch->set->count; i++)
         hash = fnv(hash, batch->set->checks[i].id, strlen(batch->set->checks[i].id) + 1);
-    hash = hashFile(hash, "/proc/self/exe");
+    return hashFile(hash, "/proc/self/exe");
+}
+
+/* ...and on the student's files. */
+static void fingerprint(uint64_t grading, Entry *entry)
+{
+    uint64_t hash = grading;
     for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
         char path[4200];
         formatText(path, sizeof path, "%s/%s", entry->source, STUDENT_FILE_NAMES[f]);
@@ -483,9 +489,10 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     }
     if (findSubmissions(&batch, error, errorSize) != 0)
         return -1;
+    uint64_t grading = fingerprintOfGrading(&batch);
     for (int i = 0; i < batch.count; i++) {
         Entry *entry = &batch.entries[i];
-        fingerprint(&batch, entry);
+        fingerprint(grading, entry);
         if (makeDirectories(entry->out) != 0) {
             formatText(error, errorSize, "%s: cannot make the folder: %s", entry->out, strerror(errno));
             return -1;

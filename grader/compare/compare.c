@@ -7,9 +7,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include "compare.h"
 #include "diff.h"
 #include "files.h"
+#include "stored.h"
 #include "text.h"
 
 static RenderRun studentRun, referenceRun; /* 2.5 MB each: not for the stack */
@@ -105,5 +107,41 @@ int runComparison(const CompareOptions *options, const BuildOptions *buildOption
     textFree(&summary);
     freeBuild(&build);
     free(mapText);
+    return status;
+}
+
+int writeCompareFixtures(const char *folder, const char *programDir, const BuildOptions *build, char *error,
+                         size_t errorSize)
+{
+    char probe[4200], libraries[STUDENT_FILE_COUNT][4200], work[] = "/tmp/raycaster-fixtures-XXXXXX";
+    const char *list[STUDENT_FILE_COUNT];
+    (void)build;
+    formatText(probe, sizeof probe, "%s/grader/render-probe", programDir);
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
+        formatText(libraries[f], sizeof libraries[f], "%s/grader/reference-libs/%.*s.so", programDir,
+                   (int)strlen(STUDENT_FILE_NAMES[f]) - 2, STUDENT_FILE_NAMES[f]);
+        list[f] = libraries[f];
+    }
+    if (!mkdtemp(work)) {
+        formatText(error, errorSize, "cannot make a work folder: %s", strerror(errno));
+        return -1;
+    }
+    int status = 0;
+    for (int s = 0; s < STORED_SCRIPT_COUNT && status == 0; s++) {
+        char out[4200];
+        formatText(out, sizeof out, "%s/%s", folder, STORED_SCRIPTS[s].name);
+        status = runRenderProbe(probe, list, STUDENT_FILE_COUNT, STORED_SCRIPTS[s].keys, NULL, work, &referenceRun,
+                                error, errorSize);
+        if (status == 0 && !referenceRun.finished) {
+            formatText(error, errorSize, "the reference did not finish %s: %s", STORED_SCRIPTS[s].name,
+                       referenceRun.failure);
+            status = -1;
+        }
+        if (status == 0)
+            status = writeStoredRun(out, STORED_SCRIPTS[s].keys, &referenceRun, error, errorSize);
+    }
+    rmdir(work);
+    if (status == 0)
+        printf("wrote the reference's runs of %d key scripts into %s\n", STORED_SCRIPT_COUNT, folder);
     return status;
 }

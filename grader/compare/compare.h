@@ -15,7 +15,11 @@ typedef struct {
     const char *programDir;   /* where the grader's own files are */
 } CompareOptions;
 
-/* Returns 0 when the comparison was written, -1 with a message otherwise. */
+/* Returns 0 when the comparison was written, 2 for a bad key script or map, -1 with a message otherwise. */
 int runComparison(const CompareOptions *options, const BuildOptions *build, char *error, size_t errorSize);
+
+/* Writes the reference's runs of the kit's key scripts (stored.h) into folder/NAME/. */
+int writeCompareFixtures(const char *folder, const char *programDir, const BuildOptions *build, char *error,
+                         size_t errorSize);
 
 #endif

@@ -3,10 +3,13 @@
 #   make compare    draw your frames beside the reference's, with a table of the rays
 
 SELFCHECK_SRC := selfcheck/src
-SELFCHECK_INCLUDES := -I. -Iengine $(addprefix -I$(SELFCHECK_SRC)/,core sandbox build reports kit probe)
-SELFCHECK_SOURCES := $(wildcard $(SELFCHECK_SRC)/core/*.c $(SELFCHECK_SRC)/sandbox/*.c $(SELFCHECK_SRC)/build/*.c \
-                     $(SELFCHECK_SRC)/reports/*.c $(SELFCHECK_SRC)/kit/*.c)
-SELFCHECK_OBJECTS := $(SELFCHECK_SOURCES:%.c=%.o)
+SELFCHECK_INCLUDES := -I. -Iengine $(addprefix -I$(SELFCHECK_SRC)/,core sandbox build reports kit probe compare)
+# What both programs share, then each one's own main.
+SELFCHECK_COMMON := $(wildcard $(SELFCHECK_SRC)/core/*.c $(SELFCHECK_SRC)/sandbox/*.c $(SELFCHECK_SRC)/build/*.c \
+                    $(SELFCHECK_SRC)/reports/*.c) $(SELFCHECK_SRC)/kit/vectors.c
+SELFCHECK_OBJECTS := $(SELFCHECK_COMMON:%.c=%.o) $(SELFCHECK_SRC)/kit/check.o
+COMPARE_OBJECTS := $(SELFCHECK_COMMON:%.c=%.o) $(SELFCHECK_SRC)/kit/compare_kit.o \
+                   $(addprefix $(SELFCHECK_SRC)/compare/,render.o diff.o stored.o) engine/png.o
 SELFCHECK_HEADERS := $(wildcard $(SELFCHECK_SRC)/*/*.h) $(wildcard *.h engine/*.h)
 SELFCHECK_PROGRAM := selfcheck/bin/check
 # The probe runs your code in the sandbox; it holds no solution, so your stages use your own earlier ones.
@@ -23,6 +26,19 @@ $(SELFCHECK_PROGRAM): $(SELFCHECK_OBJECTS)
 selfcheck/probe: $(PROBE_OBJECTS)
 	$(CC) -rdynamic -Wl,-z,lazy -o $@ $(PROBE_OBJECTS) -ldl -lm
 
+# The engine as a probe, its student functions bound to your compiled files at run time.
+RENDER_PROBE_OBJECTS := $(SELFCHECK_SRC)/compare/render_probe.o $(SELFCHECK_SRC)/sandbox/seccomp.o \
+                        $(filter-out engine/main.o engine/terminal.o engine/png.o,$(ENGINE_FILES:.c=.o))
+selfcheck/render-probe: $(RENDER_PROBE_OBJECTS)
+	$(CC) -rdynamic -Wl,-z,lazy -Wl,--unresolved-symbols=ignore-in-object-files -o $@ $(RENDER_PROBE_OBJECTS) -ldl -lm
+
+selfcheck/bin/compare: $(COMPARE_OBJECTS)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -o $@ $(COMPARE_OBJECTS) -ldl -lm
+
+compare: selfcheck/bin/compare selfcheck/render-probe
+	@selfcheck/bin/compare
+
 # ./check is a copy of the program, so that it finds the kit from where it is.
 check: $(SELFCHECK_PROGRAM) selfcheck/probe
 	@cp -f $(SELFCHECK_PROGRAM) ./check
@@ -30,6 +46,8 @@ check: $(SELFCHECK_PROGRAM) selfcheck/probe
 
 clean: clean-selfcheck
 clean-selfcheck:
-	rm -f check selfcheck/probe $(SELFCHECK_PROGRAM) $(SELFCHECK_OBJECTS) $(SELFCHECK_SRC)/probe/probe.o
+	rm -f check selfcheck/probe selfcheck/render-probe selfcheck/bin/compare $(SELFCHECK_PROGRAM) \
+	      $(SELFCHECK_OBJECTS) $(COMPARE_OBJECTS) $(RENDER_PROBE_OBJECTS) $(SELFCHECK_SRC)/probe/probe.o
+	rm -rf compare
 
-.PHONY: check clean-selfcheck
+.PHONY: check compare clean-selfcheck

@@ -80,26 +80,47 @@ def read_blocks(path):
     return blocks, problems
 
 
-def check_links(path, repo):
-    """Returns problems with relative links and images whose target is missing."""
-    problems = []
-    base = os.path.dirname(os.path.abspath(path))
+def heading_anchor(title):
+    """The anchor GitHub gives a heading: lower case, punctuation dropped, spaces as hyphens."""
+    title = re.sub(r"[`*_]", "", title.strip().lower())
+    title = "".join(c for c in title if c.isalnum() or c in " -")
+    return title.replace(" ", "-")
+
+
+def outside_fences(path):
+    """Yields (line number, line) for the lines of a Markdown file outside fenced blocks."""
     inside_fence = False
     with open(path, encoding="utf-8") as handle:
         for number, line in enumerate(handle, 1):
             if FENCE.match(line):
                 inside_fence = not inside_fence
                 continue
-            if inside_fence:
+            if not inside_fence:
+                yield number, line
+
+
+def check_links(path, repo):
+    """Returns problems with relative links, images and #anchors whose target is missing."""
+    problems = []
+    base = os.path.dirname(os.path.abspath(path))
+    anchors = set()
+    for _, line in outside_fences(path):
+        heading = re.match(r"^#{1,6}\s+(.*)$", line)
+        if heading:
+            anchors.add(heading_anchor(heading.group(1)))
+    for number, line in outside_fences(path):
+        for target in LINK.findall(line):
+            if re.match(r"^[a-z][a-z0-9+.-]*:", target):
                 continue
-            for target in LINK.findall(line):
-                if re.match(r"^[a-z][a-z0-9+.-]*:", target) or target.startswith("#"):
-                    continue
-                file_part = target.split("#", 1)[0]
-                resolved = os.path.normpath(os.path.join(base, file_part))
-                if not os.path.exists(resolved):
-                    shown = os.path.relpath(resolved, repo)
-                    problems.append(f"{path}:{number}: the link {target} points at {shown}, which does not exist")
+            if target.startswith("#"):
+                if target[1:] not in anchors:
+                    problems.append(f"{path}:{number}: the link {target} names no heading of this document")
+                continue
+            file_part = target.split("#", 1)[0]
+            resolved = os.path.normpath(os.path.join(base, file_part))
+            if not os.path.exists(resolved):
+                shown = os.path.relpath(resolved, repo)
+                problems.append(f"{path}:{number}: the link {target} points at {shown}, which does not exist")
     return problems
 
 

@@ -44,7 +44,8 @@ usage_error() {
     grep -qF -- "$phrase" "$scratchdir/err" || fail "'$*': no '$phrase' in: $(head -n 3 "$scratchdir/err")"
     grep -q '^usage: raycaster ' "$scratchdir/err" || fail "'$*': no usage line in: $(cat "$scratchdir/err")"
     grep -q -- "--help" "$scratchdir/err" || fail "'$*': no pointer to --help"
-    ok "'${*#"$viewer" }': exit 2 with the usage: $(head -n 1 "$scratchdir/err")"
+    command=$*
+    ok "'${command#"$viewer" }': exit 2 with the usage: $(head -n 1 "$scratchdir/err")"
 }
 png=$scratchdir/never.png
 usage_error "unknown argument --frobnicate" "$viewer" --frobnicate
@@ -109,7 +110,7 @@ unwritable "$scratchdir/a-directory"
 unwritable "$scratchdir/a-file/frame.png"
 unwritable ""
 if [ "$(id -u)" -ne 0 ]; then
-    mkdir -p "$scratchdir/read-only" && chmod 555 "$scratchdir/read-only" || fail "cannot make a read-only directory"
+    { mkdir -p "$scratchdir/read-only" && chmod 555 "$scratchdir/read-only"; } || fail "cannot make a read-only directory"
     unwritable "$scratchdir/read-only/frame.png"
     chmod 755 "$scratchdir/read-only"
     [ -z "$(ls -A "$scratchdir/read-only")" ] || fail "a failed --png left $(ls -A "$scratchdir/read-only") behind"

@@ -18,6 +18,7 @@ state() {
     keys=$1
     expect_status 0 "${2:-$viewer}" --print-state --keys "$keys"
     STATE=$OUT
+    # shellcheck disable=SC2046 # six numbers, split on purpose
     set -- $(printf '%s\n' "$OUT" | awk '
         $1 == "playerPos" { p = $2 " " $3 }
         $1 == "playerDir" { d = $2 " " $3 }

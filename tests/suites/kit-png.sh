@@ -22,8 +22,8 @@ ok "png_roundtrip wrote its images and the encoder's error paths hold"
 
 count=$(ls "$images"/*.png | wc -l)
 [ "$count" -ge 7 ] || fail "png_roundtrip wrote $count images, expected at least 7"
-[ -z "$(ls "$images" | grep -v '\.png$' | grep -v '\.rgb$')" ] ||
-    fail "png_roundtrip left other files behind: $(ls "$images" | grep -v '\.png$' | grep -v '\.rgb$')"
+others=$(find "$images" -type f ! -name '*.png' ! -name '*.rgb')
+[ -z "$others" ] || fail "png_roundtrip left other files behind: $others"
 
 expect_status 0 python3 tests/png_decode.py "$images"
 printf '%s\n' "$OUT" | sed 's/^/    /'

@@ -27,7 +27,8 @@ memcheck() {
     [ $got_status -ne 99 ] || fail "memcheck found errors in '$*': $(grep -v '^==[0-9]*== *$' "$log" | head -n 30)"
     [ $got_status -eq "$status" ] || fail "'$*' under valgrind exited $got_status, wanted $status: $(head -n 5 "$scratchdir/out")"
     grep -q "ERROR SUMMARY: 0 errors" "$log" || fail "memcheck's summary for '$*': $(grep 'ERROR SUMMARY' "$log")"
-    ok "memcheck, no errors: ${*#"$viewer" }"
+    command=$*
+    ok "memcheck, no errors: ${command#"$viewer" }"
 }
 
 for view in scene map both; do

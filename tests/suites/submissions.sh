@@ -33,23 +33,28 @@ tr '\n' '\0' <"$list" | xargs -0 -n 1 -P 2 sh -c '
 ' grade-one "$grade" "$scratchdir" ||
     fail "xargs could not run the grader on every folder"
 seconds=$(($(date +%s) - start))
+ok "graded $count sample submissions in $seconds s, two at a time"
 
+# ok lines as they come; the mismatches gathered, to be printed last (run-tests shows the log's tail).
 failed=""
+problems="$scratchdir/problems"
+: >"$problems"
 while IFS= read -r dir; do
     name=$(basename "$dir")
     status=$(cat "$scratchdir/$name.status" 2>/dev/null)
     if [ "$status" != 0 ]; then
-        echo "FAIL: $grade --format json $dir exited ${status:-(not run)}, wanted 0: $(head -c 300 "$scratchdir/$name.err")"
+        echo "$name: $grade --format json $dir exited ${status:-(not run)}, wanted 0: $(head -c 300 "$scratchdir/$name.err")" >>"$problems"
         failed="$failed $name"
-        continue
-    fi
-    if python3 "$checker" "$scratchdir/$name.json" "$dir/EXPECT" >"$scratchdir/$name.check" 2>&1; then
+    elif python3 "$checker" "$scratchdir/$name.json" "$dir/EXPECT" >"$scratchdir/$name.check" 2>&1; then
         cat "$scratchdir/$name.check"
     else
-        sed 's/^/FAIL: /' "$scratchdir/$name.check"
+        cat "$scratchdir/$name.check" >>"$problems"
         failed="$failed $name"
     fi
 done <"$list"
 
-[ -z "$failed" ] || fail "$(echo $failed | wc -w | tr -d ' ') of $count sample submissions did not get their expected marks:$failed"
-ok "all $count sample submissions got the marks their EXPECT names (graded in $seconds s, two at a time)"
+if [ -n "$failed" ]; then
+    sed 's/^/  /' "$problems"
+    fail "$(echo $failed | wc -w | tr -d ' ') of $count sample submissions did not get their expected marks:$failed"
+fi
+ok "all $count sample submissions got the marks their EXPECT names"

@@ -1,0 +1,75 @@
+/*
+ * compile.h - turning a submission's files into libraries a probe can load.
+ *
+ * Each of the four student files is compiled on its own (so one that does
+ * not compile costs only its own stages), position-independent and without
+ * optimisation (so every call between functions stays a call, which is what
+ * lets a probe swap in the reference for all but the function under test),
+ * and linked into its own shared library with nothing of its own to run at
+ * load time. The compiler runs in the sandbox, able to read only the system
+ * headers and the kit's, and to write only the work folder.
+ */
+#ifndef GRADER_COMPILE_H
+#define GRADER_COMPILE_H
+
+#include "objectfile.h"
+#include "functions.h"
+
+#define BUILD_PATH_LIMIT 1024
+#define BUILD_REASON_LIMIT 600
+
+typedef struct {
+    const char *kitDir;            /* the official headers and unedited student files (skeleton/) */
+    const char *compatDir;         /* headers for code written against the 2015 kit; may be NULL */
+    const char *skeletonLibDir;    /* the unedited files prebuilt as NAME.so, or NULL to build them */
+    const char *compiler;          /* default "cc", found on PATH */
+    int jobs;                      /* compilers at once; default 2 */
+    int withRenderer;              /* renderer.c too (only the comparison draws the scene) */
+    long sourceLimit;              /* largest source file accepted, default 1 MiB */
+    double compileSeconds;         /* wall-clock limit per compiler run, default 30 */
+} BuildOptions;
+
+typedef enum {
+    FILE_COMPILED,      /* compiled and loadable */
+    FILE_NOT_SUBMITTED, /* absent: the unedited skeleton's file stands in */
+    FILE_FAILED,        /* did not compile or link */
+    FILE_REFUSED,       /* not compiled or not loaded, for the reason given */
+    FILE_SKIPPED        /* not needed for this run */
+} FileOutcome;
+
+typedef struct {
+    FileOutcome outcome;
+    char reason[BUILD_REASON_LIMIT];     /* one line, for FAILED and REFUSED */
+    char *diagnostics;                   /* the compiler's messages (errors and warnings), or NULL */
+    int warnings, errors;
+    char libraryPath[BUILD_PATH_LIMIT];  /* the library to load; empty if none */
+    SymbolTable symbols;                 /* of the student's object */
+    unsigned long renamed;               /* bit per FunctionId recompiled under another name */
+    char renamedNames[BUILD_REASON_LIMIT]; /* every name renamed, provided ones too, for the report */
+    int definesMain;
+    char undefinedNames[BUILD_REASON_LIMIT]; /* names it uses that nothing defines */
+    double seconds;
+} FileBuild;
+
+typedef struct {
+    char workDir[BUILD_PATH_LIMIT];
+    FileBuild files[STUDENT_FILE_COUNT];
+    char functionProblem[FUNCTION_COUNT][BUILD_REASON_LIMIT]; /* "" when callable */
+    double compileSeconds;               /* wall time of the whole build */
+    double compilePhaseSeconds, linkPhaseSeconds; /* its two phases */
+} Build;
+
+void defaultBuildOptions(BuildOptions *options);
+
+/* Builds the submission in dir. Returns 0 (whatever the files did), or -1 with a message
+   when the grader itself could not work (no compiler, no work folder). */
+int buildSubmission(const char *dir, const BuildOptions *options, Build *build, char *error,
+                    size_t errorSize);
+
+/* The libraries to load, in file order; returns how many. */
+int buildLibraries(const Build *build, const char **paths, int capacity);
+
+/* Removes the work folder and frees everything. */
+void freeBuild(Build *build);
+
+#endif

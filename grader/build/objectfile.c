@@ -1,0 +1,363 @@
+/*
+ * objectfile.c - reading symbols, checking for load-time code, undefining a symbol.
+ */
+#include <elf.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include "objectfile.h"
+
+#define ELF_FILE_LIMIT (64u << 20)
+
+typedef struct {
+    unsigned char *bytes;
+    size_t size;
+    const Elf64_Ehdr *header;
+} ElfImage;
+
+static int fail(char *error, size_t errorSize, const char *path, const char *what)
+{
+    snprintf(error, errorSize, "%s: %s", path, what);
+    return -1;
+}
+
+static int loadImage(const char *path, ElfImage *image, char *error, size_t errorSize)
+{
+    memset(image, 0, sizeof *image);
+    FILE *file = fopen(path, "rb");
+    if (!file)
+        return fail(error, errorSize, path, strerror(errno));
+    struct stat status;
+    if (fstat(fileno(file), &status) != 0 || status.st_size <= 0 || status.st_size > ELF_FILE_LIMIT) {
+        fclose(file);
+        return fail(error, errorSize, path, "empty, unreadable or too large to be an object file");
+    }
+    image->bytes = malloc((size_t)status.st_size);
+    if (!image->bytes) {
+        fclose(file);
+        return fail(error, errorSize, path, "out of memory");
+    }
+    image->size = fread(image->bytes, 1, (size_t)status.st_size, file);
+    int damaged = ferror(file) || image->size != (size_t)status.st_size;
+    fclose(file);
+    const Elf64_Ehdr *header = (const Elf64_Ehdr *)image->bytes;
+    if (damaged || image->size < sizeof *header || memcmp(header->e_ident, ELFMAG, SELFMAG) != 0 ||
+        header->e_ident[EI_CLASS] != ELFCLASS64 || header->e_ident[EI_DATA] != ELFDATA2LSB) {
+        free(image->bytes);
+        image->bytes = NULL;
+        return fail(error, errorSize, path, "not a 64-bit little-endian ELF file");
+    }
+    image->header = header;
+    return 0;
+}
+
+/* Returns a pointer to count items of size bytes at offset, or NULL if they are not all in the file. */
+static const void *within(const ElfImage *image, uint64_t offset, uint64_t size, uint64_t count)
+{
+    if (size && count > (UINT64_MAX / size))
+        return NULL;
+    uint64_t length = size * count;
+    if (offset > image->size || length > image->size - offset)
+        return NULL;
+    return image->bytes + offset;
+}
+
+static const Elf64_Shdr *sectionHeaders(const ElfImage *image)
+{
+    if (image->header->e_shentsize != sizeof(Elf64_Shdr))
+        return NULL;
+    return within(image, image->header->e_shoff, sizeof(Elf64_Shdr), image->header->e_shnum);
+}
+
+/* Returns the NUL-terminated string at index in a string table section, or NULL. */
+static const char *stringAt(const ElfImage *image, const Elf64_Shdr *table, uint32_t index)
+{
+    if (index >= table->sh_size)
+        return NULL;
+    const char *start = within(image, table->sh_offset, 1, table->sh_size);
+    if (!start || !memchr(start + index, '\0', table->sh_size - index))
+        return NULL;
+    return start + index;
+}
+
+/* Finds the .symtab section and its string table. */
+static int findSymtab(const ElfImage *image, const Elf64_Shdr **symtab, const Elf64_Shdr **strtab)
+{
+    const Elf64_Shdr *sections = sectionHeaders(image);
+    if (!sections)
+        return -1;
+    for (unsigned i = 0; i < image->header->e_shnum; i++) {
+        if (sections[i].sh_type == SHT_SYMTAB && sections[i].sh_link < image->header->e_shnum &&
+            sections[i].sh_entsize == sizeof(Elf64_Sym)) {
+            *symtab = &sections[i];
+            *strtab = &sections[sections[i].sh_link];
+            return 0;
+        }
+    }
+    return -1;
+}
+
+int readObjectSymbols(const char *path, SymbolTable *table, char *error, size_t errorSize)
+{
+    ElfImage image;
+    table->symbols = NULL;
+    table->count = 0;
+    if (loadImage(path, &image, error, errorSize) != 0)
+        return -1;
+    const Elf64_Shdr *symtab, *strtab;
+    const Elf64_Sym *symbols = NULL;
+    size_t count = 0;
+    if (findSymtab(&image, &symtab, &strtab) == 0) {
+        count = symtab->sh_size / sizeof(Elf64_Sym);
+        symbols = within(&image, symtab->sh_offset, sizeof(Elf64_Sym), count);
+    }
+    if (!symbols) {
+        free(image.bytes);
+        return fail(error, errorSize, path, "has no readable symbol table");
+    }
+    table->symbols = calloc(count ? count : 1, sizeof *table->symbols);
+    for (size_t i = 1; table->symbols && i < count; i++) {
+        const char *name = stringAt(&image, strtab, symbols[i].st_name);
+        unsigned type = ELF64_ST_TYPE(symbols[i].st_info), bind = ELF64_ST_BIND(symbols[i].st_info);
+        if (!name || !*name || type == STT_SECTION || type == STT_FILE)
+            continue;
+        ObjectSymbol *symbol = &table->symbols[table->count++];
+        symbol->name = strdup(name);
+        symbol->defined = symbols[i].st_shndx != SHN_UNDEF;
+        symbol->binding = bind == STB_LOCAL ? SYMBOL_LOCAL : bind == STB_WEAK ? SYMBOL_WEAK : SYMBOL_GLOBAL;
+        symbol->kind = type == STT_FUNC ? SYMBOL_FUNCTION : type == STT_OBJECT ? SYMBOL_OBJECT : SYMBOL_OTHER;
+    }
+    free(image.bytes);
+    return 0;
+}
+
+void freeSymbolTable(SymbolTable *table)
+{
+    for (size_t i = 0; i < table->count; i++)
+        free(table->symbols[i].name);
+    free(table->symbols);
+    table->symbols = NULL;
+    table->count = 0;
+}
+
+const ObjectSymbol *findSymbol(const SymbolTable *table, const char *name)
+{
+    const ObjectSymbol *found = NULL;
+    for (size_t i = 0; i < table->count; i++)
+        if (table->symbols[i].name && strcmp(table->symbols[i].name, name) == 0)
+            if (!found || (!found->defined && table->symbols[i].defined))
+                found = &table->symbols[i];
+    return found;
+}
+
+/* Translates a virtual address to a file offset through the PT_LOAD segments. */
+static int addressToOffset(const ElfImage *image, const Elf64_Phdr *segments, uint64_t address,
+                           uint64_t size, uint64_t *offset)
+{
+    for (unsigned i = 0; i < image->header->e_phnum; i++) {
+        const Elf64_Phdr *segment = &segments[i];
+        if (segment->p_type != PT_LOAD || address < segment->p_vaddr)
+            continue;
+        uint64_t into = address - segment->p_vaddr;
+        if (into <= segment->p_filesz && size <= segment->p_filesz - into) {
+            *offset = segment->p_offset + into;
+            return 0;
+        }
+    }
+    return -1;
+}
+
+typedef struct {
+    uint64_t rela, relaSize, rel, relSize, jmprel, pltrelSize, pltrel, symtab;
+} DynamicTables;
+
+static int isIrelative(uint32_t type)
+{
+#if defined(R_X86_64_IRELATIVE)
+    if (type == R_X86_64_IRELATIVE)
+        return 1;
+#endif
+#if defined(R_AARCH64_IRELATIVE)
+    if (type == R_AARCH64_IRELATIVE)
+        return 1;
+#endif
+    return 0;
+}
+
+/* Checks one relocation table: no IRELATIVE, no relocation against an indirect function. */
+static int checkRelocations(const ElfImage *image, const Elf64_Phdr *segments, const DynamicTables *tables,
+                            uint64_t address, uint64_t size, int withAddend, char *why, size_t whySize)
+{
+    if (!address || !size)
+        return 0;
+    uint64_t entrySize = withAddend ? sizeof(Elf64_Rela) : sizeof(Elf64_Rel);
+    uint64_t offset;
+    if (addressToOffset(image, segments, address, size, &offset) != 0)
+        return -1;
+    for (uint64_t at = offset; at + entrySize <= offset + size; at += entrySize) {
+        uint64_t info = withAddend ? ((const Elf64_Rela *)(image->bytes + at))->r_info
+                                   : ((const Elf64_Rel *)(image->bytes + at))->r_info;
+        if (isIrelative((uint32_t)ELF64_R_TYPE(info))) {
+            snprintf(why, whySize, "it uses an indirect function (ifunc), whose resolver runs while loading");
+            return 1;
+        }
+        uint64_t index = ELF64_R_SYM(info), symbolOffset;
+        if (index && tables->symtab &&
+            addressToOffset(image, segments, tables->symtab + index * sizeof(Elf64_Sym), sizeof(Elf64_Sym),
+                            &symbolOffset) == 0) {
+            const Elf64_Sym *symbol = (const Elf64_Sym *)(image->bytes + symbolOffset);
+            if (ELF64_ST_TYPE(symbol->st_info) == STT_GNU_IFUNC && symbol->st_shndx != SHN_UNDEF) {
+                snprintf(why, whySize, "it defines an indirect function (ifunc), whose resolver runs while loading");
+                return 1;
+            }
+        }
+    }
+    return 0;
+}
+
+static const char *forbiddenTag(int64_t tag)
+{
+    switch (tag) {
+    case DT_INIT: return "an initialiser (_init)";
+    case DT_FINI: return "a finaliser (_fini)";
+    case DT_INIT_ARRAY: case DT_INIT_ARRAYSZ: return "a constructor (code that runs before main)";
+    case DT_FINI_ARRAY: case DT_FINI_ARRAYSZ: return "a destructor (code that runs at exit)";
+    case DT_PREINIT_ARRAY: case DT_PREINIT_ARRAYSZ: return "a pre-initialiser";
+    case DT_NEEDED: return "a library of its own to load";
+    case DT_AUXILIARY: case DT_FILTER: return "a filter library";
+    case DT_AUDIT: case DT_DEPAUDIT: return "an audit library";
+    default: return NULL;
+    }
+}
+
+/* TRUE when the library defines an indirect function: looking its name up runs the resolver. */
+static int definesIndirectFunction(const ElfImage *image)
+{
+    const Elf64_Shdr *sections = sectionHeaders(image);
+    for (unsigned i = 0; sections && i < image->header->e_shnum; i++) {
+        if (sections[i].sh_type != SHT_DYNSYM || sections[i].sh_entsize != sizeof(Elf64_Sym))
+            continue;
+        uint64_t count = sections[i].sh_size / sizeof(Elf64_Sym);
+        const Elf64_Sym *symbols = within(image, sections[i].sh_offset, sizeof(Elf64_Sym), count);
+        for (uint64_t k = 0; symbols && k < count; k++)
+            if (ELF64_ST_TYPE(symbols[k].st_info) == STT_GNU_IFUNC && symbols[k].st_shndx != SHN_UNDEF)
+                return 1;
+    }
+    return 0;
+}
+
+int checkLibraryIsInert(const char *path, char *why, size_t whySize)
+{
+    ElfImage image;
+    if (loadImage(path, &image, why, whySize) != 0)
+        return -1;
+    int verdict = -1;
+    const Elf64_Phdr *segments = NULL;
+    if (image.header->e_type == ET_DYN && image.header->e_phentsize == sizeof(Elf64_Phdr))
+        segments = within(&image, image.header->e_phoff, sizeof(Elf64_Phdr), image.header->e_phnum);
+    if (!segments) {
+        snprintf(why, whySize, "%s: not a shared library", path);
+        goto done;
+    }
+    const Elf64_Dyn *dynamic = NULL;
+    uint64_t dynamicCount = 0;
+    for (unsigned i = 0; i < image.header->e_phnum; i++) {
+        if (segments[i].p_type != PT_DYNAMIC)
+            continue;
+        if (dynamic) {
+            snprintf(why, whySize, "%s: two dynamic sections", path);
+            goto done;
+        }
+        dynamicCount = segments[i].p_filesz / sizeof(Elf64_Dyn);
+        dynamic = within(&image, segments[i].p_offset, sizeof(Elf64_Dyn), dynamicCount);
+        if (!dynamic) {
+            snprintf(why, whySize, "%s: damaged dynamic section", path);
+            goto done;
+        }
+    }
+    if (definesIndirectFunction(&image)) {
+        snprintf(why, whySize, "it defines an indirect function (ifunc), whose resolver would run while loading");
+        verdict = 1;
+        goto done;
+    }
+    DynamicTables tables = {0};
+    for (uint64_t i = 0; dynamic && i < dynamicCount && dynamic[i].d_tag != DT_NULL; i++) {
+        const char *forbidden = forbiddenTag(dynamic[i].d_tag);
+        if (forbidden) {
+            snprintf(why, whySize, "it has %s", forbidden);
+            verdict = 1;
+            goto done;
+        }
+        uint64_t value = dynamic[i].d_un.d_val;
+        switch (dynamic[i].d_tag) {
+        case DT_RELA: tables.rela = value; break;
+        case DT_RELASZ: tables.relaSize = value; break;
+        case DT_REL: tables.rel = value; break;
+        case DT_RELSZ: tables.relSize = value; break;
+        case DT_JMPREL: tables.jmprel = value; break;
+        case DT_PLTRELSZ: tables.pltrelSize = value; break;
+        case DT_PLTREL: tables.pltrel = value; break;
+        case DT_SYMTAB: tables.symtab = value; break;
+        default: break;
+        }
+    }
+    int checks[3] = {
+        checkRelocations(&image, segments, &tables, tables.rela, tables.relaSize, 1, why, whySize),
+        checkRelocations(&image, segments, &tables, tables.rel, tables.relSize, 0, why, whySize),
+        checkRelocations(&image, segments, &tables, tables.jmprel, tables.pltrelSize,
+                         tables.pltrel != DT_REL, why, whySize),
+    };
+    verdict = 0;
+    for (int i = 0; i < 3; i++) {
+        if (checks[i] == 1) {
+            verdict = 1;
+            break;
+        }
+        if (checks[i] < 0) {
+            snprintf(why, whySize, "%s: damaged relocation table", path);
+            verdict = -1;
+        }
+    }
+done:
+    free(image.bytes);
+    return verdict;
+}
+
+int undefineSymbol(const char *in, const char *out, const char *name, char *error, size_t errorSize)
+{
+    ElfImage image;
+    if (loadImage(in, &image, error, errorSize) != 0)
+        return -1;
+    const Elf64_Shdr *symtab, *strtab;
+    int changed = 0;
+    if (image.header->e_type == ET_REL && findSymtab(&image, &symtab, &strtab) == 0) {
+        size_t count = symtab->sh_size / sizeof(Elf64_Sym);
+        Elf64_Sym *symbols = (Elf64_Sym *)within(&image, symtab->sh_offset, sizeof(Elf64_Sym), count);
+        for (size_t i = 1; symbols && i < count; i++) {
+            const char *symbolName = stringAt(&image, strtab, symbols[i].st_name);
+            if (symbolName && strcmp(symbolName, name) == 0 && symbols[i].st_shndx != SHN_UNDEF &&
+                ELF64_ST_BIND(symbols[i].st_info) != STB_LOCAL) {
+                symbols[i].st_shndx = SHN_UNDEF;
+                symbols[i].st_value = 0;
+                symbols[i].st_size = 0;
+                symbols[i].st_info = ELF64_ST_INFO(STB_GLOBAL, STT_NOTYPE);
+                changed = 1;
+            }
+        }
+    }
+    int result = 0;
+    if (!changed) {
+        result = fail(error, errorSize, in, "does not define that global symbol");
+    } else {
+        FILE *file = fopen(out, "wb");
+        int written = file && fwrite(image.bytes, 1, image.size, file) == image.size;
+        if (file && fclose(file) != 0)
+            written = 0;
+        if (!written)
+            result = fail(error, errorSize, out, strerror(errno));
+    }
+    free(image.bytes);
+    return result;
+}

@@ -1,0 +1,52 @@
+/*
+ * objectfile.h - the little the grader needs to know about compiled student code.
+ *
+ * It reads 64-bit little-endian ELF files (the objects and shared libraries
+ * made on the grading machine) with every offset checked, so a damaged file
+ * is refused, never trusted.
+ */
+#ifndef GRADER_OBJECTFILE_H
+#define GRADER_OBJECTFILE_H
+
+#include <stddef.h>
+
+typedef enum { SYMBOL_LOCAL, SYMBOL_GLOBAL, SYMBOL_WEAK } SymbolBinding;
+typedef enum { SYMBOL_FUNCTION, SYMBOL_OBJECT, SYMBOL_OTHER } SymbolKind;
+
+typedef struct {
+    char *name;
+    int defined;
+    SymbolBinding binding;
+    SymbolKind kind;
+} ObjectSymbol;
+
+typedef struct {
+    ObjectSymbol *symbols;
+    size_t count;
+} SymbolTable;
+
+/* Reads the symbol table of a relocatable object (.o). Returns 0, or -1 with a message. */
+int readObjectSymbols(const char *path, SymbolTable *table, char *error, size_t errorSize);
+void freeSymbolTable(SymbolTable *table);
+
+/* Returns the symbol with that name (preferring a definition), or NULL. */
+const ObjectSymbol *findSymbol(const SymbolTable *table, const char *name);
+
+/*
+ * Checks that loading a shared library runs none of its own code: no
+ * initialisers or finalisers (constructors, _init), no indirect functions
+ * (whose resolvers run during relocation), no libraries of its own to load.
+ * Returns 0 when it is inert, 1 with the reason in why, or -1 when the file
+ * cannot be read as ELF.
+ */
+int checkLibraryIsInert(const char *path, char *why, size_t whySize);
+
+/*
+ * Writes a copy of the object `in` to `out` in which the named function is
+ * undefined: calls to it then bind at run time to whichever definition the
+ * process holds. The grader's probes are built this way from the reference.
+ * Returns 0, or -1 with a message.
+ */
+int undefineSymbol(const char *in, const char *out, const char *name, char *error, size_t errorSize);
+
+#endif

@@ -1,0 +1,81 @@
+/*
+ * compare_kit.c - the student kit's comparison (make compare): the student's
+ * build plays the key scripts whose reference runs ship with the kit, and
+ * each run is compared with the stored one as the grader's --compare does.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "compile.h"
+#include "diff.h"
+#include "paths.h"
+#include "stored.h"
+#include "text.h"
+
+static RenderRun studentRun, referenceRun;
+
+int main(int argc, char **argv)
+{
+    if (argc > 1) {
+        int help = strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0;
+        fprintf(help ? stdout : stderr,
+                "usage: make compare\n\nPlays the kit's key scripts with your files and with the reference (stored in "
+                "the kit),\nand writes for each into compare/NAME/: both frames of both views, diff pictures\n"
+                "(magenta: pixels that differ; the band over the scene: red columns' rays differ) and\nrays.csv, "
+                "then says which stage's function most likely makes the difference.\n");
+        return help ? 0 : 2;
+    }
+    char kit[1024], probe[1200], error[1024];
+    if (programDirectory(argv[0], kit, sizeof kit) != 0) {
+        fprintf(stderr, "compare: cannot find the kit's folder\n");
+        return 1;
+    }
+    /* The program is selfcheck/bin/compare; the kit is two folders up. */
+    char *slash = strrchr(kit, '/');
+    if (slash)
+        *slash = '\0';
+    slash = strrchr(kit, '/');
+    if (slash)
+        *slash = '\0';
+    formatText(probe, sizeof probe, "%s/selfcheck/render-probe", kit);
+    BuildOptions options;
+    defaultBuildOptions(&options);
+    options.kitDir = kit;
+    options.withRenderer = 1;
+    Build build;
+    if (buildSubmission(kit, &options, &build, error, sizeof error) != 0) {
+        fprintf(stderr, "compare: %s\n", error);
+        return 1;
+    }
+    const char *libraries[STUDENT_FILE_COUNT];
+    int count = 0, broken = 0;
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
+        if (build.files[f].outcome != FILE_COMPILED) {
+            fprintf(stderr, "compare: %s (make check shows the compiler's messages)\n", build.files[f].reason);
+            broken = 1;
+        }
+        libraries[count++] = build.files[f].libraryPath;
+    }
+    int status = broken ? 1 : 0;
+    for (int s = 0; s < STORED_SCRIPT_COUNT && status == 0; s++) {
+        char stored[1300], out[1300];
+        char *keys = NULL;
+        formatText(stored, sizeof stored, "%s/selfcheck/compare/%s", kit, STORED_SCRIPTS[s].name);
+        formatText(out, sizeof out, "%s/compare/%s", kit, STORED_SCRIPTS[s].name);
+        Text summary = {0};
+        Comparison comparison;
+        if (readStoredRun(stored, &referenceRun, &keys, error, sizeof error) != 0 ||
+            runRenderProbe(probe, libraries, count, keys, NULL, build.workDir, &studentRun, error, sizeof error) != 0 ||
+            writeComparison(&studentRun, &referenceRun, out, &comparison, &summary, error, sizeof error) != 0) {
+            fprintf(stderr, "compare: %s\n", error);
+            status = 1;
+        } else {
+            printf("%s (%s): compare/%s/\n%s\n", STORED_SCRIPTS[s].name, STORED_SCRIPTS[s].what,
+                   STORED_SCRIPTS[s].name, summary.data);
+        }
+        textFree(&summary);
+        free(keys);
+    }
+    freeBuild(&build);
+    return status;
+}
