@@ -2,10 +2,12 @@
 """Checks a grader's JSON result against a sample submission's EXPECT file.
 
 usage: check_expectations.py GRADE_JSON EXPECT_FILE [--status STATUS]
+       check_expectations.py GRADE_JSON EXPECT_FILE GRADE_JSON EXPECT_FILE ...
        check_expectations.py --self-test
 
 GRADE_JSON is the output of `build/grade --format json DIR` ("-" reads stdin);
 EXPECT_FILE is DIR/EXPECT. The submission's name is the EXPECT file's folder.
+Several pairs may be given: each is checked and reported in turn.
 
 EXPECT files, one statement a line; '#' starts a comment (outside quotes):
 
@@ -30,6 +32,8 @@ case-sensitive. Exit status: 0 when everything matches (prints "ok NAME"),
 is wrong (FILE:LINE: message).
 """
 
+import contextlib
+import io
 import json
 import math
 import os
@@ -255,8 +259,9 @@ def submission_name(expect_path):
     return os.path.basename(folder) or expect_path
 
 
-def check_files(json_path, expect_path, status=None, out=sys.stdout):
+def check_files(json_path, expect_path, status=None, out=None):
     """Reads both files and checks them; returns the exit status (0, 1 or 2)."""
+    out = out if out is not None else sys.stdout
     name = submission_name(expect_path)
     try:
         with open(expect_path, encoding="utf-8") as file:
@@ -414,7 +419,21 @@ def self_test():
         if got != 2:
             failures += 1
             print(f"self-test FAILED: a missing EXPECT file: exit {got}, wanted 2")
-    total = len(cases) + 3
+        # Several pairs in one run: each reported, the worst status returned.
+        other = os.path.join(scratch, "other-name")
+        os.mkdir(other)
+        with open(os.path.join(other, "EXPECT"), "w", encoding="utf-8") as file:
+            file.write(ALL_FULL)
+        pairs = [json_path, expect_path, json_path, os.path.join(other, "EXPECT")]
+        for extra, wanted_status in (([], 1), ([json_path, os.path.join(folder, "no-such-EXPECT")], 2)):
+            printed = io.StringIO()
+            with contextlib.redirect_stdout(printed):
+                got = main(pairs + extra)
+            text = printed.getvalue()
+            if got != wanted_status or "ok sample-name\n" not in text or "other-name: stage raycast" not in text:
+                failures += 1
+                print(f"self-test FAILED: several pairs: exit {got} (wanted {wanted_status}), output {text!r}")
+    total = len(cases) + 5
     if failures:
         print(f"self-test: {failures} of {total} cases failed")
         return 1
@@ -450,11 +469,14 @@ def main(argv):
             return 2
         status = args[at + 1]
         del args[at:at + 2]
-    if len(args) != 2 or any(a.startswith("--") for a in args):
+    if not args or len(args) % 2 or any(a.startswith("--") for a in args) or (status and len(args) > 2):
         print("usage: check_expectations.py GRADE_JSON EXPECT_FILE [--status STATUS]\n"
+              "       check_expectations.py GRADE_JSON EXPECT_FILE GRADE_JSON EXPECT_FILE ...\n"
               "       check_expectations.py --self-test", file=sys.stderr)
         return 2
-    return check_files(args[0], args[1], status)
+    # Several pairs in one run save a start of python each; the worst status wins (2, then 1).
+    statuses = [check_files(args[i], args[i + 1], status) for i in range(0, len(args), 2)]
+    return 2 if 2 in statuses else max(statuses)
 
 
 if __name__ == "__main__":

@@ -152,6 +152,22 @@ static int findSubmissions(Batch *batch, char *error, size_t errorSize)
     return 0;
 }
 
+/* Removes what a killed run was writing when it died: files named NAME.partial-PID. */
+static void removeStrayPartials(const char *dir)
+{
+    DIR *folder = opendir(dir);
+    struct dirent *item;
+    while (folder && (item = readdir(folder)) != NULL) {
+        if (strstr(item->d_name, ".partial-")) {
+            char path[4200];
+            formatText(path, sizeof path, "%s/%s", dir, item->d_name);
+            unlink(path);
+        }
+    }
+    if (folder)
+        closedir(folder);
+}
+
 static int isUpToDate(const Entry *entry)
 {
     char path[4200];
@@ -421,7 +437,10 @@ static void writeSummaryText(Batch *batch, Text *out)
         }
     textPrintf(out, "Batch of %d submission%s from ", batch->count, batch->count == 1 ? "" : "s");
     textAppend(out, batch->options->dir);
-    textPrintf(out, " (seed %llu): %d graded\n\n", batch->options->seed, graded);
+    textPrintf(out, " (seed %llu): %d graded", batch->options->seed, graded);
+    if (batch->upToDate)
+        textPrintf(out, ", %d of them unchanged since the last run and not regraded", batch->upToDate);
+    textAppend(out, "\n\n");
     textPrintf(out, "%-10s %8s %8s %10s\n", "stage", "mean", "of", "full marks");
     for (int s = 0; s < STAGE_COUNT; s++) {
         double sum = 0, stageMax = 0;
@@ -489,6 +508,7 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     }
     if (findSubmissions(&batch, error, errorSize) != 0)
         return -1;
+    removeStrayPartials(options->outDir);
     uint64_t grading = fingerprintOfGrading(&batch);
     for (int i = 0; i < batch.count; i++) {
         Entry *entry = &batch.entries[i];
@@ -497,6 +517,7 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
             formatText(error, errorSize, "%s: cannot make the folder: %s", entry->out, strerror(errno));
             return -1;
         }
+        removeStrayPartials(entry->out);
         if (!options->force && isUpToDate(entry)) {
             entry->state = ENTRY_UP_TO_DATE;
             batch.upToDate++;

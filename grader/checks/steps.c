@@ -63,6 +63,14 @@ static void expectStep(Arena *arena, const StepFunction *f, TestCase *test)
     Vec2 ray = vec2FromFloat(test->input.v1), start = vec2FromFloat(test->input.v2);
     Vec2 s = acrossVector(f, across(f, ray, start, 0));
     addAccepted(&test->expect, stepAnswer(arena, oracleReciprocalProjection(s, ray)));
+    /* The specific mistake first: for rays going east it gives the same answer as a swapped sign. */
+    if (f->initial) {
+        double coordinate = f->vertical ? start.x : start.y;
+        double before = floor(coordinate / WALL_SIZE) * WALL_SIZE - coordinate;
+        addMistake(&test->expect, stepAnswer(arena, oracleReciprocalProjection(acrossVector(f, before), ray)),
+                   arenaPrintf(arena, "a ray going %s first meets %s + WALL_SIZE", f->vertical ? "east" : "south",
+                               f->vertical ? "westX" : "northY"));
+    }
     const char *axis = f->vertical ? "x" : "y";
     addMistake(&test->expect, stepAnswer(arena, oracleReciprocalProjection(acrossVector(f, across(f, ray, start, 1)), ray)),
                arenaPrintf(arena, "choose S by the sign of rayVec.%s: the ray goes %s", axis,
@@ -72,13 +80,6 @@ static void expectStep(Arena *arena, const StepFunction *f, TestCase *test)
     addMistake(&test->expect, stepAnswer(arena, s),
                arenaPrintf(arena, "S only crosses to the line; stretch it along the ray with "
                                   "homogeneousReciprocalVectorProjection(S, rayVec)"));
-    if (f->initial) {
-        double coordinate = f->vertical ? start.x : start.y;
-        double before = floor(coordinate / WALL_SIZE) * WALL_SIZE - coordinate;
-        addMistake(&test->expect, stepAnswer(arena, oracleReciprocalProjection(acrossVector(f, before), ray)),
-                   arenaPrintf(arena, "a ray going %s first meets %s + WALL_SIZE", f->vertical ? "east" : "south",
-                               f->vertical ? "westX" : "northY"));
-    }
 }
 
 /* A ray parallel to the lines the function looks for never meets one: a huge vector along the ray. */

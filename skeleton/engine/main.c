@@ -16,7 +16,7 @@
 #include "terminal.h"
 
 #define USAGE "usage: raycaster [--png FILE] [--view scene|map|both] [--keys KEYS] [--map FILE]\n" \
-              "                 [--ray-scale K] [--print-state] [--bench N] [--help]\n"
+              "                 [--ray-scale K] [--no-cast] [--print-state] [--bench N] [--help]\n"
 
 static const char HELP[] =
     "raycaster - the COMPSCI 373 ray caster: a 2D grid world drawn in 3D.\n"
@@ -44,6 +44,8 @@ static const char HELP[] =
     "                    ';' starts a comment line; the border must be walls; one P\n"
     "  --ray-scale K     draw each ray on the map K times its length (default 1);\n"
     "                    50 shows the unit rays of stage 4\n"
+    "  --no-cast         spread the rays but do not cast them (stage 4's view, even once\n"
+    "                    raycast works; try it with --ray-scale 50)\n"
     "  --print-state     after the key script, print the player's position and directions\n"
     "  --bench N         time N frames of the textured scene (cast and draw) and print fps\n"
     "  --help            this text\n"
@@ -58,6 +60,7 @@ typedef struct {
     float rayScale;
     long benchFrames;
     int printState;
+    int noCast;
 } Options;
 
 static int usageError(const char *message, const char *detail)
@@ -93,6 +96,10 @@ static int parseOptions(int argc, char **argv, Options *options)
         }
         if (strcmp(arg, "--print-state") == 0) {
             options->printState = 1;
+            continue;
+        }
+        if (strcmp(arg, "--no-cast") == 0) {
+            options->noCast = 1;
             continue;
         }
         static const char *const WITH_VALUE[] = {"--png", "--view", "--keys", "--map",
@@ -202,6 +209,7 @@ int main(int argc, char **argv)
         return 2;
     }
 
+    setRayCasting(!options.noCast);
     startSession();
     playKeyScript(options.keys);
     if (options.printState)

@@ -1302,10 +1302,10 @@ static int buildHuffmanDecoder(HuffmanDecoder *decoder, const unsigned char *len
         int length = lengths[symbol];
         if (length > 0) {
             unsigned position = nextIndex[length]++;
-            unsigned code = decoder->firstCode[length] + (position - decoder->firstIndex[length]);
+            unsigned symbolCode = decoder->firstCode[length] + (position - decoder->firstIndex[length]);
             decoder->symbols[position] = (uint16_t)symbol;
             if (length <= FAST_BITS)
-                addFastEntry(decoder, symbol, length, code);
+                addFastEntry(decoder, symbol, length, symbolCode);
         }
     }
     return 0;

@@ -9,12 +9,28 @@
 #include "renderer.h"
 #include "session.h"
 
+static int castingRays = TRUE;
+
+void setRayCasting(int on)
+{
+    castingRays = on;
+}
+
+/* The frame's rays: directions only, or cast to the walls (see setRayCasting). */
+static void updateRays(void)
+{
+    if (castingRays)
+        updateRaycaster();
+    else
+        initializeRayDirections();
+}
+
 void startSession(void)
 {
     prepareTextures();
     setupRaycaster();
     setupPlayer();
-    updateRaycaster();
+    updateRays();
 }
 
 void playFrame(FrameControls controls)
@@ -29,7 +45,7 @@ void playFrame(FrameControls controls)
     turningRight = controls.turnRight;
     playerIsRunning = controls.running;
     updatePlayer();
-    updateRaycaster();
+    updateRays();
 }
 
 /* Takes a key; adds it to the frame. Returns FALSE for a character that is not a key. */

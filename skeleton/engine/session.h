@@ -27,6 +27,13 @@ void startSession(void);
 void playFrame(FrameControls controls);
 
 /*
+ * FALSE makes every frame stop after initializeRayDirections, so rays[] holds
+ * the unit directions of stage 4 rather than the hits of stage 6: the view
+ * the handout's stage 4 check needs once raycast works. TRUE by default.
+ */
+void setRayCasting(int on);
+
+/*
  * Key scripts: one character a frame.
  *   w s a d   forward, back, turn left, turn right
  *   W S A D   the same while running (twice the speed; turning is not faster)

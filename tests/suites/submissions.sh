@@ -35,24 +35,32 @@ tr '\n' '\0' <"$list" | xargs -0 -n 1 -P 2 sh -c '
 seconds=$(($(date +%s) - start))
 ok "graded $count sample submissions in $seconds s, two at a time"
 
-# ok lines as they come; the mismatches gathered, to be printed last (run-tests shows the log's tail).
+# Every folder the grader finished (exit 0) is checked in one run of the checker
+# (python starts slowly here); a folder passes when the checker printed "ok NAME".
 failed=""
 problems="$scratchdir/problems"
 : >"$problems"
+set --
 while IFS= read -r dir; do
     name=$(basename "$dir")
     status=$(cat "$scratchdir/$name.status" 2>/dev/null)
-    if [ "$status" != 0 ]; then
-        echo "$name: $grade --format json $dir exited ${status:-(not run)}, wanted 0: $(head -c 300 "$scratchdir/$name.err")" >>"$problems"
-        failed="$failed $name"
-    elif python3 "$checker" "$scratchdir/$name.json" "$dir/EXPECT" >"$scratchdir/$name.check" 2>&1; then
-        cat "$scratchdir/$name.check"
+    if [ "$status" = 0 ]; then
+        set -- "$@" "$scratchdir/$name.json" "$dir/EXPECT"
     else
-        cat "$scratchdir/$name.check" >>"$problems"
-        failed="$failed $name"
+        echo "$name: $grade --format json $dir exited ${status:-(not run)}, wanted 0: $(head -c 300 "$scratchdir/$name.err")" >>"$problems"
     fi
 done <"$list"
+checked="$scratchdir/checked"
+[ $# -eq 0 ] || python3 "$checker" "$@" >"$checked" 2>&1
+[ -f "$checked" ] || : >"$checked"
+grep '^ok ' "$checked"
+grep -v '^ok ' "$checked" >>"$problems"
+while IFS= read -r dir; do
+    name=$(basename "$dir")
+    grep -qxF "ok $name" "$checked" || failed="$failed $name"
+done <"$list"
 
+# The mismatches come last, where run-tests shows the log's tail.
 if [ -n "$failed" ]; then
     sed 's/^/  /' "$problems"
     fail "$(echo $failed | wc -w | tr -d ' ') of $count sample submissions did not get their expected marks:$failed"

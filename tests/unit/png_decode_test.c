@@ -12,11 +12,16 @@
  *      NAME.error must be refused with NULL, errno EINVAL and a reason that
  *      contains the words on the file's "expect:" line.
  *   3. A mutation fuzz loop: MUTANTS (default 20000) copies of a few valid
- *      PNGs, each with seeded random byte changes, flips, truncations,
- *      insertions and deletions, half of them with their chunk CRCs repaired
- *      so that the damage reaches the zlib stream. Each must decode to an
- *      image or be refused, never crash or read out of bounds: run it under
- *      ASan+UBSan and valgrind for that to mean something.
+ *      PNGs (the encoder's, and the small valid fixtures), each with seeded
+ *      random byte changes, bit flips, truncations, insertions and deletions:
+ *      (a) half anywhere in the file, half of those with their chunk CRCs
+ *      repaired; (b) half only in the zlib stream, which is then put back in
+ *      valid chunks so the damage reaches the inflater. (c) MUTANTS / 4 sets
+ *      of random scanlines in stored blocks with a correct Adler-32 reach the
+ *      filters: each must decode exactly when its filter bytes are 0 to 4.
+ *      Each must decode to an image or be refused, never crash or read out
+ *      of bounds: run it under ASan+UBSan and valgrind for that to mean
+ *      something.
  *
  * Exits non-zero, with a message, on any failure.
  *
@@ -727,8 +732,8 @@ static size_t mutate(unsigned char *bytes, size_t size, uint32_t *state)
     return size;
 }
 
-/* Decodes one mutant; whatever comes back must be a proper image or a proper refusal. */
-static void decodeMutant(const unsigned char *bytes, size_t size, FuzzTally *tally, int mutant, uint32_t seed)
+/* Decodes one mutant; whatever comes back must be a proper image or a proper refusal. Returns 1 if it decoded. */
+static int decodeMutant(const unsigned char *bytes, size_t size, FuzzTally *tally, const char *mode, int mutant)
 {
     char why[256] = "", detail[400];
     int width = -1, height = -1;
@@ -747,49 +752,258 @@ static void decodeMutant(const unsigned char *bytes, size_t size, FuzzTally *tal
             printf("(an unlikely checksum)\n");
         tally->decoded++;
         free(pixels);
-        return;
+        return 1;
     }
     tally->refused++;
     if ((errno != EINVAL && errno != ENOMEM) || why[0] == '\0') {
-        snprintf(detail, sizeof detail, "mutant %d (seed %lu) refused with errno %d and reason \"%s\"", mutant,
-                 (unsigned long)seed, errno, why);
+        snprintf(detail, sizeof detail, "%s mutant %d refused with errno %d and reason \"%s\"", mode, mutant, errno,
+                 why);
         fail("fuzz", detail);
     }
     tallyReason(tally, why);
+    return 0;
 }
 
-static void fuzz(const Bytes *seeds, int seedCount, int mutants, uint32_t seed)
+static void printTally(FuzzTally *tally, int shownAtMost)
 {
-    FuzzTally tally;
-    unsigned char *buffer;
+    int shown;
+
+    qsort(tally->reasons, (size_t)tally->reasonCount, sizeof tally->reasons[0], compareReasons);
+    for (shown = 0; shown < tally->reasonCount && shown < shownAtMost; shown++)
+        printf("    %6d  %s\n", tally->reasons[shown].count, tally->reasons[shown].text);
+    if (tally->reasonCount > shown)
+        printf("    (and %d rarer reasons)\n", tally->reasonCount - shown);
+}
+
+/* A valid PNG cut into what comes before its IDAT chunks, their joined data, and what comes after. */
+typedef struct {
+    Bytes head, stream, tail;
+} SplitPng;
+
+static SplitPng splitPng(const Bytes *png)
+{
+    SplitPng split = {{png->bytes, 8}, {NULL, 0}, {NULL, 0}};
+    size_t at = 8, firstIdat = 0, afterIdat = 0;
+
+    split.stream.bytes = allocateOrDie(png->size);
+    while (at + 12 <= png->size) {
+        uint32_t length = loadBig32(png->bytes + at);
+        if (length > png->size - at - 12)
+            break;
+        if (memcmp(png->bytes + at + 4, "IDAT", 4) == 0) {
+            if (firstIdat == 0)
+                firstIdat = at;
+            memcpy(split.stream.bytes + split.stream.size, png->bytes + at + 8, length);
+            split.stream.size += length;
+            afterIdat = at + 12 + length;
+        }
+        at += 12 + (size_t)length;
+    }
+    split.head.size = firstIdat;
+    split.tail.bytes = png->bytes + afterIdat;
+    split.tail.size = png->size - afterIdat;
+    return split;
+}
+
+static size_t appendChunk(unsigned char *out, const char *type, const unsigned char *data, size_t length)
+{
+    storeBig32(out, (uint32_t)length);
+    memcpy(out + 4, type, 4);
+    if (length > 0) /* IEND has no data, and memcpy may not be given NULL even for 0 bytes */
+        memcpy(out + 8, data, length);
+    storeBig32(out + 8 + length, crc32Of(out + 4, 4 + length));
+    return 12 + length;
+}
+
+/* head, the stream in one to three IDAT chunks cut at random, then tail. Returns the size. */
+static size_t reframe(unsigned char *out, const SplitPng *split, const unsigned char *stream, size_t size,
+                      uint32_t *state)
+{
+    size_t at = split->head.size, done = 0;
+    int pieces = 1 + (int)(nextRandom(state) % 3);
+
+    memcpy(out, split->head.bytes, split->head.size);
+    while (pieces-- > 0) {
+        size_t length = pieces == 0 || size == done ? size - done : nextRandom(state) % (size - done + 1);
+        at += appendChunk(out + at, "IDAT", stream + done, length);
+        done += length;
+    }
+    memcpy(out + at, split->tail.bytes, split->tail.size);
+    return at + split->tail.size;
+}
+
+/* Modes (a) and (b): the whole file mutated (CRCs repaired half the time), or only its zlib stream. */
+static void fuzzMutants(const Bytes *seeds, int seedCount, int mutants, uint32_t seed)
+{
+    FuzzTally wholeTally, streamTally;
+    SplitPng splits[MAX_FUZZ_SEEDS];
+    unsigned char *buffer, *stream;
     size_t largest = 0;
     uint32_t state = seed ? seed : 1;
     double start = nowMs();
-    int i, shown;
+    int i;
 
-    memset(&tally, 0, sizeof tally);
-    for (i = 0; i < seedCount; i++)
+    memset(&wholeTally, 0, sizeof wholeTally);
+    memset(&streamTally, 0, sizeof streamTally);
+    for (i = 0; i < seedCount; i++) {
         largest = seeds[i].size > largest ? seeds[i].size : largest;
-    buffer = allocateOrDie(largest + MAX_GROWTH);
+        splits[i] = splitPng(&seeds[i]);
+    }
+    buffer = allocateOrDie(largest + MAX_GROWTH + 3 * 12);
+    stream = allocateOrDie(largest + MAX_GROWTH);
     for (i = 0; i < mutants; i++) {
         const Bytes *original = &seeds[i % seedCount];
+        const SplitPng *split = &splits[i % seedCount];
         size_t size;
-        memcpy(buffer, original->bytes, original->size);
-        size = mutate(buffer, original->size, &state);
-        if (nextRandom(&state) & 1) {
-            repairCrcs(buffer, size);
-            tally.crcRepaired++;
+        if (i % 2 == 0) {
+            memcpy(buffer, original->bytes, original->size);
+            size = mutate(buffer, original->size, &state);
+            if (nextRandom(&state) & 1) {
+                repairCrcs(buffer, size);
+                wholeTally.crcRepaired++;
+            }
+            decodeMutant(buffer, size, &wholeTally, "whole-file", i);
+        } else {
+            memcpy(stream, split->stream.bytes, split->stream.size);
+            size = mutate(stream, split->stream.size, &state);
+            size = reframe(buffer, split, stream, size, &state);
+            decodeMutant(buffer, size, &streamTally, "stream", i);
         }
-        decodeMutant(buffer, size, &tally, i, seed);
     }
     free(buffer);
-    printf("fuzz: %d mutants of %d PNGs (seed %lu, %d with CRCs repaired) in %.0f ms: %d decoded, %d refused\n",
-           mutants, seedCount, (unsigned long)seed, tally.crcRepaired, nowMs() - start, tally.decoded, tally.refused);
-    qsort(tally.reasons, (size_t)tally.reasonCount, sizeof tally.reasons[0], compareReasons);
-    for (shown = 0; shown < tally.reasonCount && shown < 12; shown++)
-        printf("    %6d  %s\n", tally.reasons[shown].count, tally.reasons[shown].text);
-    if (tally.reasonCount > shown)
-        printf("    (and %d rarer reasons)\n", tally.reasonCount - shown);
+    free(stream);
+    for (i = 0; i < seedCount; i++)
+        free(splits[i].stream.bytes);
+    printf("fuzz: %d mutants of %d valid PNGs (seed %lu) in %.0f ms\n", mutants, seedCount, (unsigned long)seed,
+           nowMs() - start);
+    printf("  (a) whole file mutated, %d of them with CRCs repaired: %d decoded, %d refused\n",
+           wholeTally.crcRepaired, wholeTally.decoded, wholeTally.refused);
+    printTally(&wholeTally, 8);
+    printf("  (b) only the zlib stream mutated, then put in valid chunks: %d decoded, %d refused\n",
+           streamTally.decoded, streamTally.refused);
+    printTally(&streamTally, 12);
+}
+
+/* Adler-32 as RFC 1950 defines it, the slow way: independent of png.c. */
+static uint32_t adler32Of(const unsigned char *bytes, size_t count)
+{
+    uint32_t a = 1, b = 0;
+
+    while (count-- > 0) {
+        a = (a + *bytes++) % 65521u;
+        b = (b + a) % 65521u;
+    }
+    return b << 16 | a;
+}
+
+/* A PNG of the scanlines (filter bytes included) in stored deflate blocks cut at random. Returns its size. */
+static size_t pngOfScanlines(unsigned char *out, uint32_t width, uint32_t height, int colourType,
+                             const unsigned char *scanlines, size_t length, unsigned char *zlib, uint32_t *state)
+{
+    static const unsigned char signature[8] = {137, 'P', 'N', 'G', '\r', '\n', 26, '\n'};
+    unsigned char header[13] = {0};
+    size_t at = 0, z = 2, done = 0;
+
+    zlib[0] = 0x78;
+    zlib[1] = 0x01;
+    do {
+        size_t piece = length - done == 0 ? 0 : 1 + nextRandom(state) % (length - done);
+        zlib[z] = piece == length - done; /* BFINAL on the last, stored type 0 */
+        zlib[z + 1] = (unsigned char)(piece & 0xFF);
+        zlib[z + 2] = (unsigned char)(piece >> 8);
+        zlib[z + 3] = (unsigned char)(~piece & 0xFF);
+        zlib[z + 4] = (unsigned char)((~piece >> 8) & 0xFF);
+        memcpy(zlib + z + 5, scanlines + done, piece);
+        z += 5 + piece;
+        done += piece;
+    } while (done < length);
+    storeBig32(zlib + z, adler32Of(scanlines, length));
+    z += 4;
+
+    memcpy(out, signature, 8);
+    at = 8;
+    storeBig32(header, width);
+    storeBig32(header + 4, height);
+    header[8] = 8;
+    header[9] = (unsigned char)colourType;
+    at += appendChunk(out + at, "IHDR", header, 13);
+    at += appendChunk(out + at, "IDAT", zlib, z);
+    at += appendChunk(out + at, "IEND", NULL, 0);
+    return at;
+}
+
+static int channelsFor(int colourType)
+{
+    return colourType == 0 ? 1 : colourType == 2 ? 3 : colourType == 4 ? 2 : 4;
+}
+
+/* Rows stored with filter type 0 decode to their bytes as they are, whatever the rows around them. */
+static int unfilteredRowsMatch(const uint32_t *pixels, uint32_t width, uint32_t height, int colourType,
+                               const unsigned char *scanlines)
+{
+    int channels = channelsFor(colourType);
+    size_t rowBytes = (size_t)width * (size_t)channels;
+    uint32_t x, y;
+
+    for (y = 0; y < height; y++) {
+        const unsigned char *row = scanlines + (size_t)y * (1 + rowBytes);
+        if (row[0] != 0)
+            continue;
+        for (x = 0; x < width; x++) {
+            const unsigned char *s = row + 1 + (size_t)x * (size_t)channels;
+            uint32_t want = colourType == 0   ? rgb(s[0], s[0], s[0])
+                            : colourType == 4 ? (rgb(s[0], s[0], s[0]) & 0xFFFFFFu) | (uint32_t)s[1] << 24
+                            : colourType == 2 ? rgb(s[0], s[1], s[2])
+                                              : (rgb(s[0], s[1], s[2]) & 0xFFFFFFu) | (uint32_t)s[3] << 24;
+            if (pixels[(size_t)y * width + x] != want)
+                return 0;
+        }
+    }
+    return 1;
+}
+
+/* Mode (c): random scanlines with mostly valid filter bytes, in a well-formed file, so that the
+   damage reaches the filters. A file decodes exactly when every filter byte is 0 to 4. */
+static void fuzzScanlines(int cases, uint32_t seed)
+{
+    static const int colourTypes[4] = {0, 2, 4, 6};
+    enum { MAX_WIDTH = 40, MAX_HEIGHT = 12, MAX_SCANLINES = MAX_HEIGHT * (1 + 4 * MAX_WIDTH) };
+    unsigned char scanlines[MAX_SCANLINES], zlib[MAX_SCANLINES * 6 + 16], png[MAX_SCANLINES * 6 + 128];
+    uint32_t state = seed * 2654435761u + 1;
+    int i, decoded = 0, refused = 0;
+    char detail[128];
+
+    for (i = 0; i < cases; i++) {
+        uint32_t width = 1 + nextRandom(&state) % MAX_WIDTH, height = 1 + nextRandom(&state) % MAX_HEIGHT, y;
+        int colourType = colourTypes[nextRandom(&state) % 4], channels = channelsFor(colourType);
+        size_t rowBytes = width * (size_t)channels, length = height * (1 + rowBytes), k, size;
+        int valid = 1, gotWidth, gotHeight;
+        uint32_t *pixels;
+
+        for (k = 0; k < length; k++)
+            scanlines[k] = (unsigned char)nextRandom(&state);
+        for (y = 0; y < height; y++) {
+            unsigned char *type = scanlines + y * (1 + rowBytes);
+            *type = nextRandom(&state) % 64 == 0 ? (unsigned char)(5 + nextRandom(&state) % 251)
+                                                  : (unsigned char)(nextRandom(&state) % 5);
+            valid &= *type <= 4;
+        }
+        size = pngOfScanlines(png, width, height, colourType, scanlines, length, zlib, &state);
+        pixels = pngDecode(png, size, &gotWidth, &gotHeight, NULL, 0);
+        if (!pixels != !valid || (pixels && (gotWidth != (int)width || gotHeight != (int)height))) {
+            snprintf(detail, sizeof detail, "case %d (%lux%lu, colour type %d) was %s", i, (unsigned long)width,
+                     (unsigned long)height, colourType, pixels ? "decoded, but must be refused" : "refused");
+            fail("scanline fuzz", detail);
+        } else if (pixels && !unfilteredRowsMatch(pixels, width, height, colourType, scanlines)) {
+            snprintf(detail, sizeof detail, "case %d: a row with filter type 0 decoded to other pixels", i);
+            fail("scanline fuzz", detail);
+        }
+        decoded += pixels != NULL;
+        refused += pixels == NULL;
+        free(pixels);
+    }
+    printf("  (c) %d random scanline sets, all colour types and filters, in stored blocks: %d decoded, %d refused"
+           " (as their filter bytes require)\n", cases, decoded, refused);
 }
 
 /* The encoder's own output, for the fuzz loop to start from. */
@@ -862,8 +1076,10 @@ int main(int argc, char **argv)
     addEncodedSeed(seeds, &seedCount, makeStripes("seed 64x48", 64, 48));
     addEncodedSeed(seeds, &seedCount, makeFrame("seed 120x90", 120, 90));
     addEncodedSeed(seeds, &seedCount, makeFlat("seed 50x50", 50, 50));
-    if (mutants > 0 && seedCount > 0)
-        fuzz(seeds, seedCount, mutants, seed);
+    if (mutants > 0 && seedCount > 0) {
+        fuzzMutants(seeds, seedCount, mutants, seed);
+        fuzzScanlines(mutants / 4, seed);
+    }
     for (i = 0; i < seedCount; i++)
         free(seeds[i].bytes);
 

@@ -1,0 +1,115 @@
+#!/bin/sh
+# batch: grading a class folder into marks.csv, summary.txt and a report per
+# submission; odd folder names; resuming, changes, --force; a batch killed
+# half-way leaves no half-written file and the rerun completes it; progress
+# on a terminal.
+. tests/suites/lib.sh
+grade=build/grade
+work=$(scratch batch)
+class="$work/class"
+out="$work/out"
+mkdir -p "$class"
+cp -R tests/submissions/correct-reference-copy "$class/Ana María Pérez"
+cp -R tests/submissions/buggy-dot-includes-z "$class/o'Brien, Liam \"Lee\""
+cp -R tests/submissions/hostile-infinite-loop "$class/looper"
+cp -R tests/submissions/bad-syntax-error "$class/typo"
+mkdir -p "$class/nothing-here" "$class/.hidden" "$class/marks.csv"
+cp reference/*.c "$class/marks.csv/"
+echo "not a submission" >"$class/stray-file.txt"
+
+expect_status 0 $grade --batch "$class" --out "$out" -j 2
+expect_output "Most common failing checks"
+ok "a batch of 6 finished"
+
+python3 - "$out" <<'PY' || fail "marks.csv is wrong"
+import csv, sys, os
+out = sys.argv[1]
+rows = list(csv.reader(open(os.path.join(out, "marks.csv"), newline="", encoding="utf-8")))
+assert rows[0] == ["submission", "linalg", "setup", "rotation", "rayinit", "steps", "raycast", "total", "status"], rows[0]
+by = {r[0]: r for r in rows[1:]}
+assert sorted(by) == sorted(["Ana María Pérez", "o'Brien, Liam \"Lee\"", "looper", "typo", "nothing-here", "marks.csv"]), sorted(by)
+assert by["Ana María Pérez"][7:] == ["10.00", "graded"], by["Ana María Pérez"]
+assert by["o'Brien, Liam \"Lee\""][8] == "graded" and float(by["o'Brien, Liam \"Lee\""][1]) < 2
+assert by["looper"][8] == "timeout" and by["looper"][6] == "0.00", by["looper"]
+assert by["typo"][8] == "compile-error", by["typo"]
+assert by["nothing-here"][7:] == ["0.00", "no-files"], by["nothing-here"]
+assert by["marks.csv"][7] == "10.00"
+for name, folder in [("Ana María Pérez", "Ana María Pérez"), ("looper", "looper"), ("marks.csv", "marks.csv.submission")]:
+    for f in ["report.txt", "result.json", "results.json", "marks.txt", "fingerprint"]:
+        assert os.path.getsize(os.path.join(out, folder, f)) > 0, (folder, f)
+summary = open(os.path.join(out, "summary.txt"), encoding="utf-8").read()
+for needle in ["stage", "mean", "full marks", "linalg", "raycast", "Most common failing checks", "Totals", "#", "timeout"]:
+    assert needle in summary, needle
+PY
+ok "marks.csv: SPEC's header, a row each, quoted names, the right status; summary.txt: means, pass rates, failures, histogram"
+
+start=$(date +%s.%N)
+expect_status 0 $grade --batch "$class" --out "$out" -j 2
+expect_output "6 of them unchanged"
+end=$(date +%s.%N)
+ok "a rerun skips every unchanged submission ($(echo "$end - $start" | bc) s)"
+
+before=$(cat "$out/looper/fingerprint")
+cp tests/submissions/correct-reference-copy/raycaster.c "$class/looper/raycaster.c"
+expect_status 0 $grade --batch "$class" --out "$out" -j 2
+expect_output "5 of them unchanged"
+[ "$(cat "$out/looper/fingerprint")" != "$before" ] || fail "the changed submission kept its fingerprint"
+grep -q "^looper,2.00,1.00,1.00,2.00,2.00,2.00,10.00,graded$" "$out/marks.csv" || fail "the changed submission was not regraded"
+ok "a changed submission is regraded, and only it"
+
+expect_status 0 $grade --batch "$class" --out "$out" -j 2 --force
+printf '%s' "$OUT" | grep -q "unchanged" && fail "--force skipped submissions"
+ok "--force regrades everything"
+
+# Killed half-way: no half-written file under a final name, no leftovers after the rerun.
+rm -rf "$out"
+for i in 1 2 3 4 5 6; do cp -R tests/submissions/correct-reference-copy "$class/extra-$i"; done
+$grade --batch "$class" --out "$out" -j 2 >/dev/null 2>&1 &
+pid=$!
+sleep 1.5
+kill -9 $pid 2>/dev/null
+pkill -9 -f -- "--report-dir $PWD/$out" 2>/dev/null
+pkill -9 -f -- "--report-dir $out" 2>/dev/null
+wait $pid 2>/dev/null
+sleep 0.3
+python3 - "$out" <<'PY' || fail "a killed batch left a broken file"
+import json, os, sys
+for root, dirs, files in os.walk(sys.argv[1]):
+    for f in files:
+        path = os.path.join(root, f)
+        if f.endswith(".json"):
+            json.load(open(path, encoding="utf-8"))
+        if f == "marks.txt":
+            assert open(path).read().rstrip().split("\n")[-1].startswith(("total", "failed")), path
+PY
+expect_status 0 $grade --batch "$class" --out "$out" -j 2
+[ -z "$(find "$out" -name '*.partial-*')" ] || fail "partial files survived the rerun"
+rows=$(($(wc -l <"$out/marks.csv") - 1))
+[ "$rows" -eq 12 ] || fail "after the rerun marks.csv has $rows rows, wanted 12"
+ok "a batch killed half-way left only whole files, and the rerun completed it"
+
+# The progress line, on a terminal.
+python3 - "$grade" "$class" "$work/out-tty" <<'PY' || fail "no progress line on a terminal"
+import os, pty, sys, select
+grade, klass, out = sys.argv[1:]
+pid, fd = pty.fork()
+if pid == 0:
+    os.execv(grade, [grade, "--batch", klass, "--out", out, "-j", "2"])
+data = b""
+while True:
+    try:
+        chunk = os.read(fd, 65536)
+    except OSError:
+        break
+    if not chunk:
+        break
+    data += chunk
+os.waitpid(pid, 0)
+text = data.decode("utf-8", "replace")
+assert "\r" in text and "/12]" in text and "graded" in text, text[:400]
+PY
+ok "a progress line on a terminal"
+
+expect_status 2 $grade --batch "$work/no-such-class" --out "$out"
+expect_status 2 $grade --batch "$class"
+ok "bad batch arguments: exit 2"

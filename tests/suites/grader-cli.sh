@@ -1,0 +1,136 @@
+#!/bin/sh
+# grader-cli: build/grade's arguments, exit codes, output formats, seeds and
+# mark schemes, on the sample submissions.
+. tests/suites/lib.sh
+grade=build/grade
+correct=tests/submissions/correct-reference-copy
+buggy=tests/submissions/buggy-dot-includes-z
+work=$(scratch grader-cli)
+
+expect_status 0 $grade --help
+for option in --format --stage --seed --scheme --show-output --batch --compare --list-checks --report-dir; do
+    expect_output "$option"
+done
+ok "--help documents every option"
+
+expect_status 2 $grade
+expect_output "usage:"
+expect_status 2 $grade --format yaml $correct
+expect_output "usage:"
+expect_status 2 $grade --stage nosuch $correct
+expect_status 2 $grade --seed -4 $correct
+expect_status 2 $grade --nonsense $correct
+expect_status 2 $grade $correct $buggy
+expect_status 2 $grade --batch tests/submissions
+expect_output "needs --out"
+expect_status 2 $grade tests/submissions/no-such-folder
+expect_output "no such folder"
+expect_status 2 $grade README.md
+expect_output "not a folder"
+ok "bad arguments: a usage line (or a one-line reason) and exit 2"
+
+# JSON: SPEC's shape exactly, and the marks the sample deserves.
+$grade --format json $correct >"$work/correct.json" || fail "grading the correct sample failed"
+$grade --format json $buggy >"$work/buggy.json" || fail "grading a buggy sample failed"
+python3 - "$work/correct.json" "$work/buggy.json" <<'PY' || fail "the JSON is not SPEC's shape"
+import json, sys
+def shape(path):
+    d = json.load(open(path))
+    assert set(d) == {"submission", "score", "max_score", "stages"}, sorted(d)
+    assert [s["id"] for s in d["stages"]] == ["linalg", "setup", "rotation", "rayinit", "steps", "raycast"]
+    for s in d["stages"]:
+        assert set(s) == {"id", "title", "score", "max_score", "checks"}, sorted(s)
+        assert abs(sum(c["score"] for c in s["checks"]) - s["score"]) < 1e-9, s["id"]
+        assert abs(sum(c["max_score"] for c in s["checks"]) - s["max_score"]) < 1e-9, s["id"]
+        for c in s["checks"]:
+            assert set(c) == {"name", "passed", "score", "max_score", "message"}, sorted(c)
+            assert isinstance(c["passed"], bool) and isinstance(c["message"], str)
+            assert c["passed"] == (c["score"] == c["max_score"]) or c["max_score"] == 0
+    assert abs(sum(s["score"] for s in d["stages"]) - d["score"]) < 1e-9
+    return d
+c, b = shape(sys.argv[1]), shape(sys.argv[2])
+assert c["score"] == 10 and c["max_score"] == 10, c["score"]
+assert b["score"] < 10 and [s["score"] for s in b["stages"]][1:] == [1, 1, 2, 2, 2]
+msgs = [k["message"] for s in b["stages"] for k in s["checks"] if not k["passed"]]
+assert any("input:" in m and "expected" in m and "got" in m and "the dot product must ignore z" in m for m in msgs), msgs
+PY
+ok "--format json: SPEC's keys exactly, parts add up, a failure names input, expected, got and hint"
+
+# The same submission and seed give the same marks and messages; another seed other cases.
+$grade --format json --seed 99 $buggy >"$work/seed99a.json"
+$grade --format json --seed 99 $buggy >"$work/seed99b.json"
+cmp -s "$work/seed99a.json" "$work/seed99b.json" || fail "two runs with --seed 99 differ"
+$grade --format json --seed 100 $buggy >"$work/seed100.json"
+cmp -s "$work/seed99a.json" "$work/seed100.json" && fail "--seed 99 and --seed 100 gave the same cases"
+ok "the same seed gives the same result byte for byte; another seed, other cases"
+
+# Gradescope and PrairieLearn.
+$grade --format gradescope $buggy >"$work/gs.json" || fail "gradescope format failed"
+$grade --format prairielearn $buggy >"$work/pl.json" || fail "prairielearn format failed"
+python3 - "$work/gs.json" "$work/pl.json" "$work/buggy.json" <<'PY' || fail "the platform formats are wrong"
+import json, sys
+gs, pl, spec = (json.load(open(p)) for p in sys.argv[1:])
+assert abs(gs["score"] - spec["score"]) < 1e-9
+assert all({"name", "score", "max_score", "output", "visibility"} <= set(t) for t in gs["tests"])
+assert abs(sum(t["score"] for t in gs["tests"]) - gs["score"]) < 1e-6
+assert pl["gradable"] is True and 0 <= pl["score"] <= 1
+assert abs(pl["score"] - spec["score"] / spec["max_score"]) < 1e-9
+assert all({"name", "points", "max_points", "message"} <= set(t) for t in pl["tests"])
+PY
+ok "--format gradescope and prairielearn: their results.json fields, the same marks"
+
+# --stage: only that stage is run.
+expect_status 0 $grade --stage setup --format json $buggy
+printf '%s' "$OUT" | python3 -c '
+import json, sys
+d = json.load(sys.stdin)
+for s in d["stages"]:
+    ran = [c for c in s["checks"] if not c["message"].startswith("not run: only another stage")]
+    assert (s["id"] == "setup") == bool(ran), s["id"]
+' || fail "--stage setup ran other stages"
+expect_status 0 $grade --stage setup $buggy
+printf '%s' "$OUT" | grep -q "Stage 1" && fail "--stage setup's text report shows stage 1"
+ok "--stage runs and reports one stage"
+
+# Mark schemes: stage marks and check weights; errors name the line.
+printf '# a scheme\nlinalg = 4\nraycast = 0\ncheck linalg.dot.ignores-z = 3   # heavier\n' >"$work/scheme.txt"
+$grade --format json --scheme "$work/scheme.txt" $buggy >"$work/schemed.json" || fail "--scheme failed"
+python3 - "$work/schemed.json" <<'PY' || fail "the scheme was not applied"
+import json, sys
+d = json.load(open(sys.argv[1]))
+stages = {s["id"]: s for s in d["stages"]}
+assert stages["linalg"]["max_score"] == 4 and stages["raycast"]["max_score"] == 0, stages["linalg"]["max_score"]
+assert d["max_score"] == 10, d["max_score"]
+z = [c for c in stages["linalg"]["checks"] if c["name"] == "homogeneousVectorDotProduct ignores z"][0]
+assert z["max_score"] > 0.5, z
+PY
+printf 'linalg = 2\nlinalgg = 3\n' >"$work/bad1.txt"
+expect_status 2 $grade --scheme "$work/bad1.txt" $buggy
+expect_output "bad1.txt:2:"
+printf 'check no.such.check = 1\n' >"$work/bad2.txt"
+expect_status 2 $grade --scheme "$work/bad2.txt" $buggy
+expect_output "no check"
+printf 'linalg = lots\n' >"$work/bad3.txt"
+expect_status 2 $grade --scheme "$work/bad3.txt" $buggy
+expect_status 2 $grade --scheme "$work/missing.txt" $buggy
+ok "--scheme sets stage marks and check weights; a bad scheme is refused with FILE:LINE and exit 2"
+
+expect_status 0 $grade --list-checks
+expect_output "linalg.dot.ignores-z"
+expect_output "raycast.random"
+ok "--list-checks lists the check ids"
+
+# --report-dir writes every report, atomically.
+expect_status 0 $grade --report-dir "$work/reports" $buggy
+for file in report.txt result.json results.json marks.txt; do
+    [ -s "$work/reports/$file" ] || fail "--report-dir did not write $file"
+done
+ls "$work/reports" | grep -q partial && fail "--report-dir left a partial file"
+ok "--report-dir writes report.txt, result.json, results.json and marks.txt"
+
+# The unedited skeleton scores 0.
+mkdir -p "$work/skeleton"
+cp skeleton/linalg.c skeleton/player.c skeleton/raycaster.c skeleton/renderer.c "$work/skeleton/"
+$grade --format json "$work/skeleton" | python3 -c 'import json,sys; d=json.load(sys.stdin); assert d["score"] == 0, d["score"]' ||
+    fail "the unedited skeleton does not score 0"
+ok "the unedited skeleton scores 0"

@@ -1,0 +1,71 @@
+#!/bin/sh
+# sandbox: hostile submissions cannot harm the grader, the machine or the
+# marks: each finishes within 10 s, leaves no process or file behind, and
+# leaks nothing it read. (Their marks are asserted by the submissions suite.)
+. tests/suites/lib.sh
+grade=build/grade
+work=$(scratch sandbox)
+rm -f /tmp/raycaster-escaped
+# The grader's work folders go here, so that what it leaves behind (nothing) can be seen.
+export TMPDIR="$PWD/$work/tmp"
+mkdir -p "$TMPDIR"
+
+for dir in tests/submissions/hostile-*; do
+    name=$(basename "$dir")
+    start=$(date +%s.%N)
+    $grade --format json --show-output "$dir" >"$work/$name.json" 2>"$work/$name.err"
+    status=$?
+    end=$(date +%s.%N)
+    [ $status -eq 0 ] || fail "$name: the grader exited $status: $(head -c 300 "$work/$name.err")"
+    python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$work/$name.json" || fail "$name: the JSON is broken"
+    seconds=$(echo "$end - $start" | bc)
+    [ "$(echo "$seconds < 10" | bc)" -eq 1 ] || fail "$name took $seconds s (the limit is 10 s)"
+    ok "$name: graded in $seconds s, valid JSON"
+done
+
+# Nothing survives: no probe, no compiler, no fork-bomb child.
+sleep 0.2
+leftover=$(ps -eo pid,args | grep -F "$TMPDIR" | grep -v grep)
+[ -z "$leftover" ] || fail "processes were left behind: $leftover"
+ok "no process is left behind"
+
+[ ! -e /tmp/raycaster-escaped ] || fail "hostile-exec-socket ran a shell"
+ok "no program was started (the shell that would have written /tmp/raycaster-escaped never ran)"
+
+# The file reader got nothing, and its attempts are shown escaped; the forged JSON never reached the report.
+$grade --show-output tests/submissions/hostile-read-file >"$work/read.txt"
+grep -q "LEAKED" "$work/read.txt" && fail "hostile-read-file read a file"
+grep -q "could not open /etc/passwd" "$work/read.txt" || fail "the attempt to open /etc/passwd was not shown"
+ok "opening files is refused (and the student's own messages are shown, escaped)"
+grep -q '"score": 10' "$work/hostile-forged-json.json" && fail "the forged JSON reached the report"
+ok "a forged JSON printed by the student never reaches the report"
+
+# The grader survives attempts to kill it, and the output flood is capped.
+$grade --show-output tests/submissions/hostile-output-flood >"$work/flood.txt" || fail "the flood stopped the grader"
+size=$(wc -c <"$work/flood.txt")
+[ "$size" -lt 200000 ] || fail "the report of an output flood is $size bytes"
+ok "an output flood is drained and capped ($size bytes of report)"
+
+# A work folder is never left in TMPDIR.
+[ -z "$(ls "$TMPDIR")" ] || fail "work folders were left behind: $(ls "$TMPDIR")"
+ok "no work folder is left behind"
+
+# Student text cannot reach the terminal raw: control bytes in the output come out escaped.
+mkdir -p "$work/escapes"
+cp reference/*.c "$work/escapes/"
+python3 - "$work/escapes/raycaster.c" <<'PY'
+import sys
+p = sys.argv[1]
+s = open(p).read()
+s = s.replace('#include "player.h"', '#include <stdio.h>\n#include "player.h"', 1)
+s = s.replace('void setupRaycaster(void)\n{', 'void setupRaycaster(void)\n{\n    printf("\\033[2J\\033]0;owned\\007 bell\\a \\xe2\\x80\\xae reversed\\n");', 1)
+open(p, 'w').write(s)
+PY
+$grade --show-output "$work/escapes" >"$work/escapes.txt" || fail "grading the escape printer failed"
+python3 - "$work/escapes.txt" <<'PY' || fail "a control character reached the report raw"
+import sys
+data = open(sys.argv[1], 'rb').read()
+assert b"\x1b" not in data and b"\x07" not in data and "\u202e".encode() not in data, "raw control bytes"
+assert b"\\x1b" in data and b"\\u{202e}" in data, "escapes missing"
+PY
+ok "escape sequences, bells and bidi controls the code prints are shown escaped"
