@@ -35,6 +35,7 @@ typedef struct {
     Step step;
     int attempts;
     char renames[MAX_RENAMES][64];
+    char renamedForStatic[MAX_RENAMES]; /* TRUE: it clashed by being static, not by its type */
     int renameCount;
     Child child;
     int running;
@@ -429,46 +430,57 @@ static int startLink(Builder *builder, Job *job)
 }
 
 /*
- * Finds, in compiler messages, names from the kit's headers whose types the
- * student's file declares differently. Adds new ones to the job; returns how
- * many it added.
+ * Finds, in compiler messages, names from the kit's headers that the
+ * student's file declares differently: with other types, or static. Adds
+ * new ones to the job; returns how many it added.
  */
 static int noteConflictingTypes(Job *job, const char *messages)
 {
-    static const char marker[] = "conflicting types for '";
+    static const char *const markers[] = {"conflicting types for '", "static declaration of '"};
     int added = 0;
-    for (const char *at = messages; at && (at = strstr(at, marker)); ) {
-        at += sizeof marker - 1;
-        size_t length = strcspn(at, "'");
-        char name[64];
-        if (length == 0 || length >= sizeof name)
-            continue;
-        memcpy(name, at, length);
-        name[length] = '\0';
-        if (findStudentFunction(name) < 0 && !isProvidedName(name))
-            continue;
-        int known = 0;
-        for (int i = 0; i < job->renameCount; i++)
-            known |= strcmp(job->renames[i], name) == 0;
-        if (!known && job->renameCount < MAX_RENAMES) {
-            strcpy(job->renames[job->renameCount++], name);
-            added++;
+    for (int kind = 0; kind < 2; kind++) {
+        for (const char *at = messages; at && (at = strstr(at, markers[kind]));) {
+            at += strlen(markers[kind]);
+            size_t length = strcspn(at, "'");
+            char name[64];
+            if (length == 0 || length >= sizeof name)
+                continue;
+            memcpy(name, at, length);
+            name[length] = '\0';
+            if (findStudentFunction(name) < 0 && !isProvidedName(name))
+                continue;
+            int known = 0;
+            for (int i = 0; i < job->renameCount; i++)
+                known |= strcmp(job->renames[i], name) == 0;
+            if (!known && job->renameCount < MAX_RENAMES) {
+                job->renamedForStatic[job->renameCount] = (char)kind;
+                strcpy(job->renames[job->renameCount++], name);
+                added++;
+            }
         }
     }
     return added;
 }
 
+static void appendName(char *list, size_t size, const char *name)
+{
+    size_t used = strlen(list);
+    formatText(list + used, size - used, "%s%s", used ? ", " : "", name);
+}
+
 static void recordRenames(const Job *job, FileBuild *result)
 {
-    result->renamed = 0;
-    result->renamedNames[0] = '\0';
+    result->renamed = result->madeStatic = 0;
+    result->renamedNames[0] = result->staticNames[0] = '\0';
     for (int i = 0; i < job->renameCount; i++) {
         int function = findStudentFunction(job->renames[i]);
+        int isStatic = job->renamedForStatic[i];
         if (function >= 0)
-            result->renamed |= 1ul << function;
-        size_t used = strlen(result->renamedNames);
-        formatText(result->renamedNames + used, sizeof result->renamedNames - used, "%s%s",
-                 used ? ", " : "", job->renames[i]);
+            *(isStatic ? &result->madeStatic : &result->renamed) |= 1ul << function;
+        if (isStatic)
+            appendName(result->staticNames, sizeof result->staticNames, job->renames[i]);
+        else
+            appendName(result->renamedNames, sizeof result->renamedNames, job->renames[i]);
     }
 }
 
@@ -682,6 +694,12 @@ static void findFunctions(Build *build)
             continue;
         if (home->outcome == FILE_FAILED || home->outcome == FILE_REFUSED) {
             formatText(problem, BUILD_REASON_LIMIT, "%s", home->reason);
+            continue;
+        }
+        if (home->madeStatic & (1ul << f)) {
+            formatText(problem, BUILD_REASON_LIMIT,
+                       "%s is declared static, so nothing outside its file can call it: remove 'static'",
+                       function->name);
             continue;
         }
         if (home->renamed & (1ul << f)) {

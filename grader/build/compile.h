@@ -44,8 +44,10 @@ typedef struct {
     int warnings, errors;
     char libraryPath[BUILD_PATH_LIMIT];  /* the library to load; empty if none */
     SymbolTable symbols;                 /* of the student's object */
-    unsigned long renamed;               /* bit per FunctionId recompiled under another name */
-    char renamedNames[BUILD_REASON_LIMIT]; /* every name renamed, provided ones too, for the report */
+    unsigned long renamed;               /* bit per FunctionId recompiled under another name: its type differs */
+    char renamedNames[BUILD_REASON_LIMIT]; /* every such name, provided ones too, for the report */
+    unsigned long madeStatic;            /* bit per FunctionId the file declares static */
+    char staticNames[BUILD_REASON_LIMIT];
     int definesMain;
     char undefinedNames[BUILD_REASON_LIMIT]; /* names it uses that nothing defines */
     double seconds;

@@ -8,7 +8,16 @@
 #include <math.h>
 #include "generate.h"
 
-typedef enum { RAYS_RIGHT, RAYS_MIRRORED, RAYS_UNNORMALIZED, RAYS_UNSCALED, RAYS_SWAPPED, RAYS_OFF_BY_ONE } RaySet;
+typedef enum {
+    RAYS_RIGHT,
+    RAYS_MIRRORED,
+    RAYS_UNNORMALIZED,
+    RAYS_UNSCALED,
+    RAYS_SWAPPED,
+    RAYS_OFF_BY_ONE,
+    RAYS_START_VIEWPLANE, /* viewplaneDir taken as the start's (-1, 0), not read */
+    RAYS_START_FACING     /* playerDir taken as the start's (0, 1), not read */
+} RaySet;
 
 /* The rays a solution (or a known mistake, by `kind`) gives for these globals. */
 static Interval *rayAnswer(Arena *arena, const ProbeCase *input, RaySet kind)
@@ -36,6 +45,12 @@ static Interval *rayAnswer(Arena *arena, const ProbeCase *input, RaySet kind)
         case RAYS_OFF_BY_ONE:
             ray = oracleRayDirection(player, right, distance, n + 1);
             break;
+        case RAYS_START_VIEWPLANE:
+            ray = oracleRayDirection(player, vec2(-1, 0), distance, n);
+            break;
+        case RAYS_START_FACING:
+            ray = oracleRayDirection(vec2(0, 1), right, distance, n);
+            break;
         default:
             ray = oracleRayDirection(player, right, distance, n);
             break;
@@ -46,12 +61,19 @@ static Interval *rayAnswer(Arena *arena, const ProbeCase *input, RaySet kind)
     return answer;
 }
 
-/* The kit carries the two commonest mistakes only: each is 1280 numbers a case. */
-static void expectRays(Arena *arena, TestCase *test, int publicOnly)
+/*
+ * The kit carries the two commonest mistakes only: each is 1280 numbers a
+ * case. With viewplaneDir reversed, rays that look mirrored are rays that
+ * ignore which way viewplaneDir points, and the hint says so.
+ */
+static void expectRays(Arena *arena, TestCase *test, int publicOnly, int mirroredCamera)
 {
     addAccepted(&test->expect, rayAnswer(arena, &test->input, RAYS_RIGHT));
     addMistake(&test->expect, rayAnswer(arena, &test->input, RAYS_MIRRORED),
-               "rays are mirrored: check the sign of (VIEWPLANE_LENGTH / 2 - n), and that vn is subtracted from vdd");
+               mirroredCamera ? "your rays ignore which way viewplaneDir points: build each ray from both playerDir "
+                                "and viewplaneDir, as vdd - vn, not from playerDir alone"
+                              : "rays are mirrored: check the sign of (VIEWPLANE_LENGTH / 2 - n), and that vn is "
+                                "subtracted from vdd");
     addMistake(&test->expect, rayAnswer(arena, &test->input, RAYS_UNNORMALIZED),
                "normalize each ray: rays[n].vec must be a unit vector");
     if (publicOnly)
@@ -62,6 +84,10 @@ static void expectRays(Arena *arena, TestCase *test, int publicOnly)
                "playerDir and viewplaneDir are swapped: vdd runs along playerDir, vn along viewplaneDir");
     addMistake(&test->expect, rayAnswer(arena, &test->input, RAYS_OFF_BY_ONE),
                "the rays are one off: ray n uses (VIEWPLANE_LENGTH / 2 - n), for n from 0 to VIEWPLANE_LENGTH - 1");
+    addMistake(&test->expect, rayAnswer(arena, &test->input, RAYS_START_VIEWPLANE),
+               "read viewplaneDir: these rays use (-1, 0), the start's, whatever the camera");
+    addMistake(&test->expect, rayAnswer(arena, &test->input, RAYS_START_FACING),
+               "read playerDir: these rays use (0, 1), the start's, whatever the camera");
 }
 
 static void describeGlobals(Arena *arena, TestCase *test)
@@ -90,7 +116,7 @@ void addRayDirectionChecks(Generator *g)
     TestCase *test = &check->cases[0];
     baseCase(&test->input);
     describeGlobals(arena, test);
-    expectRays(arena, test, g->publicOnly);
+    expectRays(arena, test, g->publicOnly, 0);
 
     check = beginCheck(g, "rayinit.random", "initializeRayDirections follows any camera and viewplane distance",
                        FN_RAY_DIRECTIONS, ASPECT_RAYS, 2, NULL, NULL, 10, 3);
@@ -98,7 +124,7 @@ void addRayDirectionChecks(Generator *g)
         test = &check->cases[i];
         randomCamera(&g->random, &test->input, 0);
         describeGlobals(arena, test);
-        expectRays(arena, test, g->publicOnly);
+        expectRays(arena, test, g->publicOnly, 0);
     }
 
     check = beginCheck(g, "rayinit.mirrored-camera",
@@ -109,7 +135,7 @@ void addRayDirectionChecks(Generator *g)
         test = &check->cases[i];
         randomCamera(&g->random, &test->input, 1);
         describeGlobals(arena, test);
-        expectRays(arena, test, g->publicOnly);
+        expectRays(arena, test, g->publicOnly, 1);
     }
 
     check = beginCheck(g, "rayinit.z", "initializeRayDirections gives every ray z = 1", FN_RAY_DIRECTIONS,

@@ -71,11 +71,14 @@ static void expectStep(Arena *arena, const StepFunction *f, TestCase *test)
                    arenaPrintf(arena, "a ray going %s first meets %s + WALL_SIZE", f->vertical ? "east" : "south",
                                f->vertical ? "westX" : "northY"));
     }
-    const char *axis = f->vertical ? "x" : "y";
+    /* One text for every case, so that the hint that fits the most failures can be found. */
     addMistake(&test->expect, stepAnswer(arena, oracleReciprocalProjection(acrossVector(f, across(f, ray, start, 1)), ray)),
-               arenaPrintf(arena, "choose S by the sign of rayVec.%s: the ray goes %s", axis,
-                           f->vertical ? (ray.x < 0 ? "west (rayVec.x < 0)" : "east (rayVec.x >= 0)")
-                                       : (ray.y < 0 ? "north (rayVec.y < 0)" : "south (rayVec.y >= 0)")));
+               !f->initial ? (f->vertical ? "S points the way the ray goes: -WALL_SIZE in x when rayVec.x < 0"
+                                          : "S points the way the ray goes: -WALL_SIZE in y when rayVec.y < 0")
+               : f->vertical ? "choose S by the sign of rayVec.x: the first line is westX going west (rayVec.x < 0), "
+                               "westX + WALL_SIZE going east"
+                             : "choose S by the sign of rayVec.y: the first line is northY going north (rayVec.y < 0), "
+                               "northY + WALL_SIZE going south");
     addMistake(&test->expect, stepAnswer(arena, oracleProjection(s, ray)), "the step must use the reciprocal projection");
     addMistake(&test->expect, stepAnswer(arena, s),
                arenaPrintf(arena, "S only crosses to the line; stretch it along the ray with "

@@ -310,3 +310,22 @@ void describeValues(Aspect aspect, const double *values, int focus, char *out, s
     formatText(out, size, "%s", text.data ? text.data : "");
     textFree(&text);
 }
+
+static int isFree(Interval interval)
+{
+    return isinf(interval.low) && interval.low < 0 && isinf(interval.high) && interval.high > 0;
+}
+
+void describeExpected(Aspect aspect, const Interval *intervals, int focus, char *out, size_t size)
+{
+    int count = aspectSize(aspect);
+    double values[2 * VIEWPLANE_LENGTH];
+    midpoints(intervals, count, values);
+    if (aspect == ASPECT_PLAYER_DIRECTIONS && (isFree(intervals[0]) || isFree(intervals[2]))) {
+        int player = !isFree(intervals[0]);
+        formatText(out, size, "%s = (%.6g, %.6g)", player ? "playerDir" : "viewplaneDir", values[player ? 0 : 2],
+                   values[player ? 1 : 3]);
+        return;
+    }
+    describeValues(aspect, values, focus, out, size);
+}

@@ -86,6 +86,9 @@ void addMistake(Expectation *expect, Interval *values, const char *hint);
  * The midpoint of each interval describes an expected answer.
  */
 void describeValues(Aspect aspect, const double *values, int focus, char *text, size_t size);
+
+/* Describes an accepted answer; parts it leaves free (any number at all) are left out. */
+void describeExpected(Aspect aspect, const Interval *intervals, int focus, char *text, size_t size);
 void midpoints(const Interval *intervals, int count, double *values);
 
 /* The first index where values leave the intervals, grouped as the aspect displays them. */

@@ -22,50 +22,84 @@ double roundMarks(double marks)
 }
 
 /* "expected A (or B, or C: more than one answer is right here)". */
-static void describeAccepted(const Check *check, const Expectation *expect, int focus, Text *text, Arena *arena)
+static void describeAccepted(const Check *check, const Expectation *expect, int focus, Text *text)
 {
-    int size = aspectSize(check->aspect);
-    double *values = arenaAlloc(arena, sizeof(double) * (size_t)size);
     char words[600];
     for (int i = 0; i < expect->accepted; i++) {
-        midpoints(expect->answers[i], size, values);
-        describeValues(check->aspect, values, focus, words, sizeof words);
+        describeExpected(check->aspect, expect->answers[i], focus, words, sizeof words);
         textPrintf(text, "%s%s", i == 0 ? "" : i == 1 ? " (or " : ", or ", words);
     }
-    if (expect->accepted > 1)
+    if (expect->accepted > 1 && (check->aspect == ASPECT_HIT || check->aspect == ASPECT_HIT_TYPE))
         textAppend(text, ": the ray passes so close to a corner or an edge that each is right)");
+    else if (expect->accepted > 1)
+        textAppend(text, ": each is right here)");
 }
 
 static const char *describeFailure(const Check *check, const TestCase *test, const CaseOutcome *outcome,
-                                   const double *values, const char **hint, Arena *arena)
+                                   const double *values, const char *hint, Arena *arena)
 {
     Text text = {0};
     textPrintf(&text, "input: %s\n", test->description ? test->description : "(see the check)");
     if (outcome->status != CASE_ANSWERED) {
         textPrintf(&text, "%s", outcome->note ? outcome->note : "no answer");
-        *hint = NULL;
     } else {
         int focus = test->expect.accepted ? firstMisfit(check->aspect, test->expect.answers[0], values) : 0;
         char got[600];
         describeValues(check->aspect, values, focus, got, sizeof got);
         textAppend(&text, "expected ");
-        describeAccepted(check, &test->expect, focus, &text, arena);
+        describeAccepted(check, &test->expect, focus, &text);
         textPrintf(&text, ", got %s", got);
-        *hint = matchMistake(&test->expect, check->aspect, values);
-        if (!*hint)
-            *hint = check->hint;
-        if (*hint)
-            textPrintf(&text, "\nhint: %s", *hint);
     }
+    if (hint)
+        textPrintf(&text, "\nhint: %s", hint);
     const char *message = arenaStrdup(arena, text.data);
     textFree(&text);
     return message;
 }
 
+/* How one case went: whether it failed, and every known mistake its answer fits. */
+typedef struct {
+    int failed;
+    int hintCount;
+    const char *hints[MAX_MISTAKES];
+} Verdict;
+
+static int fitsHint(const Verdict *verdict, const char *hint)
+{
+    for (int h = 0; hint && h < verdict->hintCount; h++)
+        if (strcmp(verdict->hints[h], hint) == 0)
+            return 1;
+    return 0;
+}
+
+/* The hint that fits the most failed cases (the first such, on a tie), or NULL if none fits any. */
+static const char *bestHint(const Verdict *verdicts, int count, int *fits)
+{
+    const char *best = NULL;
+    *fits = 0;
+    for (int i = 0; i < count; i++)
+        for (int h = 0; h < verdicts[i].hintCount; h++) {
+            int matches = 0;
+            for (int k = 0; k < count; k++)
+                matches += fitsHint(&verdicts[k], verdicts[i].hints[h]);
+            if (matches > *fits) {
+                *fits = matches;
+                best = verdicts[i].hints[h];
+            }
+        }
+    return best;
+}
+
+/*
+ * Judges every case, then words the failure: the hint that explains the most
+ * failed cases (one mistake can look like another on some cases), shown on
+ * the first case it explains.
+ */
 static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckResult *result, Arena *arena)
 {
     int size = aspectSize(check->aspect);
     double *values = arenaAlloc(arena, sizeof(double) * (size_t)size);
+    Verdict *verdicts = arenaAlloc(arena, sizeof(Verdict) * (size_t)(check->caseCount + 1));
     int failures = 0;
     result->total = check->caseCount;
     for (int i = 0; i < check->caseCount; i++) {
@@ -75,17 +109,36 @@ static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckRes
         if (outcome->status == CASE_ANSWERED) {
             observe(check->aspect, &test->input, &outcome->result, outcome->rays, values);
             accepted = answerAccepted(&test->expect, check->aspect, values);
+            for (int m = 0; !accepted && m < test->expect.mistakeCount; m++)
+                if (valuesFit(test->expect.mistakes[m].values, values, size))
+                    verdicts[i].hints[verdicts[i].hintCount++] = test->expect.mistakes[m].hint;
         }
-        if (accepted) {
-            result->passedCases++;
-        } else if (failures++ == 0) {
-            result->message = describeFailure(check, test, outcome, values, &result->hint, arena);
-        }
+        verdicts[i].failed = !accepted;
+        result->passedCases += accepted;
+        failures += !accepted;
     }
     result->passed = result->total > 0 && result->passedCases == result->total;
-    if (failures > 1 || (failures == 1 && result->total > 1))
-        result->message = arenaPrintf(arena, "%s\n(%d of %d cases failed; this is the first)", result->message,
-                                      failures, result->total);
+    if (!failures)
+        return;
+    int fits;
+    const char *hint = bestHint(verdicts, check->caseCount, &fits);
+    int shown = -1;
+    for (int i = 0; i < check->caseCount && shown < 0; i++)
+        if (verdicts[i].failed && (!hint || fitsHint(&verdicts[i], hint)))
+            shown = i;
+    const CaseOutcome *outcome = &outcomes[shown];
+    /* Skipped cases say why themselves; a crash or a wrong answer gets the check's own advice. */
+    if (!hint && outcome->status != CASE_NOT_RUN)
+        hint = check->hint;
+    if (outcome->status == CASE_ANSWERED)
+        observe(check->aspect, &check->cases[shown].input, &outcome->result, outcome->rays, values);
+    result->hint = hint;
+    result->message = describeFailure(check, &check->cases[shown], outcome, values, hint, arena);
+    if (result->total > 1 && fits && fits < failures)
+        result->message = arenaPrintf(arena, "%s\n(%d of %d cases failed; the hint fits %d of them)", result->message,
+                                      failures, result->total, fits);
+    else if (result->total > 1)
+        result->message = arenaPrintf(arena, "%s\n(%d of %d cases failed)", result->message, failures, result->total);
 }
 
 /* Runs or refuses every case of the checks of one function. */

@@ -78,6 +78,9 @@ static void writeFiles(const GradeResult *result, const TextReportOptions *optio
         if (file->undefinedNames[0])
             textPrintf(out, "               uses %s, which neither the kit nor the C library defines: "
                             "a function that uses it cannot work\n", file->undefinedNames);
+        if (file->staticNames[0])
+            textPrintf(out, "               declares %s static, which the kit's headers do not: only code in "
+                            "the same file can call it\n", file->staticNames);
         if (file->renamedNames[0])
             textPrintf(out, "               declares %s with a different signature from the kit's headers\n",
                        file->renamedNames);

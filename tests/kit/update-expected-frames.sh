@@ -19,6 +19,8 @@ if [ -z "${RAYCASTER:-}" ]; then
     stale=$(find skeleton reference -name '*.[ch]' -newer "$viewer" | head -n 1)
     [ -z "$stale" ] || { echo "update-expected-frames: $stale is newer than $viewer; run make first" >&2; exit 1; }
 fi
+python=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null) && [ -n "$python" ] ||
+    { echo "update-expected-frames: python3 is not installed" >&2; exit 1; }
 rm -rf "$out"
 mkdir -p "$out" || exit 1
 
@@ -37,7 +39,7 @@ while IFS= read -r line || [ -n "$line" ]; do
     shift 3
     png="$out/$name.png"
     "$viewer" --png "$png" "$@" || { echo "update-expected-frames: $name: $viewer --png $png $* failed" >&2; exit 1; }
-    result=$(python3 tests/kit/png_pixels.py "$png") || { echo "update-expected-frames: $result" >&2; exit 1; }
+    result=$("$python" tests/kit/png_pixels.py "$png") || { echo "update-expected-frames: $result" >&2; exit 1; }
     set -- $line
     shift 3
     sum=${result%% *}

@@ -9,11 +9,13 @@
 # the checker fails on copies with each kind of drift put in on purpose.
 # KIT_SPEC=path/to/SPEC.md also checks the list against the contract's text.
 . tests/suites/lib.sh
+# The interpreter itself, not a wrapper that looks it up on every call (a pyenv shim costs a second under load).
+python=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null) && [ -n "$python" ] || fail "python3 is not installed"
 
 spec_args=""
 [ -n "${KIT_SPEC:-}" ] && spec_args="--spec $KIT_SPEC"
 # shellcheck disable=SC2086
-expect_status 0 python3 tests/kit/check_drift.py --grader-table grader/core/functions.c $spec_args
+expect_status 0 "$python" tests/kit/check_drift.py --grader-table grader/core/functions.c $spec_args
 printf '%s\n' "$OUT" | sed 's/^/    /'
 [ "$(printf '%s\n' "$OUT" | grep -c '^ok ')" -ge 21 ] || fail "check_drift.py made fewer checks than expected"
 ok "check_drift.py: skeleton and reference agree$([ -n "$spec_args" ] && echo ", and with $KIT_SPEC")"
@@ -27,7 +29,7 @@ fresh() {
 }
 # edit FILE PYTHON-EXPRESSION: rewrites FILE's text s with the expression's value.
 edit() {
-    python3 -c 'import sys
+    "$python" -c 'import sys
 path = sys.argv[1]
 s = open(path).read()
 t = eval(sys.argv[2])
@@ -37,7 +39,7 @@ open(path, "w").write(t)' "$scratchdir/copy/$1" "$2" || fail "cannot edit $1"
 }
 # catches WHAT PHRASE: check_drift.py on the copy fails, saying PHRASE.
 catches() {
-    expect_status 1 python3 tests/kit/check_drift.py --root "$scratchdir/copy"
+    expect_status 1 "$python" tests/kit/check_drift.py --root "$scratchdir/copy"
     expect_output "$2"
     ok "check_drift.py catches $1"
 }
@@ -74,5 +76,5 @@ catches "a reference file that is the skeleton's" "the reference's body of homog
 fresh
 edit reference/player.c 's.replace("/*\n * rotatePlayer", "/* Takes nothing; returns two. */\nstatic int two(void)\n{\n    return 2;\n}\n\n/*\n * rotatePlayer", 1)'
 edit reference/player.c 's.replace("    matrixVectorMultiply(rotMatrix, &viewplaneDir);\n", "    matrixVectorMultiply(rotMatrix, &viewplaneDir);\n    (void)two();\n", 1)'
-expect_status 0 python3 tests/kit/check_drift.py --root "$scratchdir/copy"
+expect_status 0 "$python" tests/kit/check_drift.py --root "$scratchdir/copy"
 ok "check_drift.py allows a static helper of the reference's own, and any body"

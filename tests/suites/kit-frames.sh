@@ -5,6 +5,8 @@
 # pixels must hash to the stored checksum. After a deliberate rendering
 # change, tests/kit/update-expected-frames.sh rewrites the checksums.
 . tests/suites/lib.sh
+# The interpreter itself, not a wrapper that looks it up on every call (a pyenv shim costs a second under load).
+python=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null) && [ -n "$python" ] || fail "python3 is not installed"
 
 viewer=build/reference/raycaster
 list=tests/kit/expected-frames.txt
@@ -29,7 +31,7 @@ while IFS= read -r line || [ -n "$line" ]; do
     expect_status 0 "$viewer" --png "$scratchdir/$name-2.png" "$@"
     cmp -s "$scratchdir/$name-1.png" "$scratchdir/$name-2.png" ||
         fail "$name: two runs of '$viewer --png FILE $*' wrote different files ($scratchdir/$name-1.png, $scratchdir/$name-2.png)"
-    result=$(python3 tests/kit/png_pixels.py --size "$size" "$scratchdir/$name-1.png") ||
+    result=$("$python" tests/kit/png_pixels.py --size "$size" "$scratchdir/$name-1.png") ||
         fail "$name: the PNG does not decode: $result"
     actual=${result%% *}
     [ "$actual" = "$stored" ] ||

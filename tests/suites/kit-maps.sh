@@ -5,6 +5,8 @@
 # map with comments, blank lines, trailing blanks and CRLF line ends load and
 # render.
 . tests/suites/lib.sh
+# The interpreter itself, not a wrapper that looks it up on every call (a pyenv shim costs a second under load).
+python=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null) && [ -n "$python" ] || fail "python3 is not installed"
 
 viewer=build/reference/raycaster
 maps=tests/maps
@@ -55,11 +57,11 @@ expect_output "playerPos 480.0000 160.0000"
 for view in scene map both; do
     expect_status 0 "$viewer" --map $maps/good-custom.txt --view $view --keys wwwwwaaaaa \
         --png "$scratchdir/custom-$view.png"
-    OUT=$(python3 tests/kit/png_pixels.py "$scratchdir/custom-$view.png") || fail "custom map, $view: $OUT"
+    OUT=$("$python" tests/kit/png_pixels.py "$scratchdir/custom-$view.png") || fail "custom map, $view: $OUT"
 done
 expect_status 0 "$viewer" --png "$scratchdir/default-both.png"
-custom=$(python3 tests/kit/png_pixels.py "$scratchdir/custom-both.png") || fail "$custom"
-default=$(python3 tests/kit/png_pixels.py "$scratchdir/default-both.png") || fail "$default"
+custom=$("$python" tests/kit/png_pixels.py "$scratchdir/custom-both.png") || fail "$custom"
+default=$("$python" tests/kit/png_pixels.py "$scratchdir/default-both.png") || fail "$default"
 [ "${custom%% *}" != "${default%% *}" ] || fail "the custom map drew the same frame as the built-in map"
 ok "$maps/good-custom.txt loads (player at 480,160) and renders every view, unlike the built-in map"
 

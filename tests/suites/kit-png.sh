@@ -4,6 +4,8 @@
 # expected pixels and checks the encoder's error paths; tests/png_decode.py
 # decodes every image independently of the C code and compares the pixels.
 . tests/suites/lib.sh
+# The interpreter itself, not a wrapper that looks it up on every call (a pyenv shim costs a second under load).
+python=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null) && [ -n "$python" ] || fail "python3 is not installed"
 
 cc=${CC:-cc}
 scratchdir=$(scratch kit-png)
@@ -25,15 +27,15 @@ count=$(ls "$images"/*.png | wc -l)
 others=$(find "$images" -type f ! -name '*.png' ! -name '*.rgb')
 [ -z "$others" ] || fail "png_roundtrip left other files behind: $others"
 
-expect_status 0 python3 tests/png_decode.py "$images"
+expect_status 0 "$python" tests/png_decode.py "$images"
 printf '%s\n' "$OUT" | sed 's/^/    /'
 printf '%s\n' "$OUT" | grep -q '^FAIL' && fail "png_decode.py: $OUT"
 [ "$(printf '%s\n' "$OUT" | grep -c '^ok ')" -eq "$count" ] || fail "png_decode.py did not check all $count images"
 ok "png_decode.py decoded all $count images back to the pixels they were made from"
 
 # tests/kit/png_pixels.py (which the frame checksums use) agrees with the .rgb files.
-hashes=$(python3 tests/kit/png_pixels.py "$images"/*.png) || fail "png_pixels.py: $hashes"
-mismatches=$(printf '%s\n' "$hashes" | python3 -c '
+hashes=$("$python" tests/kit/png_pixels.py "$images"/*.png) || fail "png_pixels.py: $hashes"
+mismatches=$(printf '%s\n' "$hashes" | "$python" -c '
 import hashlib, sys
 for line in sys.stdin:
     digest, size, png = line.split()
@@ -49,13 +51,13 @@ ok "tests/kit/png_pixels.py hashes every image to the hash of its expected pixel
 bad=$scratchdir/corrupt
 mkdir -p "$bad" || fail "cannot make $bad"
 cp "$images/noise_97x31.png" "$images/noise_97x31.rgb" "$bad/" || fail "cannot copy the noise image"
-python3 - "$bad/noise_97x31.rgb" <<'PY' || fail "cannot corrupt the .rgb file"
+"$python" - "$bad/noise_97x31.rgb" <<'PY' || fail "cannot corrupt the .rgb file"
 import sys
 path = sys.argv[1]
 data = bytearray(open(path, "rb").read())
 data[8 + 100] ^= 0xFF
 open(path, "wb").write(bytes(data))
 PY
-expect_status 1 python3 tests/png_decode.py "$bad"
+expect_status 1 "$python" tests/png_decode.py "$bad"
 expect_output "FAIL noise_97x31"
 ok "png_decode.py reports an image whose pixels differ (${OUT#FAIL })"

@@ -5,6 +5,8 @@
 # crashing; and skeleton/ alone, copied to a scratch folder with nothing else
 # of the repository, builds ./raycaster with `make` and renders too.
 . tests/suites/lib.sh
+# The interpreter itself, not a wrapper that looks it up on every call (a pyenv shim costs a second under load).
+python=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null) && [ -n "$python" ] || fail "python3 is not installed"
 
 viewer=build/skeleton/raycaster
 [ -x "$viewer" ] || fail "no $viewer; run make first"
@@ -26,7 +28,7 @@ renders() {
                 expect_status 0 "$1" --png "$png" --view $view --keys "$keys"
             fi
             if [ "${3:-}" = decode ]; then
-                result=$(python3 tests/kit/png_pixels.py --size $size "$png") || fail "$2, --view $view: $result"
+                result=$("$python" tests/kit/png_pixels.py --size $size "$png") || fail "$2, --view $view: $result"
             fi
         done
         ok "$2: --view $view renders${3:+ a $size PNG} plain, after a key script, and with --ray-scale 50"

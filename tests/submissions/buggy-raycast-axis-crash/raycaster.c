@@ -101,9 +101,12 @@ Vector3f findHorizontalRayStepVector(Vector3f rayVec)
  * The cell just beyond a vertical crossing, found by nudging the crossing
  * point RAY_EPS across the line. The mistake of this sample: only the column
  * is checked against the map, on the belief that a vertical crossing no
- * further than hray is always inside the map. But the first crossing is
- * looked up before that length test, and for a ray straight north or south it
- * is huge (MAKE_NONZERO), so its row is far outside WORLD_GRID.
+ * further than hray is always inside the map. But each crossing is looked up
+ * before that length test. On a slanted ray the crossing looked up last is at
+ * most one step past hray, so its row is at worst a little off the map (a read
+ * next to WORLD_GRID that cannot change the answer, since hray is shorter).
+ * On a ray straight north or south the first step is huge (MAKE_NONZERO), so
+ * the row is far outside WORLD_GRID and the read crashes.
  */
 static int wallBeyondVerticalCrossing(Vector3f rayStart, Vector3f toCrossing, Vector3f rayDir)
 {
