@@ -78,6 +78,8 @@ $(BUILD)/grader/reference/%.o: reference/%.c
 PROBE_OBJECTS := $(BUILD)/grader/probe/probe.o $(BUILD)/grader/sandbox/seccomp.o $(BUILD)/grader/core/functions.o \
                  $(BUILD)/engine/globals.o $(BUILD)/engine/grid.o $(BUILD)/engine/linalg_given.o
 PROBE_LDFLAGS := -rdynamic -Wl,--gc-sections -Wl,-z,lazy -Wl,--unresolved-symbols=ignore-in-object-files
+# libdl only where the C library lacks dlopen (glibc before 2.34); libm always, for the student's code.
+PROBE_LIBRARIES := -Wl,--as-needed -ldl -Wl,--no-as-needed -lm
 REFERENCE_PROBE_OBJECTS := $(GRADED_FILES:%=$(BUILD)/grader/reference/%.o)
 
 FUNCTIONS_linalg := homogeneousVectorSubtract homogeneousVectorScale normalizeHomogeneousVector \
@@ -96,7 +98,7 @@ $(BUILD)/grader/without/$(1)/$(2).o: $(BUILD)/grader/reference/$(2).o $(UNDEFINE
 $(BUILD)/grader/probes/$(1): $(PROBE_OBJECTS) $(BUILD)/grader/without/$(1)/$(2).o \
                              $(filter-out $(BUILD)/grader/reference/$(2).o,$(REFERENCE_PROBE_OBJECTS))
 	@mkdir -p $$(@D)
-	$(CC) $(PROBE_LDFLAGS) -o $$@ $$^ -ldl -lm
+	$(CC) $(PROBE_LDFLAGS) -o $$@ $$^ $(PROBE_LIBRARIES)
 
 PROBES += $(BUILD)/grader/probes/$(1)
 endef
@@ -118,7 +120,7 @@ SKELETON_LIBRARIES := $(STUDENT_FILES:%=$(BUILD)/grader/skeleton/%.so)
 RENDER_PROBE := $(BUILD)/grader/render-probe
 RENDER_ENGINE := $(filter-out $(BUILD)/engine/main.o $(BUILD)/engine/terminal.o $(BUILD)/engine/png.o,$(ENGINE_OBJECTS))
 $(RENDER_PROBE): $(BUILD)/grader/compare/render_probe.o $(BUILD)/grader/sandbox/seccomp.o $(RENDER_ENGINE)
-	$(CC) $(PROBE_LDFLAGS) -o $@ $^ -ldl -lm
+	$(CC) $(PROBE_LDFLAGS) -o $@ $^ $(PROBE_LIBRARIES)
 
 $(BUILD)/grader/reference-libs/%.o: reference/%.c
 	@mkdir -p $(@D)

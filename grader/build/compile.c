@@ -48,6 +48,8 @@ typedef struct {
     Build *build;
     char compiler[BUILD_PATH_LIMIT];
     const char *readable[24];
+    char resolved[24][PATH_MAX]; /* readable[], each resolved once (checking includes resolves a lot) */
+    int resolvedCount;
     char environment[4][BUILD_PATH_LIMIT + 16];
     char *envp[5];
 } Builder;
@@ -113,13 +115,16 @@ static void listReadablePaths(Builder *builder)
     if (builder->options->compatDir)
         builder->readable[count++] = builder->options->compatDir;
     builder->readable[count] = NULL;
+    builder->resolvedCount = 0;
+    for (int i = 0; i < count; i++)
+        if (realpath(builder->readable[i], builder->resolved[builder->resolvedCount]))
+            builder->resolvedCount++;
+    if (realpath(builder->build->workDir, builder->resolved[builder->resolvedCount]))
+        builder->resolvedCount++;
 }
 
-static int underDirectory(const char *path, const char *dir)
+static int underDirectory(const char *path, const char *resolvedDir)
 {
-    char resolvedDir[PATH_MAX];
-    if (!realpath(dir, resolvedDir))
-        return 0;
     size_t length = strlen(resolvedDir);
     return strncmp(path, resolvedDir, length) == 0 && (path[length] == '/' || path[length] == '\0');
 }
@@ -127,10 +132,8 @@ static int underDirectory(const char *path, const char *dir)
 /* TRUE if the compiler may legitimately have read this (resolved) path. */
 static int readableByCompiler(const Builder *builder, const char *path)
 {
-    if (underDirectory(path, builder->build->workDir))
-        return 1;
-    for (int i = 0; builder->readable[i]; i++)
-        if (underDirectory(path, builder->readable[i]))
+    for (int i = 0; i < builder->resolvedCount; i++)
+        if (underDirectory(path, builder->resolved[i]))
             return 1;
     return 0;
 }
