@@ -22,6 +22,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 /* The filtered data is indexed with int32_t positions in the LZ77 tables. */
@@ -1092,6 +1093,19 @@ int pngWrite(const char *path, const uint32_t *abgr, int width, int height)
     png = pngEncode(abgr, width, height, &size);
     if (!png)
         return -1; /* errno is EINVAL or ENOMEM */
+    /* The rename trick suits a regular file (or none yet). A symbolic link, a
+       pipe or a device is written through instead: renaming over it would
+       replace the link or the node itself. */
+    struct stat status;
+    if (lstat(path, &status) == 0 && !S_ISREG(status.st_mode)) {
+        error = writeWholeFile(path, png, size);
+        free(png);
+        if (error != 0) {
+            errno = error;
+            return -1;
+        }
+        return 0;
+    }
     temporary = temporaryPathFor(path);
     error = temporary ? writeWholeFile(temporary, png, size) : ENOMEM;
     if (error == 0) {

@@ -100,7 +100,11 @@ int readKeyFrame(const char *script, size_t *cursor, FrameControls *frame, char 
     while (script[at] != ']') {
         if (script[at] == '\0')
             return refuseKey(script, open, error, errorSize);
-        if (script[at] == '[' || !addKey(frame, script[at]))
+        if (script[at] == '[') {
+            snprintf(error, errorSize, "--keys: '[' at position %zu opens a group inside a group", at + 1);
+            return -1;
+        }
+        if (!addKey(frame, script[at]))
             return refuseKey(script, at, error, errorSize);
         at++;
     }

@@ -117,3 +117,15 @@ if [ "$(id -u)" -ne 0 ]; then
 else
     ok "(running as root: the read-only directory check is skipped, root may write there)"
 fi
+
+# --png through a symbolic link writes the link's target and keeps the link; a pipe is written, not replaced.
+ln -s target.png "$scratchdir/link.png" || fail "cannot make a link"
+expect_status 0 "$viewer" --png "$scratchdir/link.png"
+[ -L "$scratchdir/link.png" ] && [ -s "$scratchdir/target.png" ] || fail "--png replaced the symbolic link"
+mkfifo "$scratchdir/pipe" || fail "cannot make a pipe"
+cat "$scratchdir/pipe" >"$scratchdir/from-pipe.png" &
+reader=$!
+expect_status 0 "$viewer" --png "$scratchdir/pipe"
+wait $reader
+[ -p "$scratchdir/pipe" ] && [ -s "$scratchdir/from-pipe.png" ] || fail "--png replaced the pipe"
+ok "--png writes through a symbolic link or a pipe instead of replacing it"

@@ -130,7 +130,8 @@ bad "ww[wa" "'[' at position 3 is never closed"
 bad "w]" "']' at position 2 closes nothing"
 # A nested '[' is refused at its position. (The engine words it "is never
 # closed", which is wrong for [w[a]]; reported, not asserted.)
-bad "[w[a]]" "'[' at position 3"
+
+bad "[w[a]]" "'[' at position 3 opens a group inside a group"
 bad "[wq]" "'q' at position 3 is not a key"
 bad "w w" "byte 0x20 at position 2 is not a key"
 expect_status 2 "$viewer" --keys x --print-state
