@@ -209,37 +209,6 @@ static void listChecks(const CheckSet *set)
     }
 }
 
-/* Writes every report of one submission into a folder, each file atomically. */
-static int writeReportFolder(const GradeResult *result, const char *dir, char *error, size_t errorSize)
-{
-    if (makeDirectories(dir) != 0) {
-        formatText(error, errorSize, "%s: cannot make the folder: %s", dir, strerror(errno));
-        return -1;
-    }
-    TextReportOptions plain = {0, 0, 0, "grade --compare DIR --out OUT"};
-    static const char *const names[] = {"report.txt", "result.json", "results.json", "marks.txt"};
-    for (int i = 0; i < 4; i++) {
-        Text out = {0};
-        if (i == 0)
-            writeTextReport(result, &plain, &out);
-        else if (i == 1)
-            writeJsonReport(result, &out);
-        else if (i == 2)
-            writeGradescopeReport(result, &out);
-        else
-            writeMarksRecord(result, &out);
-        char path[4200];
-        formatText(path, sizeof path, "%s/%s", dir, names[i]);
-        int failed = writeFileAtomically(path, out.data, out.length);
-        textFree(&out);
-        if (failed) {
-            formatText(error, errorSize, "cannot write %s: %s", path, strerror(errno));
-            return -1;
-        }
-    }
-    return 0;
-}
-
 static int writeResult(const GradeResult *result, const Options *options)
 {
     Text out = {0};
@@ -313,7 +282,7 @@ int main(int argc, char **argv)
         status = writePublicVectors(options.vectorsPath, &set, &grade, root, error, sizeof error);
     } else if (options.batchDir) {
         BatchOptions batch = {options.batchDir, options.outDir, options.jobs, options.force, options.seed,
-                              options.schemePath, argv[0]};
+                              options.schemePath};
         status = runBatch(&batch, &set, &grade, error, sizeof error);
     } else if (options.compareDir) {
         CompareOptions compare = {options.compareDir, options.outDir, options.keys, options.mapPath, here};

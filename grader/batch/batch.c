@@ -2,9 +2,10 @@
  * batch.c - grading every submission in a folder, several at a time, into a
  * folder of reports, a marks spreadsheet and a summary.
  *
- * Each submission is graded by a worker: this same program run on that one
- * folder with --report-dir, so that whatever goes wrong while grading one
- * student (in the grader itself, even) stays with that student. Every file
+ * Each submission is graded by a worker: a child of this process (sharing
+ * the checks it has made) that grades that one folder and writes its
+ * reports, so that whatever goes wrong while grading one student (in the
+ * grader itself, even) stays with that student. Every file
  * is written atomically, and a submission's fingerprint (its files, the seed,
  * the scheme and the grader) is written last, so a batch killed at any moment
  * is completed by running it again: what is graded and unchanged is skipped.
@@ -24,6 +25,7 @@
 #include <unistd.h>
 #include "batch.h"
 #include "files.h"
+#include "reports.h"
 #include "text.h"
 
 #define WORKER_SECONDS 240.0 /* a worker is the grader itself; this only guards against a grader bug */
@@ -46,6 +48,7 @@ typedef struct {
 typedef struct {
     const BatchOptions *options;
     const CheckSet *set;
+    const GradeOptions *grade;
     Entry *entries;
     int count;
     int running, finished, upToDate;
@@ -179,24 +182,29 @@ static int isUpToDate(const Entry *entry)
     return current;
 }
 
+/* In the worker: grades one submission into its folder; never returns. */
+static void gradeInWorker(Batch *batch, Entry *entry)
+{
+    Arena arena = {0};
+    GradeResult result;
+    char error[1024];
+    int status = gradeSubmission(entry->source, batch->set, batch->grade, batch->options->seed, &result, &arena, error,
+                                 sizeof error);
+    if (status == 0) {
+        result.submission = entry->name;
+        status = writeReportFolder(&result, entry->out, error, sizeof error);
+        freeGradeResult(&result);
+    }
+    if (status != 0)
+        fprintf(stderr, "%s\n", error);
+    fflush(NULL);
+    _exit(status == 0 ? 0 : 1);
+}
+
 static void startWorker(Batch *batch, Entry *entry)
 {
-    char seed[32], log[4200];
-    snprintf(seed, sizeof seed, "%llu", batch->options->seed);
+    char log[4200];
     formatText(log, sizeof log, "%s/.worker-errors", entry->out);
-    char *argv[12];
-    int argc = 0;
-    argv[argc++] = "grade";
-    argv[argc++] = "--report-dir";
-    argv[argc++] = entry->out;
-    argv[argc++] = "--seed";
-    argv[argc++] = seed;
-    if (batch->options->schemePath) {
-        argv[argc++] = "--scheme";
-        argv[argc++] = (char *)batch->options->schemePath;
-    }
-    argv[argc++] = entry->source;
-    argv[argc] = NULL;
     fflush(NULL);
     pid_t pid = fork();
     if (pid == 0) {
@@ -208,8 +216,7 @@ static void startWorker(Batch *batch, Entry *entry)
             dup2(nothing, 0);
             dup2(nothing, 1);
         }
-        execv("/proc/self/exe", argv);
-        _exit(127);
+        gradeInWorker(batch, entry);
     }
     entry->pid = pid;
     entry->state = pid > 0 ? ENTRY_RUNNING : ENTRY_FAILED;
@@ -495,11 +502,11 @@ static void writeSummaryText(Batch *batch, Text *out)
 int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOptions *grade, char *error,
              size_t errorSize)
 {
-    (void)grade;
     Batch batch;
     memset(&batch, 0, sizeof batch);
     batch.options = options;
     batch.set = set;
+    batch.grade = grade;
     batch.started = now();
     batch.progress = isatty(STDERR_FILENO);
     if (makeDirectories(options->outDir) != 0) {

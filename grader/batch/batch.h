@@ -12,8 +12,7 @@ typedef struct {
     int jobs;                 /* submissions graded at once; 0 for the number of cores */
     int force;                /* regrade what is already graded */
     unsigned long long seed;
-    const char *schemePath;   /* passed on to each submission's grading, or NULL */
-    const char *program;      /* argv[0] */
+    const char *schemePath;   /* the scheme's file (part of what a submission's marks depend on), or NULL */
 } BatchOptions;
 
 /* Returns 0 when the batch finished (whatever the marks), -1 with a message otherwise. */

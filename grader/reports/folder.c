@@ -1,0 +1,40 @@
+/*
+ * folder.c - every report of one submission, written into a folder as a
+ * batch keeps them: report.txt, result.json, results.json and marks.txt,
+ * each file atomically.
+ */
+#include <errno.h>
+#include <string.h>
+#include "files.h"
+#include "reports.h"
+
+int writeReportFolder(const GradeResult *result, const char *dir, char *error, size_t errorSize)
+{
+    if (makeDirectories(dir) != 0) {
+        formatText(error, errorSize, "%s: cannot make the folder: %s", dir, strerror(errno));
+        return -1;
+    }
+    TextReportOptions plain = {0, 0, 0, "grade --compare DIR --out OUT"};
+    static const char *const names[] = {"report.txt", "result.json", "results.json", "marks.txt"};
+    for (int i = 0; i < 4; i++) {
+        Text out = {0};
+        if (i == 0)
+            writeTextReport(result, &plain, &out);
+        else if (i == 1)
+            writeJsonReport(result, &out);
+        else if (i == 2)
+            writeGradescopeReport(result, &out);
+        else
+            writeMarksRecord(result, &out);
+        char path[4200];
+        formatText(path, sizeof path, "%s/%s", dir, names[i]);
+        int failed = writeFileAtomically(path, out.data, out.length);
+        textFree(&out);
+        if (failed) {
+            formatText(error, errorSize, "cannot write %s: %s", path, strerror(errno));
+            return -1;
+        }
+    }
+    return 0;
+}
+
