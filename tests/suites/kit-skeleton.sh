@@ -46,13 +46,13 @@ mkdir -p "$scratchdir/alone" || fail "cannot make $scratchdir/alone"
 cp -R skeleton "$kit" || fail "cannot copy skeleton/"
 [ -z "$(find "$kit" -name '*.o' -o -name raycaster -type f)" ] ||
     fail "skeleton/ holds build products: $(find "$kit" -name '*.o' -o -name raycaster -type f)"
-(cd "$kit" && make) >"$scratchdir/make.log" 2>&1 || fail "cd skeleton && make failed: $(tail -n 20 "$scratchdir/make.log")"
+(cd "$kit" && env -u MAKELEVEL -u MAKEFLAGS -u MFLAGS make) >"$scratchdir/make.log" 2>&1 || fail "cd skeleton && make failed: $(tail -n 20 "$scratchdir/make.log")"
 [ -x "$kit/raycaster" ] || fail "cd skeleton && make did not build ./raycaster"
 grep -i 'warning' "$scratchdir/make.log" && fail "cd skeleton && make gave warnings (see $scratchdir/make.log)"
 grep -n -e '\.\./' -e "$(pwd)" "$scratchdir/make.log" &&
     fail "cd skeleton && make reached outside the skeleton folder (see $scratchdir/make.log)"
 ok "cd skeleton && make builds ./raycaster from the skeleton folder alone, without warnings"
-(cd "$kit" && make) >"$scratchdir/make-again.log" 2>&1 || fail "a second make failed"
+(cd "$kit" && env -u MAKELEVEL -u MAKEFLAGS -u MFLAGS make) >"$scratchdir/make-again.log" 2>&1 || fail "a second make failed"
 grep -q "up to date\|Nothing to be done" "$scratchdir/make-again.log" ||
     fail "a second make rebuilt something: $(cat "$scratchdir/make-again.log")"
 ok "a second make has nothing to do"
@@ -63,6 +63,6 @@ for png in "$scratchdir"/built-*.png; do
         fail "the skeleton folder's ./raycaster drew ${png#"$scratchdir"/built-} differently from $viewer"
 done
 ok "the skeleton folder's ./raycaster draws byte-identical frames to $viewer"
-(cd "$kit" && make clean) >/dev/null 2>&1 || fail "make clean failed"
+(cd "$kit" && env -u MAKELEVEL -u MAKEFLAGS -u MFLAGS make clean) >/dev/null 2>&1 || fail "make clean failed"
 [ ! -e "$kit/raycaster" ] && [ -z "$(find "$kit" -name '*.o')" ] || fail "make clean left build products behind"
 ok "make clean removes ./raycaster and the objects"
