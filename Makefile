@@ -75,7 +75,8 @@ $(BUILD)/grader/reference/%.o: reference/%.c
 	@mkdir -p $(@D)
 	$(CC) -std=gnu99 -O0 -g -fPIC -ffunction-sections -Wall -Wextra $(KIT_INCLUDES) -MMD -MP -c $< -o $@
 
-PROBE_OBJECTS := $(BUILD)/grader/probe/probe.o $(BUILD)/grader/sandbox/seccomp.o $(BUILD)/grader/core/functions.o \
+PROBE_OBJECTS := $(BUILD)/grader/probe/probe.o $(BUILD)/grader/probe/channel.o $(BUILD)/grader/sandbox/seccomp.o \
+                 $(BUILD)/grader/core/functions.o \
                  $(BUILD)/engine/globals.o $(BUILD)/engine/grid.o $(BUILD)/engine/linalg_given.o
 PROBE_LDFLAGS := -rdynamic -Wl,--gc-sections -Wl,-z,lazy -Wl,--unresolved-symbols=ignore-in-object-files
 # libdl only where the C library lacks dlopen (glibc before 2.34); libm always, for the student's code.
@@ -119,7 +120,8 @@ SKELETON_LIBRARIES := $(STUDENT_FILES:%=$(BUILD)/grader/skeleton/%.so)
 # The comparison: the engine as a probe, and the reference as loadable libraries.
 RENDER_PROBE := $(BUILD)/grader/render-probe
 RENDER_ENGINE := $(filter-out $(BUILD)/engine/main.o $(BUILD)/engine/terminal.o $(BUILD)/engine/png.o,$(ENGINE_OBJECTS))
-$(RENDER_PROBE): $(BUILD)/grader/compare/render_probe.o $(BUILD)/grader/sandbox/seccomp.o $(RENDER_ENGINE)
+$(RENDER_PROBE): $(BUILD)/grader/compare/render_probe.o $(BUILD)/grader/probe/channel.o \
+                 $(BUILD)/grader/sandbox/seccomp.o $(RENDER_ENGINE)
 	$(CC) $(PROBE_LDFLAGS) -o $@ $^ $(PROBE_LIBRARIES)
 
 $(BUILD)/grader/reference-libs/%.o: reference/%.c
@@ -141,7 +143,7 @@ DIST := dist/raycaster-student
 SELFCHECK_FILES := $(wildcard grader/core/*.[ch] grader/sandbox/*.[ch] grader/reports/*.[ch]) \
                    grader/build/compile.c grader/build/compile.h grader/build/objectfile.c grader/build/objectfile.h \
                    grader/kit/vectors.c grader/kit/vectors.h grader/kit/check.c grader/kit/compare_kit.c \
-                   grader/probe/probe.c grader/probe/protocol.h \
+                   grader/probe/probe.c grader/probe/protocol.h grader/probe/channel.c grader/probe/channel.h \
                    $(addprefix grader/compare/,render.c render.h render_probe.c diff.c diff.h stored.c stored.h)
 
 dist: grader

@@ -56,6 +56,63 @@ static float randomZ(Random *random)
     return (float)(randomInt(random, 0, 1) ? 1 : randomInt(random, -3, 5));
 }
 
+/* Inputs for the projections: not so close to perpendicular that the answer is ill-conditioned. */
+static void pickProjectionInputs(Random *random, TestCase *test)
+{
+    Vec2 a, b;
+    do {
+        test->input.v1 = randomVector(random);
+        test->input.v2 = randomVector(random);
+        a = vec2FromFloat(test->input.v1);
+        b = vec2FromFloat(test->input.v2);
+    } while (fabs(vec2Dot(a, b)) < 0.1 * vec2Length(a) * vec2Length(b));
+}
+
+/*
+ * The z = 1 check of a vector function. Its first case has z = 1 everywhere,
+ * the others assorted z; the known mistake is a z carried through the
+ * arithmetic, as x and y are.
+ */
+static void addZCheck(Generator *g, const char *id, FunctionId function, const char *dependsOn)
+{
+    Arena *arena = g->set->arena;
+    Check *check = beginCheck(g, id, arenaPrintf(arena, "%s returns z = 1", STUDENT_FUNCTIONS[function].name),
+                              function, ASPECT_VECTOR_Z, 0.25, dependsOn, Z_HINT, 6, 3);
+    for (int i = 0; i < check->caseCount; i++) {
+        TestCase *test = &check->cases[i];
+        baseCase(&test->input);
+        int projection = function == FN_PROJECTION || function == FN_RECIPROCAL;
+        if (projection) {
+            pickProjectionInputs(&g->random, test);
+        } else {
+            test->input.v1 = randomVector(&g->random);
+            test->input.v2 = randomVector(&g->random);
+        }
+        test->input.s = (float)uniform(&g->random, 2, 9);
+        Vector3f *carrier = projection ? &test->input.v2 : &test->input.v1;
+        carrier->z = i == 0 ? 1 : randomZ(&g->random);
+        if (function == FN_SUBTRACT)
+            test->input.v2.z = i == 0 ? 1 : randomZ(&g->random);
+        Vec2 a = vec2FromFloat(test->input.v1), b = vec2FromFloat(test->input.v2);
+        double wrongZ = 1;
+        switch (function) {
+        case FN_SUBTRACT: wrongZ = (double)test->input.v1.z - test->input.v2.z; break;
+        case FN_SCALE: wrongZ = (double)test->input.v1.z * test->input.s; break;
+        case FN_NORMALIZE: wrongZ = test->input.v1.z / vec2Length(a); break;
+        case FN_PROJECTION: wrongZ = test->input.v2.z * vec2Dot(a, b) / vec2Dot(b, b); break;
+        case FN_RECIPROCAL: wrongZ = test->input.v2.z * vec2Dot(a, a) / vec2Dot(a, b); break;
+        default: break;
+        }
+        if (function == FN_SCALE)
+            test->description = arenaPrintf(arena, "v = %s, s = %.7g", vectorText(arena, test->input.v1), test->input.s);
+        else if (function == FN_NORMALIZE)
+            test->description = arenaPrintf(arena, "v = %s", vectorText(arena, test->input.v1));
+        else
+            describeTwo(arena, test);
+        addZAnswer(arena, test, wrongZ);
+    }
+}
+
 static void addSubtractChecks(Generator *g)
 {
     Arena *arena = g->set->arena;
@@ -74,18 +131,7 @@ static void addSubtractChecks(Generator *g)
                    "that is v2 - v1: subtract v2 from v1");
         addMistake(&test->expect, xyNear(arena, vec2Add(a, b), sx, sy), "that is v1 + v2: subtract instead");
     }
-    check = beginCheck(g, "linalg.subtract.z", "homogeneousVectorSubtract returns z = 1", FN_SUBTRACT,
-                       ASPECT_VECTOR_Z, 0.25, "linalg.subtract", Z_HINT, 6, 3);
-    for (int i = 0; i < check->caseCount; i++) {
-        TestCase *test = &check->cases[i];
-        baseCase(&test->input);
-        test->input.v1 = randomVector(&g->random);
-        test->input.v2 = randomVector(&g->random);
-        test->input.v1.z = i == 0 ? 1 : randomZ(&g->random);
-        test->input.v2.z = i == 0 ? 1 : randomZ(&g->random);
-        describeTwo(arena, test);
-        addZAnswer(arena, test, test->input.v1.z - test->input.v2.z);
-    }
+    addZCheck(g, "linalg.subtract.z", FN_SUBTRACT, "linalg.subtract");
 }
 
 static void addScaleChecks(Generator *g)
@@ -109,18 +155,7 @@ static void addScaleChecks(Generator *g)
         addMistake(&test->expect, xyNear(arena, vec2Scale(v, 1 / s), fabs(v.x / s), fabs(v.y / s)),
                    "that divides by s: multiply instead");
     }
-    check = beginCheck(g, "linalg.scale.z", "homogeneousVectorScale returns z = 1", FN_SCALE,
-                       ASPECT_VECTOR_Z, 0.25, "linalg.scale", Z_HINT, 6, 3);
-    for (int i = 0; i < check->caseCount; i++) {
-        TestCase *test = &check->cases[i];
-        baseCase(&test->input);
-        test->input.v1 = randomVector(&g->random);
-        test->input.v1.z = i == 0 ? 1 : randomZ(&g->random);
-        test->input.s = (float)uniform(&g->random, 2, 9);
-        test->description = arenaPrintf(arena, "v = %s, s = %.7g", vectorText(arena, test->input.v1),
-                                        test->input.s);
-        addZAnswer(arena, test, (double)test->input.v1.z * test->input.s);
-    }
+    addZCheck(g, "linalg.scale.z", FN_SCALE, "linalg.scale");
 }
 
 static void addNormalizeChecks(Generator *g)
@@ -156,16 +191,7 @@ static void addNormalizeChecks(Generator *g)
     zero[2] = exactly(1);
     addAccepted(&test->expect, zero);
 
-    check = beginCheck(g, "linalg.normalize.z", "normalizeHomogeneousVector returns z = 1", FN_NORMALIZE,
-                       ASPECT_VECTOR_Z, 0.25, "linalg.normalize", Z_HINT, 6, 3);
-    for (int i = 0; i < check->caseCount; i++) {
-        test = &check->cases[i];
-        baseCase(&test->input);
-        test->input.v1 = randomVector(&g->random);
-        test->input.v1.z = i == 0 ? 1 : randomZ(&g->random);
-        test->description = arenaPrintf(arena, "v = %s", vectorText(arena, test->input.v1));
-        addZAnswer(arena, test, test->input.v1.z / vec2Length(vec2FromFloat(test->input.v1)));
-    }
+    addZCheck(g, "linalg.normalize.z", FN_NORMALIZE, "linalg.normalize");
 }
 
 static void addDotChecks(Generator *g)
@@ -205,18 +231,6 @@ static void addDotChecks(Generator *g)
         addMistake(&test->expect, oneValue(arena, around(vec2Dot(a, b) + z, floatTolerance(scale + fabs(z)))),
                    "the dot product must ignore z");
     }
-}
-
-/* Inputs for the projections: not so close to perpendicular that the answer is ill-conditioned. */
-static void pickProjectionInputs(Random *random, TestCase *test)
-{
-    Vec2 a, b;
-    do {
-        test->input.v1 = randomVector(random);
-        test->input.v2 = randomVector(random);
-        a = vec2FromFloat(test->input.v1);
-        b = vec2FromFloat(test->input.v2);
-    } while (fabs(vec2Dot(a, b)) < 0.1 * vec2Length(a) * vec2Length(b));
 }
 
 static Interval *projectionAnswer(Arena *arena, Vec2 result)
@@ -265,17 +279,7 @@ static void addProjectionChecks(Generator *g)
     addZeroVectorCheck(g, "linalg.projection.zero",
                        "homogeneousVectorProjection onto the zero vector gives (0, 0, 1)", FN_PROJECTION,
                        "linalg.projection", "divide through MAKE_NONZERO(v2 . v2)");
-    check = beginCheck(g, "linalg.projection.z", "homogeneousVectorProjection returns z = 1", FN_PROJECTION,
-                       ASPECT_VECTOR_Z, 0.25, "linalg.projection", Z_HINT, 6, 3);
-    for (int i = 0; i < check->caseCount; i++) {
-        TestCase *test = &check->cases[i];
-        baseCase(&test->input);
-        pickProjectionInputs(&g->random, test);
-        test->input.v2.z = i == 0 ? 1 : randomZ(&g->random);
-        describeTwo(arena, test);
-        Vec2 a = vec2FromFloat(test->input.v1), b = vec2FromFloat(test->input.v2);
-        addZAnswer(arena, test, test->input.v2.z * vec2Dot(a, b) / vec2Dot(b, b));
-    }
+    addZCheck(g, "linalg.projection.z", FN_PROJECTION, "linalg.projection");
 }
 
 static void addReciprocalChecks(Generator *g)
@@ -316,17 +320,7 @@ static void addReciprocalChecks(Generator *g)
         addAccepted(&test->expect, xyAnswer(arena, expected, 1e-4 * fabs(expected.x) + 1e-6,
                                             1e-4 * fabs(expected.y) + 1e-6));
     }
-    check = beginCheck(g, "linalg.reciprocal.z", "homogeneousReciprocalVectorProjection returns z = 1",
-                       FN_RECIPROCAL, ASPECT_VECTOR_Z, 0.25, "linalg.reciprocal", Z_HINT, 6, 3);
-    for (int i = 0; i < check->caseCount; i++) {
-        TestCase *test = &check->cases[i];
-        baseCase(&test->input);
-        pickProjectionInputs(&g->random, test);
-        test->input.v2.z = i == 0 ? 1 : randomZ(&g->random);
-        describeTwo(arena, test);
-        Vec2 a = vec2FromFloat(test->input.v1), b = vec2FromFloat(test->input.v2);
-        addZAnswer(arena, test, test->input.v2.z * vec2Dot(a, a) / vec2Dot(a, b));
-    }
+    addZCheck(g, "linalg.reciprocal.z", FN_RECIPROCAL, "linalg.reciprocal");
 }
 
 static const char *matrixText(Arena *arena, Matrix3f m)

@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include "channel.h"
 #include "map.h"
 #include "protocol.h"
 #include "render.h"
@@ -20,26 +21,11 @@
 #include "seccomp.h"
 #include "session.h"
 
-static void writeAll(const void *data, size_t size)
-{
-    const char *at = data;
-    while (size > 0) {
-        ssize_t wrote = write(PROBE_RESULT_FD, at, size);
-        if (wrote < 0 && errno == EINTR)
-            continue;
-        if (wrote <= 0)
-            _exit(3);
-        at += wrote;
-        size -= (size_t)wrote;
-    }
-}
-
 static void sendRecord(RenderRecordKind kind, uint32_t index, const void *payload, uint32_t length)
 {
     RecordHeader header = {RENDER_MAGIC, kind, index, length};
-    writeAll(&header, sizeof header);
-    if (length)
-        writeAll(payload, length);
+    if (writeAllTo(PROBE_RESULT_FD, &header, sizeof header) != 0 || writeAllTo(PROBE_RESULT_FD, payload, length) != 0)
+        _exit(3);
     fflush(NULL); /* the student's own prints, before anything else can go wrong */
 }
 
@@ -54,14 +40,9 @@ static void fail(const char *what, const char *detail)
 static char *readExactly(size_t length)
 {
     char *data = calloc(length + 1, 1);
-    size_t got = 0;
-    while (data && got < length) {
-        ssize_t n = read(0, data + got, length - got);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0)
-            return NULL;
-        got += (size_t)n;
+    if (data && readAllFrom(0, data, length) != 0) {
+        free(data);
+        return NULL;
     }
     return data;
 }

@@ -13,7 +13,8 @@ COMPARE_OBJECTS := $(SELFCHECK_COMMON:%.c=%.o) $(SELFCHECK_SRC)/kit/compare_kit.
 SELFCHECK_HEADERS := $(wildcard $(SELFCHECK_SRC)/*/*.h) $(wildcard *.h engine/*.h)
 SELFCHECK_PROGRAM := selfcheck/bin/check
 # The probe runs your code in the sandbox; it holds no solution, so your stages use your own earlier ones.
-PROBE_OBJECTS := $(SELFCHECK_SRC)/probe/probe.o $(SELFCHECK_SRC)/sandbox/seccomp.o $(SELFCHECK_SRC)/core/functions.o \
+PROBE_OBJECTS := $(SELFCHECK_SRC)/probe/probe.o $(SELFCHECK_SRC)/probe/channel.o $(SELFCHECK_SRC)/sandbox/seccomp.o \
+                 $(SELFCHECK_SRC)/core/functions.o \
                  engine/globals.o engine/grid.o engine/linalg_given.o
 
 $(SELFCHECK_SRC)/%.o: $(SELFCHECK_SRC)/%.c $(SELFCHECK_HEADERS)
@@ -27,7 +28,8 @@ selfcheck/probe: $(PROBE_OBJECTS)
 	$(CC) -rdynamic -Wl,-z,lazy -o $@ $(PROBE_OBJECTS) -ldl -lm
 
 # The engine as a probe, its student functions bound to your compiled files at run time.
-RENDER_PROBE_OBJECTS := $(SELFCHECK_SRC)/compare/render_probe.o $(SELFCHECK_SRC)/sandbox/seccomp.o \
+RENDER_PROBE_OBJECTS := $(SELFCHECK_SRC)/compare/render_probe.o $(SELFCHECK_SRC)/probe/channel.o \
+                        $(SELFCHECK_SRC)/sandbox/seccomp.o \
                         $(filter-out engine/main.o engine/terminal.o engine/png.o,$(ENGINE_FILES:.c=.o))
 selfcheck/render-probe: $(RENDER_PROBE_OBJECTS)
 	$(CC) -rdynamic -Wl,-z,lazy -Wl,--unresolved-symbols=ignore-in-object-files -o $@ $(RENDER_PROBE_OBJECTS) -ldl -lm
@@ -47,7 +49,7 @@ check: $(SELFCHECK_PROGRAM) selfcheck/probe
 clean: clean-selfcheck
 clean-selfcheck:
 	rm -f check selfcheck/probe selfcheck/render-probe selfcheck/bin/compare $(SELFCHECK_PROGRAM) \
-	      $(SELFCHECK_OBJECTS) $(COMPARE_OBJECTS) $(RENDER_PROBE_OBJECTS) $(SELFCHECK_SRC)/probe/probe.o
+	      $(SELFCHECK_OBJECTS) $(COMPARE_OBJECTS) $(RENDER_PROBE_OBJECTS) $(PROBE_OBJECTS)
 	rm -rf compare
 
 .PHONY: check compare clean-selfcheck

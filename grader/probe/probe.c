@@ -20,6 +20,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
+#include "channel.h"
 #include "functions.h"
 #include "player.h"
 #include "protocol.h"
@@ -28,42 +29,12 @@
 
 #define MAX_LIBRARIES 8
 
-static int writeAll(const void *data, size_t size)
-{
-    const char *at = data;
-    while (size > 0) {
-        ssize_t wrote = write(PROBE_RESULT_FD, at, size);
-        if (wrote < 0 && errno == EINTR)
-            continue;
-        if (wrote <= 0)
-            return -1;
-        at += wrote;
-        size -= (size_t)wrote;
-    }
-    return 0;
-}
-
-static int readAll(void *data, size_t size)
-{
-    char *at = data;
-    while (size > 0) {
-        ssize_t got = read(0, at, size);
-        if (got < 0 && errno == EINTR)
-            continue;
-        if (got <= 0)
-            return -1;
-        at += got;
-        size -= (size_t)got;
-    }
-    return 0;
-}
-
 static void sendRecord(RecordKind kind, uint32_t caseIndex, const void *payload, uint32_t length,
                        const void *extra, uint32_t extraLength)
 {
     RecordHeader header = {PROBE_MAGIC, kind, caseIndex, length + extraLength};
-    if (writeAll(&header, sizeof header) != 0 || writeAll(payload, length) != 0 ||
-        writeAll(extra, extraLength) != 0)
+    if (writeAllTo(PROBE_RESULT_FD, &header, sizeof header) != 0 ||
+        writeAllTo(PROBE_RESULT_FD, payload, length) != 0 || writeAllTo(PROBE_RESULT_FD, extra, extraLength) != 0)
         _exit(3);
 }
 
@@ -201,7 +172,7 @@ static void callFunction(FunctionId function, void *code, const ProbeCase *input
 int main(int argc, char **argv)
 {
     ProbeRequestHeader request;
-    if (argc < 2 || argc - 1 > MAX_LIBRARIES || readAll(&request, sizeof request) != 0 ||
+    if (argc < 2 || argc - 1 > MAX_LIBRARIES || readAllFrom(0, &request, sizeof request) != 0 ||
         request.magic != PROBE_MAGIC || request.version != PROBE_VERSION ||
         request.function >= FUNCTION_COUNT)
         sendFailure("the probe was started wrongly", "");
@@ -221,7 +192,7 @@ int main(int argc, char **argv)
 
     for (uint32_t index = 0; index < request.caseCount; index++) {
         ProbeCase input;
-        if (readAll(&input, sizeof input) != 0)
+        if (readAllFrom(0, &input, sizeof input) != 0)
             _exit(4);
         if (index < request.firstCase)
             continue;

@@ -63,6 +63,51 @@ static void summarise(const GradeResult *result, Text *summary)
     textFree(&full);
 }
 
+/* Writes one check as a test of a platform's results.json. */
+typedef void (*TestWriter)(Text *out, const CheckResult *check, int stage, int index);
+
+/* Writes every check of every stage as a list of tests, comma-separated. */
+static void writeTests(const GradeResult *result, Text *out, TestWriter writeTest)
+{
+    int number = 0;
+    for (int s = 0; s < STAGE_COUNT; s++)
+        for (int c = 0; c < result->stages[s].checkCount; c++) {
+            textAppend(out, number++ ? ",\n  " : "\n  ");
+            writeTest(out, &result->stages[s].checks[c], s, c);
+        }
+}
+
+static void writeGradescopeTest(Text *out, const CheckResult *check, int stage, int index)
+{
+    textAppend(out, "{\"name\": ");
+    jsonString(out, check->check->name);
+    textPrintf(out, ", \"number\": \"%d.%d\", \"score\": ", stage + 1, index + 1);
+    jsonNumber(out, check->score);
+    textAppend(out, ", \"max_score\": ");
+    jsonNumber(out, check->maxScore);
+    textPrintf(out, ", \"status\": \"%s\", \"tags\": [", check->passed ? "passed" : "failed");
+    jsonString(out, STAGES[stage].id);
+    textAppend(out, "], \"output\": ");
+    jsonString(out, messageOf(check));
+    textAppend(out, ", \"visibility\": \"visible\"}");
+}
+
+static void writePrairieLearnTest(Text *out, const CheckResult *check, int stage, int index)
+{
+    (void)index;
+    textAppend(out, "{\"name\": ");
+    jsonString(out, check->check->name);
+    textAppend(out, ", \"description\": ");
+    jsonString(out, STAGES[stage].title);
+    textAppend(out, ", \"points\": ");
+    jsonNumber(out, check->score);
+    textAppend(out, ", \"max_points\": ");
+    jsonNumber(out, check->maxScore);
+    textAppend(out, ", \"message\": ");
+    jsonString(out, messageOf(check));
+    textAppend(out, "}");
+}
+
 void writeGradescopeReport(const GradeResult *result, Text *out)
 {
     Text summary = {0};
@@ -72,24 +117,7 @@ void writeGradescopeReport(const GradeResult *result, Text *out)
     textAppend(out, ", \"output\": ");
     jsonString(out, summary.data);
     textAppend(out, ", \"visibility\": \"visible\", \"stdout_visibility\": \"hidden\",\n \"tests\": [");
-    int number = 0;
-    for (int s = 0; s < STAGE_COUNT; s++) {
-        const StageResult *stage = &result->stages[s];
-        for (int c = 0; c < stage->checkCount; c++) {
-            const CheckResult *check = &stage->checks[c];
-            textAppend(out, number++ ? ",\n  {\"name\": " : "\n  {\"name\": ");
-            jsonString(out, check->check->name);
-            textPrintf(out, ", \"number\": \"%d.%d\", \"score\": ", s + 1, c + 1);
-            jsonNumber(out, check->score);
-            textAppend(out, ", \"max_score\": ");
-            jsonNumber(out, check->maxScore);
-            textPrintf(out, ", \"status\": \"%s\", \"tags\": [", check->passed ? "passed" : "failed");
-            jsonString(out, STAGES[s].id);
-            textAppend(out, "], \"output\": ");
-            jsonString(out, messageOf(check));
-            textAppend(out, ", \"visibility\": \"visible\"}");
-        }
-    }
+    writeTests(result, out, writeGradescopeTest);
     textAppend(out, "]}\n");
     textFree(&summary);
 }
@@ -103,24 +131,7 @@ void writePrairieLearnReport(const GradeResult *result, Text *out)
     textAppend(out, ", \"message\": ");
     jsonString(out, summary.data);
     textAppend(out, ",\n \"tests\": [");
-    int number = 0;
-    for (int s = 0; s < STAGE_COUNT; s++) {
-        const StageResult *stage = &result->stages[s];
-        for (int c = 0; c < stage->checkCount; c++) {
-            const CheckResult *check = &stage->checks[c];
-            textAppend(out, number++ ? ",\n  {\"name\": " : "\n  {\"name\": ");
-            jsonString(out, check->check->name);
-            textAppend(out, ", \"description\": ");
-            jsonString(out, STAGES[s].title);
-            textAppend(out, ", \"points\": ");
-            jsonNumber(out, check->score);
-            textAppend(out, ", \"max_points\": ");
-            jsonNumber(out, check->maxScore);
-            textAppend(out, ", \"message\": ");
-            jsonString(out, messageOf(check));
-            textAppend(out, "}");
-        }
-    }
+    writeTests(result, out, writePrairieLearnTest);
     textAppend(out, "]}\n");
     textFree(&summary);
 }
