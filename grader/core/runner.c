@@ -85,7 +85,8 @@ static const char *describeEnd(Run *run, Child *child, ReadOutcome outcome)
 {
     if (outcome == READ_TIMEOUT) {
         killChild(child);
-        return arenaPrintf(run->arena, "no answer within %.1f s (an endless loop?)", run->options->caseSeconds);
+        return arenaPrintf(run->arena, "no answer within %.1f s of processor time (an endless loop?)",
+                           run->options->caseSeconds);
     }
     int timedOut;
     waitForChild(child, monotonicSeconds() + 1, run->output, &timedOut);
@@ -120,10 +121,11 @@ static int nextCheckStart(const Run *run, int index)
  * 0 when the probe stopped (outcome says how), -1 for a corrupt channel.
  */
 static int readRecord(Run *run, Child *child, RecordKind kind, int caseIndex, void *payload, size_t size,
-                      double deadline, ReadOutcome *outcome)
+                      double cpuSeconds, ReadOutcome *outcome)
 {
     RecordHeader header;
-    *outcome = readFromChild(child, &header, sizeof header, deadline, run->output);
+    double deadline = monotonicSeconds() + 10 * cpuSeconds;
+    *outcome = readFromChildWithinCpu(child, &header, sizeof header, cpuSeconds, 10 * cpuSeconds, run->output);
     if (*outcome != READ_OK)
         return 0;
     if (header.magic != PROBE_MAGIC || header.kind != (uint32_t)kind || header.length != size ||
@@ -157,7 +159,7 @@ static int runProbeFrom(Run *run, int first, char *error, size_t errorSize)
     if (startProbe(run, first, &child, error, errorSize) != 0)
         return -2;
     ReadOutcome outcome;
-    int got = readRecord(run, &child, RECORD_READY, 0, NULL, 0, monotonicSeconds() + START_SECONDS, &outcome);
+    int got = readRecord(run, &child, RECORD_READY, 0, NULL, 0, START_SECONDS, &outcome);
     if (got != 1) {
         const char *note = got == -2 ? arenaPrintf(run->arena, "not run: %s", run->summary->loadFailure)
                          : got == 0 ? arenaPrintf(run->arena, "not run: the code could not be started (%s)",
@@ -178,8 +180,7 @@ static int runProbeFrom(Run *run, int first, char *error, size_t errorSize)
             markRest(run, i, -1, CASE_NOT_RUN, "not run: the submission used up its time");
             break;
         }
-        double deadline = monotonicSeconds() + run->options->caseSeconds;
-        got = readRecord(run, &child, RECORD_RESULT, i, payload, payloadSize, deadline, &outcome);
+        got = readRecord(run, &child, RECORD_RESULT, i, payload, payloadSize, run->options->caseSeconds, &outcome);
         if (got == 1) {
             CaseOutcome *case_ = &run->outcomes[i];
             case_->status = CASE_ANSWERED;

@@ -244,18 +244,58 @@ static int millisecondsUntil(double deadline)
     return left > 3600 ? 3600000 : (int)(left * 1000) + 1;
 }
 
-ReadOutcome readFromChild(Child *child, void *buffer, size_t size, double deadline, Capture *capture)
+double childCpuSeconds(const Child *child)
+{
+#ifdef __linux__
+    char path[64], text[1024];
+    snprintf(path, sizeof path, "/proc/%d/stat", (int)child->pid);
+    int fd = open(path, O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        return -1;
+    ssize_t length = read(fd, text, sizeof text - 1);
+    close(fd);
+    if (length <= 0)
+        return -1;
+    text[length] = '\0';
+    /* Fields 14 and 15, user and system time in ticks, come after the ")" that ends the name. */
+    char *at = strrchr(text, ')');
+    unsigned long user, system;
+    if (!at || sscanf(at + 1, " %*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %lu %lu", &user, &system) != 2)
+        return -1;
+    return (double)(user + system) / (double)sysconf(_SC_CLK_TCK);
+#else
+    (void)child;
+    return -1;
+#endif
+}
+
+/*
+ * The read behind both entry points. With a cpuBudget, the time limit is the
+ * child's CPU time, not the clock's: a child that has not used its budget
+ * when the clock runs out is waiting for a processor (the machine is busy),
+ * not looping, and is given more time, up to wallCap seconds in all.
+ */
+static ReadOutcome readUntil(Child *child, void *buffer, size_t size, double deadline, double cpuBudget,
+                             double wallCap, Capture *capture)
 {
     char *into = buffer;
     size_t have = 0;
+    double start = monotonicSeconds(), cpuAtStart = cpuBudget > 0 ? childCpuSeconds(child) : -1;
     while (have < size) {
         if (child->resultFd < 0)
             return READ_CLOSED;
         struct pollfd watch[2] = {{child->resultFd, POLLIN, 0}, {child->outputFd, POLLIN, 0}};
         int count = child->outputFd >= 0 ? 2 : 1;
         int wait = millisecondsUntil(deadline);
-        if (wait == 0)
+        if (wait == 0) {
+            double used = cpuAtStart >= 0 ? childCpuSeconds(child) - cpuAtStart : -1;
+            if (used >= 0 && used < cpuBudget && monotonicSeconds() - start < wallCap) {
+                double left = cpuBudget - used;
+                deadline = monotonicSeconds() + (left > 0.05 ? left : 0.05);
+                continue;
+            }
             return READ_TIMEOUT;
+        }
         int ready = poll(watch, (nfds_t)count, wait);
         if (ready < 0 && errno == EINTR)
             continue;
@@ -273,6 +313,17 @@ ReadOutcome readFromChild(Child *child, void *buffer, size_t size, double deadli
         }
     }
     return READ_OK;
+}
+
+ReadOutcome readFromChild(Child *child, void *buffer, size_t size, double deadline, Capture *capture)
+{
+    return readUntil(child, buffer, size, deadline, 0, 0, capture);
+}
+
+ReadOutcome readFromChildWithinCpu(Child *child, void *buffer, size_t size, double cpuSeconds, double wallCap,
+                                   Capture *capture)
+{
+    return readUntil(child, buffer, size, monotonicSeconds() + cpuSeconds, cpuSeconds, wallCap, capture);
 }
 
 static void closeChildPipes(Child *child)

@@ -72,6 +72,17 @@ int spawnChild(const SpawnSpec *spec, Child *child, char *error, size_t errorSiz
 ReadOutcome readFromChild(Child *child, void *buffer, size_t size, double deadline, Capture *capture);
 
 /*
+ * The same, limited by the child's CPU time rather than the clock: it may use
+ * cpuSeconds of processor time (a child starved of the processor by a busy
+ * machine gets longer), and no more than wallCap seconds in all.
+ */
+ReadOutcome readFromChildWithinCpu(Child *child, void *buffer, size_t size, double cpuSeconds, double wallCap,
+                                   Capture *capture);
+
+/* The CPU time (user and system) the child has used so far, or -1 where it cannot be read. */
+double childCpuSeconds(const Child *child);
+
+/*
  * Waits for the child to exit, draining its output, until deadline; then kills
  * it. Sets *timedOut. Returns the wait status.
  */
