@@ -174,7 +174,7 @@ demo: all
 	@echo "demo: marks in $(BUILD)/demo/marks.csv, reports in $(BUILD)/demo/*/report.txt, the frame in $(BUILD)/demo/frame.png"
 
 # Each benchmark script prints its own medians; see tests/bench/.
-bench: all
+bench: all dist
 	@for script in tests/bench/*.sh; do sh "$$script" || exit 1; done
 
 # The handout's figures (handout/handout.mk).

@@ -213,7 +213,11 @@ static int writeResult(const GradeResult *result, const Options *options)
 {
     Text out = {0};
     TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), options->showOutput, 0, NULL};
-    text.compareHint = "grade --compare DIR --out OUT";
+    char hint[2400];
+    formatText(hint, sizeof hint, "build/grade --compare %s --out compare-out, then open compare-out/diff-scene.png, "
+                                  "compare-out/diff-map.png and compare-out/rays.csv",
+               options->dir);
+    text.compareHint = hint;
     switch (options->format) {
     case FORMAT_TEXT: writeTextReport(result, &text, &out); break;
     case FORMAT_JSON: writeJsonReport(result, &out); break;

@@ -191,7 +191,6 @@ static void gradeInWorker(Batch *batch, Entry *entry)
     int status = gradeSubmission(entry->source, batch->set, batch->grade, batch->options->seed, &result, &arena, error,
                                  sizeof error);
     if (status == 0) {
-        result.submission = entry->name;
         status = writeReportFolder(&result, entry->out, error, sizeof error);
         freeGradeResult(&result);
     }

@@ -95,7 +95,9 @@ int main(int argc, char **argv)
     }
     result.submission = json ? "." : "your files";
     Text out = {0};
-    TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), showOutput, 1, "make compare"};
+    TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), showOutput, 1,
+                              "make compare, then open compare/walk-and-turn/diff-scene.png (red columns: rays "
+                              "that differ), diff-map.png and rays.csv (every ray beside the reference's)"};
     if (json)
         writeJsonReport(&result, &out);
     else

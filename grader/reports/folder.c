@@ -14,7 +14,11 @@ int writeReportFolder(const GradeResult *result, const char *dir, char *error, s
         formatText(error, errorSize, "%s: cannot make the folder: %s", dir, strerror(errno));
         return -1;
     }
-    TextReportOptions plain = {0, 0, 0, "grade --compare DIR --out OUT"};
+    char hint[4400];
+    formatText(hint, sizeof hint, "build/grade --compare %s --out compare-out, then open compare-out/diff-scene.png, "
+                                  "compare-out/diff-map.png and compare-out/rays.csv",
+               result->submission);
+    TextReportOptions plain = {0, 0, 0, hint};
     static const char *const names[] = {"report.txt", "result.json", "results.json", "marks.txt"};
     for (int i = 0; i < 4; i++) {
         Text out = {0};

@@ -27,7 +27,7 @@ timed() {
     start=$(date +%s.%N)
     build/grade --batch "$1" --out "$2" -j 2 --force >/dev/null 2>&1
     end=$(date +%s.%N)
-    echo "$end - $start" | bc
+    awk "BEGIN { print $end - $start }"
 }
 : >"$work/correct.times"
 : >"$work/class.times"
@@ -37,7 +37,7 @@ for run in 1 2 3; do
 done
 t=$(median <"$work/correct.times")
 printf 'batch of 20 correct submissions, -j 2: median %.2f s, %.1f submissions a second (runs: %s)\n' "$t" \
-    "$(echo "20 / $t" | bc -l)" "$(tr '\n' ' ' <"$work/correct.times")"
+    "$(awk "BEGIN { print 20 / $t }")" "$(tr '\n' ' ' <"$work/correct.times")"
 t=$(median <"$work/class.times")
 hostile=$(ls "$work/class" | grep -c '^zz-hostile')
 printf 'batch of %d (%d hostile), -j 2: median %.2f s (runs: %s)\n' "$(ls "$work/class" | wc -l)" "$hostile" "$t" \

@@ -21,5 +21,16 @@ for dir in tests/submissions/hostile-infinite-loop tests/submissions/hostile-ign
     start=$(date +%s.%N)
     build/grade --format json "$dir" >/dev/null || exit 1
     end=$(date +%s.%N)
-    printf '  %-40s %.2f\n' "$(basename "$dir")" "$(echo "$end - $start" | bc)"
+    printf '  %-40s %.2f\n' "$(basename "$dir")" "$(awk "BEGIN { print $end - $start }")"
 done
+echo "the student kit's self-check of the reference's files (seconds, median of 5; target well under 2):"
+kit=build/bench-kit
+rm -rf "$kit" && cp -R dist/raycaster-student "$kit" 2>/dev/null || { echo "  (make dist first)"; exit 0; }
+cp reference/*.c "$kit/"
+(cd "$kit" && env -u MAKELEVEL -u MAKEFLAGS make -s check >/dev/null 2>&1) || { echo "  the kit's make check failed"; exit 1; }
+for i in 1 2 3 4 5; do
+    start=$(date +%s.%N)
+    (cd "$kit" && ./check --format json >/dev/null) || exit 1
+    end=$(date +%s.%N)
+    awk "BEGIN { print $end - $start }"
+done | median | sed 's/^/  /'

@@ -47,7 +47,7 @@ start=$(date +%s.%N)
 expect_status 0 $grade --batch "$class" --out "$out" -j 2
 expect_output "6 of them unchanged"
 end=$(date +%s.%N)
-ok "a rerun skips every unchanged submission ($(echo "$end - $start" | bc) s)"
+ok "a rerun skips every unchanged submission ($(awk "BEGIN { print $end - $start }") s)"
 
 before=$(cat "$out/looper/fingerprint")
 cp tests/submissions/correct-reference-copy/raycaster.c "$class/looper/raycaster.c"

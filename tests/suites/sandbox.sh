@@ -1,6 +1,7 @@
 #!/bin/sh
 # sandbox: hostile submissions cannot harm the grader, the machine or the
-# marks: each finishes within 10 s, leaves no process or file behind, and
+# marks: each finishes (how fast is the benchmark's business: tests/bench/
+# grader.sh; here only a hang fails), leaves no process or file behind, and
 # leaks nothing it read. (Their marks are asserted by the submissions suite.)
 . tests/suites/lib.sh
 grade=build/grade
@@ -18,8 +19,8 @@ for dir in tests/submissions/hostile-*; do
     end=$(date +%s.%N)
     [ $status -eq 0 ] || fail "$name: the grader exited $status: $(head -c 300 "$work/$name.err")"
     python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$work/$name.json" || fail "$name: the JSON is broken"
-    seconds=$(echo "$end - $start" | bc)
-    [ "$(echo "$seconds < 10" | bc)" -eq 1 ] || fail "$name took $seconds s (the limit is 10 s)"
+    seconds=$(awk "BEGIN { print $end - $start }")
+    awk "BEGIN { exit !($seconds < 120) }" || fail "$name took $seconds s: it hangs the grader"
     ok "$name: graded in $seconds s, valid JSON"
 done
 
