@@ -43,6 +43,15 @@ static void describeTwo(Arena *arena, TestCase *test)
                                     vectorText(arena, test->input.v2));
 }
 
+/* A case from the base state with two random vectors as arguments, described. */
+static void startWithRandomPair(Generator *g, TestCase *test)
+{
+    baseCase(&test->input);
+    test->input.v1 = randomVector(&g->random);
+    test->input.v2 = randomVector(&g->random);
+    describeTwo(g->set->arena, test);
+}
+
 /* A z check: the case's inputs have assorted z; the answer is z = 1. */
 static void addZAnswer(Arena *arena, TestCase *test, double wrongZ)
 {
@@ -120,10 +129,7 @@ static void addSubtractChecks(Generator *g)
                               FN_SUBTRACT, ASPECT_VECTOR_XY, 1, NULL, NULL, 20, 8);
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
-        baseCase(&test->input);
-        test->input.v1 = randomVector(&g->random);
-        test->input.v2 = randomVector(&g->random);
-        describeTwo(arena, test);
+        startWithRandomPair(g, test);
         Vec2 a = vec2FromFloat(test->input.v1), b = vec2FromFloat(test->input.v2);
         double sx = fabs(a.x) + fabs(b.x), sy = fabs(a.y) + fabs(b.y);
         addAccepted(&test->expect, xyNear(arena, vec2Subtract(a, b), sx, sy));
@@ -201,10 +207,7 @@ static void addDotChecks(Generator *g)
                               FN_DOT, ASPECT_SCALAR, 1, NULL, NULL, 20, 8);
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
-        baseCase(&test->input);
-        test->input.v1 = randomVector(&g->random);
-        test->input.v2 = randomVector(&g->random);
-        describeTwo(arena, test);
+        startWithRandomPair(g, test);
         Vec2 a = vec2FromFloat(test->input.v1), b = vec2FromFloat(test->input.v2);
         double scale = fabs(a.x * b.x) + fabs(a.y * b.y);
         double dot = vec2Dot(a, b);
