@@ -30,9 +30,18 @@ static double across(const StepFunction *f, Vec2 ray, Vec2 start, int flipSign)
     double direction = (f->vertical ? ray.x : ray.y) * (flipSign ? -1 : 1);
     if (!f->initial)
         return direction < 0 ? -WALL_SIZE : WALL_SIZE;
-    double coordinate = f->vertical ? start.x : start.y;
-    double before = floor(coordinate / WALL_SIZE) * WALL_SIZE;
-    return direction < 0 ? before - coordinate : before + WALL_SIZE - coordinate;
+    return oracleAcrossToFirstLine(f->vertical ? start.x : start.y, direction);
+}
+
+/* The right answer, from the oracle's statement of SPEC's formula. */
+static Vec2 expectedStep(const StepFunction *f, Vec2 ray, Vec2 start)
+{
+    switch (f->function) {
+    case FN_INITIAL_VERTICAL: return oracleInitialVerticalStep(ray, start);
+    case FN_INITIAL_HORIZONTAL: return oracleInitialHorizontalStep(ray, start);
+    case FN_VERTICAL_STEP: return oracleVerticalStep(ray);
+    default: return oracleHorizontalStep(ray);
+    }
 }
 
 static Vec2 acrossVector(const StepFunction *f, double amount)
@@ -62,7 +71,7 @@ static void expectStep(Arena *arena, const StepFunction *f, TestCase *test)
 {
     Vec2 ray = vec2FromFloat(test->input.v1), start = vec2FromFloat(test->input.v2);
     Vec2 s = acrossVector(f, across(f, ray, start, 0));
-    addAccepted(&test->expect, stepAnswer(arena, oracleReciprocalProjection(s, ray)));
+    addAccepted(&test->expect, stepAnswer(arena, expectedStep(f, ray, start)));
     /* The specific mistake first: for rays going east it gives the same answer as a swapped sign. */
     if (f->initial) {
         double coordinate = f->vertical ? start.x : start.y;

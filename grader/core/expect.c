@@ -141,14 +141,6 @@ int answerAccepted(const Expectation *expect, Aspect aspect, const double *value
     return 0;
 }
 
-const char *matchMistake(const Expectation *expect, Aspect aspect, const double *values)
-{
-    for (int i = 0; i < expect->mistakeCount; i++)
-        if (valuesFit(expect->mistakes[i].values, values, aspectSize(aspect)))
-            return expect->mistakes[i].hint;
-    return NULL;
-}
-
 Interval *newIntervals(Arena *arena, int count)
 {
     return arenaAlloc(arena, sizeof(Interval) * (size_t)count);

@@ -69,9 +69,6 @@ int valuesFit(const Interval *intervals, const double *values, int count);
 /* Returns TRUE when the values fit one of the accepted answers. */
 int answerAccepted(const Expectation *expect, Aspect aspect, const double *values);
 
-/* Returns the hint of the first known mistake the values fit, or NULL. */
-const char *matchMistake(const Expectation *expect, Aspect aspect, const double *values);
-
 /* Helpers for writing expectations. */
 Interval *newIntervals(Arena *arena, int count);
 Interval around(double value, double tolerance);

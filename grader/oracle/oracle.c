@@ -88,8 +88,7 @@ Vec2 oracleRayDirection(Vec2 playerDir, Vec2 viewplaneDir, double distance, int 
     return oracleNormalize(vec2Subtract(vdd, vn));
 }
 
-/* Takes a coordinate and the ray's direction along it; returns S, the way across to the first line. */
-static double acrossToFirstLine(double coordinate, double direction)
+double oracleAcrossToFirstLine(double coordinate, double direction)
 {
     double before = floor(coordinate / WALL_SIZE) * WALL_SIZE;
     return direction < 0 ? before - coordinate : before + WALL_SIZE - coordinate;
@@ -97,12 +96,12 @@ static double acrossToFirstLine(double coordinate, double direction)
 
 Vec2 oracleInitialVerticalStep(Vec2 ray, Vec2 start)
 {
-    return oracleReciprocalProjection(vec2(acrossToFirstLine(start.x, ray.x), 0), ray);
+    return oracleReciprocalProjection(vec2(oracleAcrossToFirstLine(start.x, ray.x), 0), ray);
 }
 
 Vec2 oracleInitialHorizontalStep(Vec2 ray, Vec2 start)
 {
-    return oracleReciprocalProjection(vec2(0, acrossToFirstLine(start.y, ray.y)), ray);
+    return oracleReciprocalProjection(vec2(0, oracleAcrossToFirstLine(start.y, ray.y)), ray);
 }
 
 Vec2 oracleVerticalStep(Vec2 ray)
@@ -144,7 +143,7 @@ Hit oracleWalk(const Grid grid, Vec2 start, Vec2 ray, RayType kind, WalkRules ru
     double other = vertical ? start.y : start.x, across = vertical ? ray.y : ray.x;
     if (along == 0)
         return hit;
-    double first = acrossToFirstLine(position, along);
+    double first = oracleAcrossToFirstLine(position, along);
     int limit = vertical ? WORLD_GRID_COLUMNS : WORLD_GRID_ROWS;
     int extra = rules.extraCrossings;
     for (int k = 0; k <= limit + 2; k++) {
@@ -227,7 +226,7 @@ static void walkEveryWay(const Grid grid, Vec2 start, Vec2 ray, RayType kind, in
     int limit = vertical ? WORLD_GRID_COLUMNS : WORLD_GRID_ROWS;
     if (along == 0 || crossing > limit + 2)
         return;
-    double offset = acrossToFirstLine(position, along) + (along < 0 ? -crossing : crossing) * (double)WALL_SIZE;
+    double offset = oracleAcrossToFirstLine(position, along) + (along < 0 ? -crossing : crossing) * (double)WALL_SIZE;
     double t = offset / along;
     double line = round((position + offset) / WALL_SIZE);
     int beyond = (int)line - (along < 0 ? 1 : 0);

@@ -39,6 +39,9 @@ void oracleRotation(double angle, int clockwise, double m[3][3]);
 /* Stage 4: the direction of ray n. */
 Vec2 oracleRayDirection(Vec2 playerDir, Vec2 viewplaneDir, double distance, int n);
 
+/* Stage 5: S, the way across from a coordinate to the first grid line a ray going `direction` meets. */
+double oracleAcrossToFirstLine(double coordinate, double direction);
+
 /* Stage 5: the first crossing and the step, as SPEC states them. */
 Vec2 oracleInitialVerticalStep(Vec2 ray, Vec2 start);
 Vec2 oracleInitialHorizontalStep(Vec2 ray, Vec2 start);
