@@ -15,7 +15,8 @@ BUILD := build
 PYTHON ?= python3
 
 ENGINE_DIR := skeleton/engine
-KIT_INCLUDES := -Iskeleton -I$(ENGINE_DIR)
+KIT_INCLUDES := -Iskeleton -I$(ENGINE_DIR) -Iskeleton/tools
+KIT_API := skeleton/tools/kit_api.def
 ENGINE_SOURCES := $(wildcard $(ENGINE_DIR)/*.c)
 ENGINE_OBJECTS := $(patsubst $(ENGINE_DIR)/%.c,$(BUILD)/engine/%.o,$(ENGINE_SOURCES))
 STUDENT_FILES := linalg player raycaster renderer
@@ -48,15 +49,19 @@ $(BUILD)/%/raycaster: $(ENGINE_OBJECTS) $(STUDENT_FILES:%=$(BUILD)/\%/%.o)
 GRADER_INCLUDES := $(addprefix -Igrader/,core probe sandbox build oracle checks reports batch kit compare) $(KIT_INCLUDES)
 # Shared by the grader and the student kit's self-check.
 COMMON_SOURCES := $(wildcard grader/core/*.c grader/sandbox/*.c grader/reports/*.c) \
-                  grader/build/compile.c grader/build/objectfile.c grader/kit/vectors.c
+                  grader/build/compile.c grader/build/objectfile.c grader/kit/vectors.c skeleton/tools/linkage.c
 # The grader's alone: the oracle, the generators, batches, comparisons.
 GRADER_SOURCES := $(COMMON_SOURCES) $(wildcard grader/oracle/*.c grader/checks/*.c grader/batch/*.c \
                   grader/compare/*.c) grader/kit/publish.c grader/main.c
-GRADER_OBJECTS := $(GRADER_SOURCES:%.c=$(BUILD)/%.o)
+GRADER_OBJECTS := $(patsubst skeleton/tools/%.c,$(BUILD)/tools/%.o,$(GRADER_SOURCES:grader/%.c=$(BUILD)/grader/%.o))
 
 $(BUILD)/grader/%.o: grader/%.c
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(GRADER_INCLUDES) -MMD -MP -c $< -o $@
+
+$(BUILD)/tools/%.o: skeleton/tools/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(KIT_INCLUDES) -MMD -MP -c $< -o $@
 
 # The grader writes PNGs (comparisons) with the engine's encoder.
 $(BUILD)/grade: $(filter-out $(BUILD)/grader/compare/render_probe.o,$(GRADER_OBJECTS)) $(BUILD)/engine/png.o
@@ -83,13 +88,11 @@ PROBE_LDFLAGS := -rdynamic -Wl,--gc-sections -Wl,-z,lazy -Wl,--unresolved-symbol
 PROBE_LIBRARIES := -Wl,--as-needed -ldl -Wl,--no-as-needed -lm
 REFERENCE_PROBE_OBJECTS := $(GRADED_FILES:%=$(BUILD)/grader/reference/%.o)
 
-FUNCTIONS_linalg := homogeneousVectorSubtract homogeneousVectorScale normalizeHomogeneousVector \
-                    homogeneousVectorDotProduct homogeneousVectorProjection \
-                    homogeneousReciprocalVectorProjection matrixVectorMultiply
-FUNCTIONS_player := rotatePlayer
-FUNCTIONS_raycaster := setupRaycaster initializeRayDirections findInitialVerticalRayStepVector \
-                       findInitialHorizontalRayStepVector findVerticalRayStepVector \
-                       findHorizontalRayStepVector raycast
+# The graded functions of each file, from the kit's one list of them.
+graded_functions_in = $(shell sed -n 's/^PART1_FUNCTION.[A-Z_]*, *\([A-Za-z0-9_]*\), *$(1),.*/\1/p' $(KIT_API))
+FUNCTIONS_linalg := $(call graded_functions_in,LINALG)
+FUNCTIONS_player := $(call graded_functions_in,PLAYER)
+FUNCTIONS_raycaster := $(call graded_functions_in,RAYCASTER)
 
 define PROBE_RULES
 $(BUILD)/grader/without/$(1)/$(2).o: $(BUILD)/grader/reference/$(2).o $(UNDEFINE)
@@ -149,8 +152,8 @@ SELFCHECK_FILES := $(wildcard grader/core/*.[ch] grader/sandbox/*.[ch] grader/re
 dist: grader
 	rm -rf $(DIST) dist/raycaster-student.tar.gz
 	mkdir -p $(DIST)/selfcheck/src
-	cp -R skeleton/*.h skeleton/*.c skeleton/Makefile $(DIST)/
-	mkdir -p $(DIST)/engine && cp $(ENGINE_DIR)/*.c $(ENGINE_DIR)/*.h $(DIST)/engine/
+	cp -R skeleton/*.h skeleton/*.c skeleton/Makefile skeleton/engine skeleton/tools $(DIST)/
+	rm -rf $(DIST)/build
 	for file in $(SELFCHECK_FILES); do \
 	    mkdir -p $(DIST)/selfcheck/src/$$(basename $$(dirname $$file)) && \
 	    cp $$file $(DIST)/selfcheck/src/$$(basename $$(dirname $$file))/ || exit 1; \

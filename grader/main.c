@@ -236,14 +236,13 @@ int main(int argc, char **argv)
     if (parsed)
         return parsed == 1 ? 0 : 2;
 
-    char here[1024], root[1200], kit[1300], compat[1300], probes[1300], skeletons[1300];
+    char here[1024], root[1200], kit[1300], probes[1300], skeletons[1300];
     if (programDirectory(argv[0], here, sizeof here) != 0) {
         fprintf(stderr, "grade: cannot find where the grader is installed\n");
         return 1;
     }
     formatText(root, sizeof root, "%s/..", here);
     formatText(kit, sizeof kit, "%s/skeleton", root);
-    formatText(compat, sizeof compat, "%s/grader/compat", root);
     formatText(probes, sizeof probes, "%s/grader/probes", here);
     formatText(skeletons, sizeof skeletons, "%s/grader/skeleton", here);
     if (!isDirectory(kit) || !isDirectory(probes)) {
@@ -272,7 +271,6 @@ int main(int argc, char **argv)
     memset(&grade, 0, sizeof grade);
     defaultBuildOptions(&grade.build);
     grade.build.kitDir = kit;
-    grade.build.compatDir = compat;
     grade.build.skeletonLibDir = skeletons;
     grade.probeDir = probes;
     grade.isolated = 1;

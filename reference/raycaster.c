@@ -2,9 +2,9 @@
  * raycaster.c - stages 2, 4, 5 and 6: setting up the projection, spreading the
  * rays over the viewplane, and casting each one into the grid.
  *
- * The provided parts (updateRaycaster, getTileCoordinateForVerticalRay,
- * getTileCoordinateForHorizontalRay, tileBlocksRay) are in engine/; the
- * globals are in engine/globals.c. This file holds only yours.
+ * The provided parts (updateRaycaster, getTileCoordinateForVerticalRay and
+ * getTileCoordinateForHorizontalRay) are in engine/; the globals are in
+ * engine/globals.c. This file holds only yours.
  */
 #include "player.h"
 #include "raycaster.h"
@@ -97,6 +97,14 @@ Vector3f findHorizontalRayStepVector(Vector3f rayVec)
     return homogeneousReciprocalVectorProjection(acrossOneCell, rayVec);
 }
 
+/* Takes a tile from getTileCoordinateFor...Ray; returns TRUE when it is off the map or a wall. */
+static int tileStopsRay(Vector3f tile)
+{
+    if (tile.x < 0 || tile.x >= WORLD_GRID_COLUMNS || tile.y < 0 || tile.y >= WORLD_GRID_ROWS)
+        return TRUE;
+    return WORLD_GRID[(int)tile.y][(int)tile.x] >= 1;
+}
+
 /*
  * raycast - stage 6.
  * Takes a ray whose vec is a unit direction, and the camera position. Returns
@@ -108,22 +116,21 @@ Vector3f findHorizontalRayStepVector(Vector3f rayVec)
  */
 Ray raycast(Ray ray, Vector3f rayStart)
 {
-    int row, col;
     Vector3f vray = findInitialVerticalRayStepVector(ray.vec, rayStart);
     Vector3f vstep = findVerticalRayStepVector(ray.vec);
-    getTileCoordinateForVerticalRay(rayStart, vray, ray.vec, &row, &col);
     /* A ray crosses at most one vertical line per column before it leaves the map. */
-    for (int crossed = 0; crossed <= WORLD_GRID_COLUMNS && !tileBlocksRay(row, col); crossed++) {
+    for (int crossed = 0; crossed <= WORLD_GRID_COLUMNS; crossed++) {
+        if (tileStopsRay(getTileCoordinateForVerticalRay(vray, rayStart)))
+            break;
         vray = homogeneousVectorAdd(vray, vstep);
-        getTileCoordinateForVerticalRay(rayStart, vray, ray.vec, &row, &col);
     }
 
     Vector3f hray = findInitialHorizontalRayStepVector(ray.vec, rayStart);
     Vector3f hstep = findHorizontalRayStepVector(ray.vec);
-    getTileCoordinateForHorizontalRay(rayStart, hray, ray.vec, &row, &col);
-    for (int crossed = 0; crossed <= WORLD_GRID_ROWS && !tileBlocksRay(row, col); crossed++) {
+    for (int crossed = 0; crossed <= WORLD_GRID_ROWS; crossed++) {
+        if (tileStopsRay(getTileCoordinateForHorizontalRay(hray, rayStart)))
+            break;
         hray = homogeneousVectorAdd(hray, hstep);
-        getTileCoordinateForHorizontalRay(rayStart, hray, ray.vec, &row, &col);
     }
 
     if (homogeneousVectorMagnitude(vray) < homogeneousVectorMagnitude(hray)) {

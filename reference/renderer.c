@@ -3,8 +3,8 @@
  *
  * Each screen column x shows what rays[x] hit: a wall column whose height
  * falls off with distance, centred on the horizon, with ceiling above and
- * floor below. The provided helpers (shadeColor, wallHitByRay) are in
- * engine/shading.c; the globals are in engine/globals.c.
+ * floor below. The provided renderProjectedScene (engine/renderer_given.c)
+ * calls the five functions here for every column; shadeColor is in 373gfx.h.
  */
 #include <math.h>
 #include "player.h"
@@ -52,7 +52,7 @@ static void visibleRows(float wallYStart, float length, int *first, int *end)
  * the visible pixels of that wall column in screenBuffer to the texture column
  * stretched over the length, shaded by the illumination.
  */
-void drawTexturedWallColumn(int x, float wallYStart, float length, uint32_t *texture, int textureCol,
+void drawTexturedWallColumn(int x, float wallYStart, float length, Uint32 *texture, int textureCol,
                             float illumination)
 {
     if (x < 0 || x >= WINDOW_WIDTH || !(length > 0))
@@ -83,7 +83,7 @@ void drawTexturedWallColumn(int x, float wallYStart, float length, uint32_t *tex
  * an illumination. Changes the visible pixels of that wall column to the
  * colour shaded by the illumination.
  */
-void drawUntexturedWallColumn(int x, float wallYStart, float length, uint32_t abgrColor,
+void drawUntexturedWallColumn(int x, float wallYStart, float length, Uint32 abgrColor,
                               float illumination)
 {
     if (x < 0 || x >= WINDOW_WIDTH || !(length > 0))
@@ -113,43 +113,4 @@ int getTextureColumnNumberForRay(Ray ray, Vector3f rayStart)
     /* Looking east or north the face's left is toward smaller y or x; otherwise flip. */
     int flip = vertical ? ray.vec.x < 0 : ray.vec.y > 0;
     return flip ? TEXTURE_SIZE - 1 - col : col;
-}
-
-/* Changes rows [from, to) of column x to a colour. */
-static void fillColumn(int x, int from, int to, uint32_t color)
-{
-    for (int y = from; y < to; y++)
-        screenBuffer[y * WINDOW_WIDTH + x] = color;
-}
-
-/*
- * renderProjectedScene - Part 2.
- * Takes nothing; reads rays[], playerPos, playerDir, distortion and texturesOn.
- * Changes every pixel of screenBuffer: for each column the ceiling, the wall
- * its ray hit (textured or flat; walls met on vertical grid lines at half
- * light) and the floor.
- */
-void renderProjectedScene(void)
-{
-    for (int x = 0; x < WINDOW_WIDTH; x++) {
-        Ray ray = rays[x];
-        int wall = wallHitByRay(ray, playerPos);
-        float length = distortion ? homogeneousVectorMagnitude(ray.vec) : getUndistortedRayLength(ray);
-        /* A ray that hit no wall (only a broken ray can) shows no wall at all. */
-        float height = wall ? calculateWallColumnHeight(length) : 0;
-        float top = (WINDOW_HEIGHT - height) / 2.0f;
-        int wallTop, wallEnd;
-        visibleRows(top, height, &wallTop, &wallEnd);
-        fillColumn(x, 0, wallTop, CEILING_COLOR);
-        fillColumn(x, wallEnd, WINDOW_HEIGHT, FLOOR_COLOR);
-        if (!wall)
-            continue;
-        float illumination = ray.intersectionType == VERTICAL ? VERTICAL_HIT_ILLUMINATION
-                                                              : HORIZONTAL_HIT_ILLUMINATION;
-        if (texturesOn)
-            drawTexturedWallColumn(x, top, height, TEXTURES[wall - 1],
-                                   getTextureColumnNumberForRay(ray, playerPos), illumination);
-        else
-            drawUntexturedWallColumn(x, top, height, COLORS[wall - 1], illumination);
-    }
 }

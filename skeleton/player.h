@@ -17,10 +17,10 @@ extern Vector3f playerDir;  /* unit vector the camera faces; PLAYER_DIR at the s
 extern char movingForward, movingBack, turningLeft, turningRight, playerIsRunning;
 
 /* Provided. */
-void setupPlayer(void);                      /* start pose from the map's P cell */
-void updatePlayer(void);                     /* one frame: turn, then move, by the controls */
-void movePlayer(Vector3f displacement);      /* moves playerPos, stopped by walls */
-Vector3f clipMovement(Vector3f position, Vector3f displacement); /* the part of a move walls allow */
+void setupPlayer(void);                /* the start: centred in the map's P cell */
+void updatePlayer(void);               /* one frame: turn, then move, by the controls */
+void movePlayer(float dx, float dy);   /* moves by (dx, dy), or slides along a wall */
+int clipMovement(float dx, float dy);  /* TRUE when moving by (dx, dy) would touch a wall */
 
 /* Yours (player.c, stage 3). */
 void rotatePlayer(Matrix3f *rotMatrix);

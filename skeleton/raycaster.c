@@ -2,9 +2,9 @@
  * raycaster.c - stages 2, 4, 5 and 6: setting up the projection, spreading the
  * rays over the viewplane, and casting each one into the grid.
  *
- * The provided parts (updateRaycaster, getTileCoordinateForVerticalRay,
- * getTileCoordinateForHorizontalRay, tileBlocksRay) are in engine/; the
- * globals are in engine/globals.c. This file holds only yours.
+ * The provided parts (updateRaycaster, getTileCoordinateForVerticalRay and
+ * getTileCoordinateForHorizontalRay) are in engine/; the globals are in
+ * engine/globals.c. This file holds only yours.
  */
 #include "player.h"
 #include "raycaster.h"
@@ -111,9 +111,11 @@ Vector3f findHorizontalRayStepVector(Vector3f rayVec)
 Ray raycast(Ray ray, Vector3f rayStart)
 {
     /* TODO (stage 6): start vray at the initial vertical step and add the
-       vertical step until getTileCoordinateForVerticalRay names a cell that
-       tileBlocksRay; the same for hray with the horizontal functions. Return
-       the ray with the shorter of the two and its intersectionType. */
+       vertical step until the cell getTileCoordinateForVerticalRay(vray,
+       rayStart) names (x is its column, y its row) is off the map or a wall,
+       WORLD_GRID[row][column] >= 1; the same for hray with the horizontal
+       functions. Return the ray with the shorter of the two and its
+       intersectionType. */
     (void)rayStart;
     return ray;
 }

@@ -7,7 +7,7 @@
 #include "373assignment.h"
 #include "linalg.h"
 
-/* A small distance, a third of a cell; useful when nudging points off grid lines. */
+/* A third of a cell: how far the tile lookups nudge a crossing past its grid line. */
 #define RAY_EPS (WALL_SIZE / 3.0f)
 
 /* Which kind of grid line a ray stopped at: y = k * WALL_SIZE or x = k * WALL_SIZE. */
@@ -27,21 +27,17 @@ extern Ray rays[VIEWPLANE_LENGTH]; /* rays[0] is the left screen edge */
 void updateRaycaster(void); /* initializeRayDirections, then raycast every ray from playerPos */
 
 /*
- * Which map cell lies just beyond a grid-line crossing. The crossing is the
- * point rayStart + rayToCrossing on a vertical line (x = k * WALL_SIZE) or a
- * horizontal one (y = k * WALL_SIZE); rayDir is the ray's direction, which
- * says on which side of the line "beyond" is. *row and *col receive the cell;
- * they may be outside 0..WORLD_GRID_ROWS-1 / 0..WORLD_GRID_COLUMNS-1 when the
- * crossing is off the map, but they are always in -1..WORLD_GRID_ROWS and
- * -1..WORLD_GRID_COLUMNS, whatever the vectors hold (even NaN or huge values).
+ * The map cell just beyond the point rayStart + ray, where ray ends on a
+ * vertical grid line (x = k * WALL_SIZE): x is the cell's column and y its row
+ * (whole numbers; z is 1). "Beyond" is the side the ray travels to. The cell
+ * may be off the map (a column < 0 or >= WORLD_GRID_COLUMNS, a row < 0 or
+ * >= WORLD_GRID_ROWS): check before you index WORLD_GRID[row][column].
+ * Vectors holding NaN, infinities or huge values give a cell off the map.
  */
-void getTileCoordinateForVerticalRay(Vector3f rayStart, Vector3f rayToCrossing, Vector3f rayDir,
-                                     int *row, int *col);
-void getTileCoordinateForHorizontalRay(Vector3f rayStart, Vector3f rayToCrossing, Vector3f rayDir,
-                                       int *row, int *col);
+Vector3f getTileCoordinateForVerticalRay(Vector3f ray, Vector3f rayStart);
 
-/* TRUE when (row, col) is a wall (a value >= 1) or outside the map. */
-int tileBlocksRay(int row, int col);
+/* The same for a ray that ends on a horizontal grid line (y = k * WALL_SIZE). */
+Vector3f getTileCoordinateForHorizontalRay(Vector3f ray, Vector3f rayStart);
 
 /* Yours (raycaster.c). */
 void setupRaycaster(void);                                              /* stage 2 */

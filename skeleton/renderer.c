@@ -3,8 +3,8 @@
  *
  * Each screen column x shows what rays[x] hit: a wall column whose height
  * falls off with distance, centred on the horizon, with ceiling above and
- * floor below. The provided helpers (shadeColor, wallHitByRay) are in
- * engine/shading.c; the globals are in engine/globals.c.
+ * floor below. The provided renderProjectedScene (engine/renderer_given.c)
+ * calls the five functions here for every column; shadeColor is in 373gfx.h.
  */
 #include <math.h>
 #include "player.h"
@@ -44,7 +44,7 @@ float getUndistortedRayLength(Ray ray)
  * the visible pixels of that wall column in screenBuffer to the texture column
  * stretched over the length, shaded by the illumination.
  */
-void drawTexturedWallColumn(int x, float wallYStart, float length, uint32_t *texture, int textureCol,
+void drawTexturedWallColumn(int x, float wallYStart, float length, Uint32 *texture, int textureCol,
                             float illumination)
 {
     /* TODO (Part 2): for each visible y, pick the texel row in proportion to
@@ -63,7 +63,7 @@ void drawTexturedWallColumn(int x, float wallYStart, float length, uint32_t *tex
  * an illumination. Changes the visible pixels of that wall column to the
  * colour shaded by the illumination.
  */
-void drawUntexturedWallColumn(int x, float wallYStart, float length, uint32_t abgrColor,
+void drawUntexturedWallColumn(int x, float wallYStart, float length, Uint32 abgrColor,
                               float illumination)
 {
     /* TODO (Part 2): fill the visible rows of the column with the shaded colour. */
@@ -86,17 +86,4 @@ int getTextureColumnNumberForRay(Ray ray, Vector3f rayStart)
     (void)ray;
     (void)rayStart;
     return 0;
-}
-
-/*
- * renderProjectedScene - Part 2.
- * Takes nothing; reads rays[], playerPos, playerDir, distortion and texturesOn.
- * Changes every pixel of screenBuffer: for each column the ceiling, the wall
- * its ray hit (textured or flat; walls met on vertical grid lines at half
- * light) and the floor.
- */
-void renderProjectedScene(void)
-{
-    /* TODO (Part 2): for each column x: the wall height from the ray's length,
-       then ceiling, wall (textured or not; vertical hits at half light), floor. */
 }

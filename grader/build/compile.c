@@ -22,6 +22,7 @@
 #include "compile.h"
 #include "text.h"
 #include "landlock.h"
+#include "linkage.h"
 #include "sandbox.h"
 
 #define DIAGNOSTICS_LIMIT (48 * 1024)
@@ -112,8 +113,6 @@ static void listReadablePaths(Builder *builder)
     for (int i = 0; system[i]; i++)
         builder->readable[count++] = system[i];
     builder->readable[count++] = builder->options->kitDir;
-    if (builder->options->compatDir)
-        builder->readable[count++] = builder->options->compatDir;
     builder->readable[count] = NULL;
     builder->resolvedCount = 0;
     for (int i = 0; i < count; i++)
@@ -211,6 +210,32 @@ static int countOccurrences(const char *text, const char *needle)
 }
 
 /*
+ * Rewrites the copy of a student file so that the kit's functions it declares
+ * static (as the 2015 headers had them) are extern, callable by the probes
+ * (skeleton/tools/linkage.h). Lines and columns stay where they were, so
+ * compiler messages still point into the student's file. Returns 0 or -1.
+ */
+static int giveCopyExternalLinkage(const char *path)
+{
+    FILE *file = fopen(path, "r+b");
+    if (!file)
+        return -1;
+    char *text = NULL;
+    long length = fseek(file, 0, SEEK_END) == 0 ? ftell(file) : -1;
+    if (length >= 0 && fseek(file, 0, SEEK_SET) == 0 && (text = malloc((size_t)length + 1)) != NULL &&
+        fread(text, 1, (size_t)length, file) == (size_t)length) {
+        text[length] = '\0';
+        if (giveKitNamesExternalLinkage(text, (size_t)length) > 0 &&
+            (fseek(file, 0, SEEK_SET) != 0 || fwrite(text, 1, (size_t)length, file) != (size_t)length))
+            length = -1;
+    } else {
+        length = -1;
+    }
+    free(text);
+    return fclose(file) != 0 || length < 0 ? -1 : 0;
+}
+
+/*
  * Copies the student's file into the work folder. Returns 0 when copied, 1 when
  * it is not there, -1 when it is refused (reason written).
  */
@@ -269,6 +294,10 @@ static int copySource(const char *dir, StudentFileId file, const Builder *builde
             return -1;
         }
     }
+    if (giveCopyExternalLinkage(to) != 0) {
+        formatText(reason, size, "%s could not be prepared for compiling: %s", name, strerror(errno));
+        return -1;
+    }
     return 0;
 }
 
@@ -315,7 +344,7 @@ static int writeRenamingPrelude(const Builder *builder, const Job *job, char *pa
         return -1;
     fputs("/* Written by the grader: the kit's declarations first, then the student's own\n"
           "   versions of these names kept apart, because their types differ from the kit's. */\n"
-          "#include \"373assignment.h\"\n#include \"linalg.h\"\n#include \"player.h\"\n"
+          "#include \"373gfx.h\"\n#include \"373assignment.h\"\n#include \"linalg.h\"\n#include \"player.h\"\n"
           "#include \"raycaster.h\"\n#include \"renderer.h\"\n#include \"map.h\"\n", file);
     for (int i = 0; i < job->renameCount; i++)
         fprintf(file, "#define %s %s__with_other_signature\n", job->renames[i], job->renames[i]);
@@ -342,10 +371,11 @@ static int startCompile(Builder *builder, Job *job)
     argv[argc++] = dependencies;
     argv[argc++] = "-I";
     argv[argc++] = (char *)builder->options->kitDir;
-    if (builder->options->compatDir) {
-        argv[argc++] = "-I";
-        argv[argc++] = (char *)builder->options->compatDir;
-    }
+    /* Stand-ins for SDL's headers, which files written against the 2015 kit include. */
+    char sdlStandIns[BUILD_PATH_LIMIT];
+    joinPath(sdlStandIns, sizeof sdlStandIns, builder->options->kitDir, "engine/sdl", NULL);
+    argv[argc++] = "-I";
+    argv[argc++] = sdlStandIns;
     if (job->renameCount) {
         if (writeRenamingPrelude(builder, job, prelude, sizeof prelude) != 0)
             return -1;
@@ -487,6 +517,18 @@ static void recordRenames(const Job *job, FileBuild *result)
     }
 }
 
+/* Lists the kit's provided functions the file defines itself: files written against the 2015 kit carry them. */
+static void noteProvidedCopies(FileBuild *result)
+{
+    result->providedNames[0] = '\0';
+    for (size_t i = 0; i < result->symbols.count; i++) {
+        const ObjectSymbol *symbol = &result->symbols.symbols[i];
+        if (symbol->defined && symbol->binding != SYMBOL_LOCAL && isProvidedName(symbol->name) &&
+            findSymbol(&result->symbols, symbol->name) == symbol)
+            appendName(result->providedNames, sizeof result->providedNames, symbol->name);
+    }
+}
+
 static void finishCompile(Builder *builder, Job *job, int timedOut)
 {
     FileBuild *result = &builder->build->files[job->file];
@@ -542,6 +584,7 @@ static void finishCompile(Builder *builder, Job *job, int timedOut)
     }
     const ObjectSymbol *main = findSymbol(&result->symbols, "main");
     result->definesMain = main && main->defined;
+    noteProvidedCopies(result);
     job->step = STEP_LINK; /* once every file has compiled: see runJobs */
 }
 

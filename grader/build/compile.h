@@ -20,7 +20,6 @@
 
 typedef struct {
     const char *kitDir;            /* the official headers and unedited student files (skeleton/) */
-    const char *compatDir;         /* headers for code written against the 2015 kit; may be NULL */
     const char *skeletonLibDir;    /* the unedited files prebuilt as NAME.so, or NULL to build them */
     const char *compiler;          /* default "cc", found on PATH */
     int jobs;                      /* compilers at once; default 2 */
@@ -49,6 +48,7 @@ typedef struct {
     unsigned long madeStatic;            /* bit per FunctionId the file declares static */
     char staticNames[BUILD_REASON_LIMIT];
     int definesMain;
+    char providedNames[BUILD_REASON_LIMIT]; /* the kit's own functions it defines too (2015 files do) */
     char undefinedNames[BUILD_REASON_LIMIT]; /* names it uses that nothing defines */
     double seconds;
 } FileBuild;

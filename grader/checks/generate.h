@@ -12,6 +12,7 @@
 #include <stdint.h>
 #include "check.h"
 #include "oracle.h"
+#include "world.h"
 
 typedef struct {
     uint64_t state;

@@ -14,7 +14,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "channel.h"
-#include "map.h"
+#include "world.h"
 #include "protocol.h"
 #include "render.h"
 #include "renderer.h"

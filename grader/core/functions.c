@@ -17,43 +17,9 @@ const Stage STAGES[STAGE_COUNT] = {
 };
 
 const StudentFunction STUDENT_FUNCTIONS[FUNCTION_COUNT] = {
-    {"homogeneousVectorSubtract", FILE_LINALG, STAGE_LINALG,
-     "Vector3f homogeneousVectorSubtract(Vector3f v1, Vector3f v2)"},
-    {"homogeneousVectorScale", FILE_LINALG, STAGE_LINALG,
-     "Vector3f homogeneousVectorScale(Vector3f v, float s)"},
-    {"normalizeHomogeneousVector", FILE_LINALG, STAGE_LINALG,
-     "Vector3f normalizeHomogeneousVector(Vector3f v)"},
-    {"homogeneousVectorDotProduct", FILE_LINALG, STAGE_LINALG,
-     "float homogeneousVectorDotProduct(Vector3f v1, Vector3f v2)"},
-    {"homogeneousVectorProjection", FILE_LINALG, STAGE_LINALG,
-     "Vector3f homogeneousVectorProjection(Vector3f v1, Vector3f v2)"},
-    {"homogeneousReciprocalVectorProjection", FILE_LINALG, STAGE_LINALG,
-     "Vector3f homogeneousReciprocalVectorProjection(Vector3f v1, Vector3f v2)"},
-    {"matrixVectorMultiply", FILE_LINALG, STAGE_LINALG,
-     "void matrixVectorMultiply(Matrix3f *m, Vector3f *v)"},
-    {"setupRaycaster", FILE_RAYCASTER, STAGE_SETUP, "void setupRaycaster(void)"},
-    {"rotatePlayer", FILE_PLAYER, STAGE_ROTATION, "void rotatePlayer(Matrix3f *rotMatrix)"},
-    {"initializeRayDirections", FILE_RAYCASTER, STAGE_RAYINIT, "void initializeRayDirections(void)"},
-    {"findInitialVerticalRayStepVector", FILE_RAYCASTER, STAGE_STEPS,
-     "Vector3f findInitialVerticalRayStepVector(Vector3f rayVec, Vector3f rayStart)"},
-    {"findInitialHorizontalRayStepVector", FILE_RAYCASTER, STAGE_STEPS,
-     "Vector3f findInitialHorizontalRayStepVector(Vector3f rayVec, Vector3f rayStart)"},
-    {"findVerticalRayStepVector", FILE_RAYCASTER, STAGE_STEPS,
-     "Vector3f findVerticalRayStepVector(Vector3f rayVec)"},
-    {"findHorizontalRayStepVector", FILE_RAYCASTER, STAGE_STEPS,
-     "Vector3f findHorizontalRayStepVector(Vector3f rayVec)"},
-    {"raycast", FILE_RAYCASTER, STAGE_RAYCAST, "Ray raycast(Ray ray, Vector3f rayStart)"},
-};
-
-/* The engine's own functions and every global of the student API. */
-static const char *const PROVIDED_NAMES[] = {
-    "homogeneousVectorAdd", "homogeneousVectorMagnitude", "matrix3fCopy", "setupPlayer",
-    "updatePlayer", "movePlayer", "clipMovement", "updateRaycaster",
-    "getTileCoordinateForVerticalRay", "getTileCoordinateForHorizontalRay", "tileBlocksRay",
-    "shadeColor", "wallHitByRay", "playerPos", "playerDir", "movingForward", "movingBack",
-    "turningLeft", "turningRight", "playerIsRunning", "viewplaneDir", "distFromViewplane",
-    "counterClockwiseRotation", "clockwiseRotation", "rays", "WORLD_GRID", "screenBuffer",
-    "distortion", "texturesOn", "COLORS", "TEXTURES",
+#define PART1_FUNCTION(id, name, file, stage, returns, parameters) \
+    {#name, FILE_##file, STAGE_##stage, #returns " " #name #parameters},
+#include "kit_api.def"
 };
 
 int functionPrerequisites(FunctionId function, FunctionId *prerequisites, int capacity)
@@ -94,6 +60,13 @@ int findStage(const char *id)
             return i;
     return -1;
 }
+
+/* The engine's own functions and every global of the student API. */
+static const char *const PROVIDED_NAMES[] = {
+#define PROVIDED_FUNCTION(name) #name,
+#define PROVIDED_GLOBAL(name) #name,
+#include "kit_api.def"
+};
 
 int isProvidedName(const char *name)
 {

@@ -1,27 +1,16 @@
 /*
  * functions.h - the student functions the grader knows: their names, the file
- * and stage each belongs to, and the signature the kit's headers give them.
- * The order of FunctionId is the order of the report.
+ * and stage each belongs to, and the signature the kit's headers give them,
+ * all from the kit's one list (skeleton/tools/kit_api.def). The order of
+ * FunctionId is the order of the report.
  */
 #ifndef GRADER_FUNCTIONS_H
 #define GRADER_FUNCTIONS_H
 
+/* The graded student functions, in kit_api.def's order. */
 typedef enum {
-    FN_SUBTRACT,
-    FN_SCALE,
-    FN_NORMALIZE,
-    FN_DOT,
-    FN_PROJECTION,
-    FN_RECIPROCAL,
-    FN_MATRIX_VECTOR,
-    FN_SETUP,
-    FN_ROTATE,
-    FN_RAY_DIRECTIONS,
-    FN_INITIAL_VERTICAL,
-    FN_INITIAL_HORIZONTAL,
-    FN_VERTICAL_STEP,
-    FN_HORIZONTAL_STEP,
-    FN_RAYCAST,
+#define PART1_FUNCTION(id, name, file, stage, returns, parameters) id,
+#include "kit_api.def"
     FUNCTION_COUNT
 } FunctionId;
 

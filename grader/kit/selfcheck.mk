@@ -3,21 +3,25 @@
 #   make compare    draw your frames beside the reference's, with a table of the rays
 
 SELFCHECK_SRC := selfcheck/src
-SELFCHECK_INCLUDES := -I. -Iengine $(addprefix -I$(SELFCHECK_SRC)/,core sandbox build reports kit probe compare)
+SELFCHECK_INCLUDES := -I. -Iengine -Itools $(addprefix -I$(SELFCHECK_SRC)/,core sandbox build reports kit probe compare)
 # What both programs share, then each one's own main.
 SELFCHECK_COMMON := $(wildcard $(SELFCHECK_SRC)/core/*.c $(SELFCHECK_SRC)/sandbox/*.c $(SELFCHECK_SRC)/build/*.c \
                     $(SELFCHECK_SRC)/reports/*.c) $(SELFCHECK_SRC)/kit/vectors.c
-SELFCHECK_OBJECTS := $(SELFCHECK_COMMON:%.c=%.o) $(SELFCHECK_SRC)/kit/check.o
-COMPARE_OBJECTS := $(SELFCHECK_COMMON:%.c=%.o) $(SELFCHECK_SRC)/kit/compare_kit.o \
-                   $(addprefix $(SELFCHECK_SRC)/compare/,render.o diff.o stored.o) engine/png.o
-SELFCHECK_HEADERS := $(wildcard $(SELFCHECK_SRC)/*/*.h) $(wildcard *.h engine/*.h)
+SELFCHECK_OBJECTS := $(SELFCHECK_COMMON:%.c=%.o) build/tools/linkage.o $(SELFCHECK_SRC)/kit/check.o
+COMPARE_OBJECTS := $(SELFCHECK_COMMON:%.c=%.o) build/tools/linkage.o $(SELFCHECK_SRC)/kit/compare_kit.o \
+                   $(addprefix $(SELFCHECK_SRC)/compare/,render.o diff.o stored.o) build/engine/png.o
+SELFCHECK_HEADERS := $(wildcard $(SELFCHECK_SRC)/*/*.h) $(wildcard *.h engine/*.h tools/*.h tools/*.def)
 SELFCHECK_PROGRAM := selfcheck/bin/check
 # The probe runs your code in the sandbox; it holds no solution, so your stages use your own earlier ones.
 PROBE_OBJECTS := $(SELFCHECK_SRC)/probe/probe.o $(SELFCHECK_SRC)/probe/channel.o $(SELFCHECK_SRC)/sandbox/seccomp.o \
                  $(SELFCHECK_SRC)/core/functions.o \
-                 engine/globals.o engine/grid.o engine/linalg_given.o
+                 build/engine/globals.o build/engine/grid.o build/engine/linalg_given.o
 
 $(SELFCHECK_SRC)/%.o: $(SELFCHECK_SRC)/%.c $(SELFCHECK_HEADERS)
+	$(CC) $(CFLAGS) $(SELFCHECK_INCLUDES) -c $< -o $@
+
+build/tools/linkage.o: tools/linkage.c $(SELFCHECK_HEADERS)
+	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(SELFCHECK_INCLUDES) -c $< -o $@
 
 $(SELFCHECK_PROGRAM): $(SELFCHECK_OBJECTS)
@@ -30,7 +34,7 @@ selfcheck/probe: $(PROBE_OBJECTS)
 # The engine as a probe, its student functions bound to your compiled files at run time.
 RENDER_PROBE_OBJECTS := $(SELFCHECK_SRC)/compare/render_probe.o $(SELFCHECK_SRC)/probe/channel.o \
                         $(SELFCHECK_SRC)/sandbox/seccomp.o \
-                        $(filter-out engine/main.o engine/terminal.o engine/png.o,$(ENGINE_FILES:.c=.o))
+                        $(filter-out build/engine/main.o build/engine/terminal.o build/engine/png.o,$(ENGINE_OBJECTS))
 selfcheck/render-probe: $(RENDER_PROBE_OBJECTS)
 	$(CC) -rdynamic -Wl,-z,lazy -Wl,--unresolved-symbols=ignore-in-object-files -o $@ $(RENDER_PROBE_OBJECTS) -ldl -lm
 

@@ -5,6 +5,7 @@
 #include <stddef.h>
 #include "linalg.h"
 #include "oracle.h"
+#include "world.h"
 
 Vec2 vec2(double x, double y)
 {

@@ -1,28 +1,29 @@
 /*
  * globals.c - the state the student functions and the engine share.
  *
- * Every global the headers declare is defined here and nowhere else, so that
- * the student files hold only what the student writes (and so that a grader
- * can load student code against exactly one copy of this state).
+ * Every global the headers declare is defined here, weak (provided.h), so
+ * that a 2015 student file that defines some of them itself still links.
  */
 #include "player.h"
+#include "provided.h"
 #include "raycaster.h"
 #include "renderer.h"
 
 /* Player (player.h). */
-Vector3f playerPos = PLAYER_START;
-Vector3f playerDir = PLAYER_DIR;
-char movingForward, movingBack, turningLeft, turningRight, playerIsRunning;
+KIT_PROVIDED Vector3f playerPos = PLAYER_START;
+KIT_PROVIDED Vector3f playerDir = PLAYER_DIR;
+KIT_PROVIDED char movingForward = FALSE, movingBack = FALSE, turningLeft = FALSE, turningRight = FALSE,
+                  playerIsRunning = FALSE;
 
 /* Projection environment (raycaster.h). */
-Vector3f viewplaneDir = VIEWPLANE_DIR;
-float distFromViewplane;
-Matrix3f counterClockwiseRotation = IDENTITY_M;
-Matrix3f clockwiseRotation = IDENTITY_M;
-Ray rays[VIEWPLANE_LENGTH];
+KIT_PROVIDED Vector3f viewplaneDir = VIEWPLANE_DIR;
+KIT_PROVIDED float distFromViewplane = 1.0f;
+KIT_PROVIDED Matrix3f counterClockwiseRotation = IDENTITY_M;
+KIT_PROVIDED Matrix3f clockwiseRotation = IDENTITY_M;
+KIT_PROVIDED Ray rays[VIEWPLANE_LENGTH];
 
-/* Renderer (renderer.h). Textures are filled in by prepareTextures(). */
-static uint32_t sceneStorage[WINDOW_WIDTH * WINDOW_HEIGHT];
-uint32_t *screenBuffer = sceneStorage;
-char distortion = FALSE;
-char texturesOn = TRUE;
+/* Drawing state (373assignment.h). Textures are filled in by prepareTextures(). */
+static Uint32 sceneStorage[WINDOW_WIDTH * WINDOW_HEIGHT];
+KIT_PROVIDED Uint32 *screenBuffer = sceneStorage;
+KIT_PROVIDED char distortion = FALSE;
+KIT_PROVIDED char texturesOn = TRUE;

@@ -8,8 +8,9 @@
 #include <math.h>
 #include <string.h>
 #include "373assignment.h"
-#include "map.h"
+#include "provided.h"
 #include "raycaster.h"
+#include "world.h"
 
 #if WORLD_GRID_ROWS == 10 && WORLD_GRID_COLUMNS == 10
 /* Uses all four wall colours; P is cell (2, 2), the centre of which is PLAYER_START. */
@@ -67,58 +68,56 @@ int findPlayerStartCell(int *row, int *col)
     return -1;
 }
 
-/* Takes a cell index computed in double; returns it clamped to -1..limit (NaN gives -1). */
-static int clampCellIndex(double index, int limit)
+/*
+ * Takes a coordinate already nudged past its grid line, and the map's size
+ * along that axis; returns the cell index. Inside the world this is the 2015
+ * kit's (int)coordinate / WALL_SIZE; outside it, and for NaN or infinities,
+ * it is an index just off the map (-1 or count), never an overflowing cast.
+ */
+static float tileIndex(double coordinate, int count)
 {
-    if (!(index >= -1.0)) /* also catches NaN */
+    if (!(coordinate >= 0)) /* also catches NaN */
         return -1;
-    if (index > limit)
-        return limit;
-    return (int)index;
+    if (coordinate >= (double)count * WALL_SIZE)
+        return (float)count;
+    return (float)((int)coordinate / WALL_SIZE);
 }
 
 /*
- * Takes a coordinate along the axis a grid line crosses and the ray's direction
- * along that axis; returns the cell index just beyond the line. The crossing lies
- * on a line up to float rounding, so the line is the nearest multiple of WALL_SIZE.
+ * The 2015 kit's lookups: the crossing rayStart + ray, pushed RAY_EPS further
+ * across the grid line it lies on (so that float rounding cannot leave it on
+ * the near side) and EPS along the other axis in the ray's direction.
  */
-static int cellBeyondLine(double coordinate, float direction, int limit)
+KIT_PROVIDED Vector3f getTileCoordinateForVerticalRay(Vector3f ray, Vector3f rayStart)
 {
-    double line = floor(coordinate / WALL_SIZE + 0.5);
-    if (!(line >= -2.0))
-        return -1;
-    if (line > limit + 2.0)
-        return limit;
-    return clampCellIndex(direction < 0 ? line - 1 : line, limit);
+    Vector3f crossing = {rayStart.x + ray.x, rayStart.y + ray.y, 1};
+    float across = crossing.x + (ray.x < 0 ? -RAY_EPS : RAY_EPS);
+    double along = crossing.y + (ray.y < 0 ? -EPS : EPS);
+    Vector3f tile = {tileIndex(across, WORLD_GRID_COLUMNS), tileIndex(along, WORLD_GRID_ROWS), 1};
+    return tile;
 }
 
-/* Takes a coordinate along a grid line; returns the index of the cell it lies in. */
-static int cellAlongLine(double coordinate, int limit)
+KIT_PROVIDED Vector3f getTileCoordinateForHorizontalRay(Vector3f ray, Vector3f rayStart)
 {
-    return clampCellIndex(floor(coordinate / WALL_SIZE), limit);
+    Vector3f crossing = {rayStart.x + ray.x, rayStart.y + ray.y, 1};
+    double along = crossing.x + (ray.x < 0 ? -EPS : EPS);
+    float across = crossing.y + (ray.y < 0 ? -RAY_EPS : RAY_EPS);
+    Vector3f tile = {tileIndex(along, WORLD_GRID_COLUMNS), tileIndex(across, WORLD_GRID_ROWS), 1};
+    return tile;
 }
 
-void getTileCoordinateForVerticalRay(Vector3f rayStart, Vector3f rayToCrossing, Vector3f rayDir,
-                                     int *row, int *col)
-{
-    double x = (double)rayStart.x + rayToCrossing.x;
-    double y = (double)rayStart.y + rayToCrossing.y;
-    *col = cellBeyondLine(x, rayDir.x, WORLD_GRID_COLUMNS);
-    *row = cellAlongLine(y, WORLD_GRID_ROWS);
-}
-
-void getTileCoordinateForHorizontalRay(Vector3f rayStart, Vector3f rayToCrossing, Vector3f rayDir,
-                                       int *row, int *col)
-{
-    double x = (double)rayStart.x + rayToCrossing.x;
-    double y = (double)rayStart.y + rayToCrossing.y;
-    *row = cellBeyondLine(y, rayDir.y, WORLD_GRID_ROWS);
-    *col = cellAlongLine(x, WORLD_GRID_COLUMNS);
-}
-
-int tileBlocksRay(int row, int col)
+int cellBlocksMovement(int row, int col)
 {
     if (row < 0 || row >= WORLD_GRID_ROWS || col < 0 || col >= WORLD_GRID_COLUMNS)
         return TRUE;
     return WORLD_GRID[row][col] >= 1;
+}
+
+int wallValueForTile(Vector3f tile)
+{
+    /* Compared as floats first: a NaN or huge tile never reaches the cast. */
+    if (!(tile.x >= 0 && tile.x < WORLD_GRID_COLUMNS && tile.y >= 0 && tile.y < WORLD_GRID_ROWS))
+        return WALL_KINDS;
+    int wall = WORLD_GRID[(int)tile.y][(int)tile.x];
+    return wall >= 1 && wall <= WALL_KINDS ? wall : WALL_KINDS;
 }

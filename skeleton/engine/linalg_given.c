@@ -6,22 +6,23 @@
  */
 #include <string.h>
 #include "linalg.h"
+#include "provided.h"
 
 /* Takes two vectors; returns v1 + v2 with z = 1. */
-Vector3f homogeneousVectorAdd(Vector3f v1, Vector3f v2)
+KIT_PROVIDED Vector3f homogeneousVectorAdd(Vector3f v1, Vector3f v2)
 {
     Vector3f sum = {v1.x + v2.x, v1.y + v2.y, 1};
     return sum;
 }
 
 /* Takes a vector; returns its length, sqrt(x^2 + y^2). z plays no part. */
-float homogeneousVectorMagnitude(Vector3f v)
+KIT_PROVIDED float homogeneousVectorMagnitude(Vector3f v)
 {
     return sqrtf(v.x * v.x + v.y * v.y);
 }
 
 /* Copies all nine entries of *src into *dst. */
-void matrix3fCopy(Matrix3f *dst, Matrix3f *src)
+KIT_PROVIDED void matrix3fCopy(Matrix3f *dst, Matrix3f *src)
 {
     memcpy(*dst, *src, sizeof(Matrix3f));
 }

@@ -8,6 +8,7 @@
 #include <time.h>
 #include <unistd.h>
 #include "map.h"
+#include "world.h"
 #include "player.h"
 #include "raycaster.h"
 #include "renderer.h"

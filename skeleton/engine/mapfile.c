@@ -7,7 +7,7 @@
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
-#include "map.h"
+#include "world.h"
 
 #define MAP_FILE_LIMIT (1 << 20) /* no honest map is near this; it bounds a garbage file */
 
@@ -38,10 +38,10 @@ static int cellForCharacter(unsigned char c)
     switch (c) {
     case '.': case '0': return EMPTY_CELL;
     case 'P': return PLAYER_START_CELL;
-    case 'R': case '1': return RED_WALL;
-    case 'G': case '2': return GREEN_WALL;
-    case 'B': case '3': return BLUE_WALL;
-    case 'W': case '4': return WHITE_WALL;
+    case 'R': case '1': return R;
+    case 'G': case '2': return G;
+    case 'B': case '3': return B;
+    case 'W': case '4': return W;
     default: return 99;
     }
 }

@@ -9,8 +9,11 @@
 #include <math.h>
 #include "map.h"
 #include "player.h"
+#include "provided.h"
 #include "raycaster.h"
 #include "renderer.h"
+#include "window.h"
+#include "world.h"
 
 #define BACKGROUND RGBtoABGR(24, 24, 28)
 #define FLOOR RGBtoABGR(52, 52, 58)
@@ -27,7 +30,7 @@ typedef struct {
     int left, top;        /* pixel position of the map's north-west corner */
 } Canvas;
 
-static void fillRect(Canvas *canvas, int x0, int y0, int x1, int y1, uint32_t color)
+static void fillCanvasRect(Canvas *canvas, int x0, int y0, int x1, int y1, uint32_t color)
 {
     x0 = x0 < 0 ? 0 : x0;
     y0 = y0 < 0 ? 0 : y0;
@@ -120,8 +123,8 @@ static void drawCells(Canvas *canvas)
             int wall = WORLD_GRID[row][col];
             uint32_t color = wall >= 1 && wall <= WALL_KINDS ? COLORS[wall - 1] : FLOOR;
             int x = canvas->left + col * canvas->cell, y = canvas->top + row * canvas->cell;
-            fillRect(canvas, x, y, x + canvas->cell, y + canvas->cell, GRID_LINE);
-            fillRect(canvas, x + 1, y + 1, x + canvas->cell, y + canvas->cell, color);
+            fillCanvasRect(canvas, x, y, x + canvas->cell, y + canvas->cell, GRID_LINE);
+            fillCanvasRect(canvas, x + 1, y + 1, x + canvas->cell, y + canvas->cell, color);
         }
     }
 }
@@ -136,7 +139,7 @@ void drawOverheadMap(uint32_t *pixels, int width, int height, float rayScale)
     canvas.left = (width - canvas.cell * WORLD_GRID_COLUMNS) / 2;
     canvas.top = (height - canvas.cell * WORLD_GRID_ROWS) / 2;
 
-    fillRect(&canvas, 0, 0, width, height, BACKGROUND);
+    fillCanvasRect(&canvas, 0, 0, width, height, BACKGROUND);
     drawCells(&canvas);
     for (int n = 0; n < VIEWPLANE_LENGTH; n++)
         drawWorldSegment(&canvas, playerPos, (double)rayScale * rays[n].vec.x,
@@ -150,4 +153,24 @@ void drawOverheadMap(uint32_t *pixels, int width, int height, float rayScale)
     drawWorldSegment(&canvas, playerPos, marker * playerDir.x, marker * playerDir.y, FACING_COLOR);
     drawWorldSegment(&canvas, playerPos, 0.4 * marker * viewplaneDir.x, 0.4 * marker * viewplaneDir.y,
                      RIGHT_COLOR);
+}
+
+static float overheadRayScale = 1;
+
+void setOverheadRayScale(float rayScale)
+{
+    overheadRayScale = rayScale;
+}
+
+/*
+ * Takes nothing; reads the map, the player and rays[]. Changes the window
+ * (373gfx.h): the map seen from above over the whole of it, the grid as
+ * large as fits.
+ */
+KIT_PROVIDED void renderOverheadMap(void)
+{
+    int width, height;
+    Uint32 *window = currentWindowTarget(&width, &height);
+    if (window)
+        drawOverheadMap(window, width, height, overheadRayScale);
 }

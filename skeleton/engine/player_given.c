@@ -4,18 +4,19 @@
  *
  * The movement here does its own arithmetic rather than call your linalg
  * functions, so that walking works in the skeleton before stage 1 is done.
+ * Each function is the 2015 kit's, with its one bug mended: its clipMovement
+ * compared the map's edge with > where >= was meant, and could read past it.
  */
 #include <math.h>
-#include "map.h"
 #include "player.h"
+#include "provided.h"
 #include "raycaster.h"
+#include "world.h"
 
-#define PLAYER_RADIUS (PLAYER_SIZE / 2.0)
-#define WALL_GAP 0.01 /* how far from a wall face the player stops */
-#define FAR_AWAY 1e6  /* beyond any map: a position out here is blocked, not indexed */
+#define FAR_AWAY 1e6 /* beyond any map: a position out here is blocked, not indexed */
 
 /* Changes playerPos, playerDir, viewplaneDir and the controls: the start of a game. */
-void setupPlayer(void)
+KIT_PROVIDED void setupPlayer(void)
 {
     Vector3f start = PLAYER_START, facing = PLAYER_DIR, right = VIEWPLANE_DIR;
     int row, col;
@@ -29,81 +30,62 @@ void setupPlayer(void)
     movingForward = movingBack = turningLeft = turningRight = playerIsRunning = FALSE;
 }
 
-/* Takes a box centred at (x, y); returns TRUE when it overlaps a wall cell or leaves the map. */
-static int playerBoxHitsWall(double x, double y)
+/*
+ * Takes a move. Returns TRUE when the player, a square PLAYER_SIZE wide
+ * centred on playerPos + (dx, dy), would overlap a wall cell or leave the map;
+ * a move that is not a finite number is blocked too.
+ */
+KIT_PROVIDED int clipMovement(float dx, float dy)
 {
+    double x = (double)playerPos.x + dx, y = (double)playerPos.y + dy;
     if (!(fabs(x) < FAR_AWAY && fabs(y) < FAR_AWAY))
         return TRUE;
-    int firstRow = (int)floor((y - PLAYER_RADIUS) / WALL_SIZE);
-    int lastRow = (int)floor((y + PLAYER_RADIUS) / WALL_SIZE);
-    int firstCol = (int)floor((x - PLAYER_RADIUS) / WALL_SIZE);
-    int lastCol = (int)floor((x + PLAYER_RADIUS) / WALL_SIZE);
+    double half = PLAYER_SIZE / 2.0;
+    int firstRow = (int)floor((y - half) / WALL_SIZE), lastRow = (int)floor((y + half) / WALL_SIZE);
+    int firstCol = (int)floor((x - half) / WALL_SIZE), lastCol = (int)floor((x + half) / WALL_SIZE);
     for (int row = firstRow; row <= lastRow; row++)
         for (int col = firstCol; col <= lastCol; col++)
-            if (tileBlocksRay(row, col))
+            if (cellBlocksMovement(row, col))
                 return TRUE;
     return FALSE;
 }
 
 /*
- * Takes a coordinate, the move along that axis and a test of the box at a
- * candidate coordinate; returns how far along the axis the player may go. A
- * blocked move stops just short of the wall face it would cross, so that the
- * player slides along walls instead of sticking to them.
+ * Changes playerPos by (dx, dy) when that is clear of walls; otherwise by
+ * (0, dy) or (dx, 0), whichever is clear first, so that the player slides
+ * along a wall it walks into at an angle; otherwise not at all.
  */
-static double allowedAxisMove(double from, double move, double other, int alongX)
+KIT_PROVIDED void movePlayer(float dx, float dy)
 {
-    double to = from + move;
-    int blocked = alongX ? playerBoxHitsWall(to, other) : playerBoxHitsWall(other, to);
-    if (!blocked)
-        return move;
-    double face = move > 0 ? floor((to + PLAYER_RADIUS) / WALL_SIZE) * WALL_SIZE - PLAYER_RADIUS - WALL_GAP
-                           : floor((to - PLAYER_RADIUS) / WALL_SIZE + 1) * WALL_SIZE + PLAYER_RADIUS + WALL_GAP;
-    double allowed = face - from;
-    /* Never move backwards, and never further than asked. */
-    if ((move > 0 && allowed < 0) || (move < 0 && allowed > 0))
-        return 0;
-    return fabs(allowed) < fabs(move) ? allowed : move;
-}
-
-/* Takes a position and a wanted displacement; returns the part of it the walls allow. */
-Vector3f clipMovement(Vector3f position, Vector3f displacement)
-{
-    Vector3f allowed = {0, 0, 1};
-    if (!isfinite(displacement.x) || !isfinite(displacement.y) || !isfinite(position.x) ||
-        !isfinite(position.y))
-        return allowed;
-    double dx = allowedAxisMove(position.x, displacement.x, position.y, TRUE);
-    double dy = allowedAxisMove(position.y, displacement.y, position.x + dx, FALSE);
-    allowed.x = (float)dx;
-    allowed.y = (float)dy;
-    return allowed;
-}
-
-/* Changes playerPos by as much of displacement as the walls allow. */
-void movePlayer(Vector3f displacement)
-{
-    Vector3f allowed = clipMovement(playerPos, displacement);
-    playerPos.x += allowed.x;
-    playerPos.y += allowed.y;
+    if (!clipMovement(dx, dy)) {
+        playerPos.x += dx;
+        playerPos.y += dy;
+    } else if (!clipMovement(0, dy)) {
+        playerPos.y += dy;
+    } else if (!clipMovement(dx, 0)) {
+        playerPos.x += dx;
+    }
     playerPos.z = 1;
 }
 
 /*
  * One frame of the controls: turn, then walk along playerDir. The left key
  * applies clockwiseRotation: the matrix is named for y-up mathematics, and on
- * this y-down map it turns the player to its left.
+ * this y-down map it turns the player to its left. Running doubles the step
+ * and turns twice.
  */
-void updatePlayer(void)
+KIT_PROVIDED void updatePlayer(void)
 {
-    if (turningLeft)
-        rotatePlayer(&clockwiseRotation);
-    if (turningRight)
-        rotatePlayer(&counterClockwiseRotation);
-    float step = PLAYER_MOVEMENT_SPEED * (playerIsRunning ? 2.0f : 1.0f);
-    float direction = (float)(movingForward ? 1 : 0) - (float)(movingBack ? 1 : 0);
-    if (direction != 0) {
-        Vector3f move = {playerDir.x * step * direction, playerDir.y * step * direction, 1};
-        movePlayer(move);
+    int turns = playerIsRunning ? 2 : 1;
+    for (int turn = 0; turn < turns; turn++) {
+        if (turningLeft)
+            rotatePlayer(&clockwiseRotation);
+        if (turningRight)
+            rotatePlayer(&counterClockwiseRotation);
     }
+    float speed = PLAYER_MOVEMENT_SPEED * (playerIsRunning ? 2.0f : 1.0f);
+    if (movingForward)
+        movePlayer(playerDir.x * speed, playerDir.y * speed);
+    if (movingBack)
+        movePlayer(-playerDir.x * speed, -playerDir.y * speed);
 }

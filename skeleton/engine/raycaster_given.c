@@ -2,10 +2,11 @@
  * raycaster_given.c - the provided frame driver of the ray caster.
  */
 #include "player.h"
+#include "provided.h"
 #include "raycaster.h"
 
 /* Changes rays[]: spreads them over the viewplane, then casts each from the player. */
-void updateRaycaster(void)
+KIT_PROVIDED void updateRaycaster(void)
 {
     initializeRayDirections();
     for (int n = 0; n < VIEWPLANE_LENGTH; n++)

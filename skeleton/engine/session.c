@@ -8,6 +8,7 @@
 #include "raycaster.h"
 #include "renderer.h"
 #include "session.h"
+#include "window.h"
 
 static int castingRays = TRUE;
 
@@ -160,31 +161,35 @@ int viewHeight(ViewKind view)
     return WINDOW_HEIGHT;
 }
 
-static void renderScene(void)
-{
-    for (int i = 0; i < WINDOW_WIDTH * WINDOW_HEIGHT; i++)
-        screenBuffer[i] = RGBtoABGR(0, 0, 0);
-    renderProjectedScene();
-}
-
 /* Copies a WINDOW_WIDTH x WINDOW_HEIGHT picture into the view at column offset left. */
-static void copyPanel(uint32_t *view, int viewWidthPixels, int left, const uint32_t *panel)
+static void copyPanel(Uint32 *view, int viewWidthPixels, int left, const Uint32 *panel)
 {
     for (int y = 0; y < WINDOW_HEIGHT; y++)
         memcpy(view + (size_t)y * viewWidthPixels + left, panel + (size_t)y * WINDOW_WIDTH,
                WINDOW_WIDTH * sizeof *panel);
 }
 
-void renderView(ViewKind view, float rayScale, uint32_t *pixels)
+/*
+ * The scene is screenBuffer after renderProjectedScene, read directly rather
+ * than from the window, so that a 2015 renderProjectedScene that never called
+ * displayFullscreenTexture still shows. The map is renderOverheadMap's window.
+ */
+void renderView(ViewKind view, float rayScale, Uint32 *pixels)
 {
-    static uint32_t mapPanel[WINDOW_WIDTH * WINDOW_HEIGHT];
+    static Uint32 panel[WINDOW_WIDTH * WINDOW_HEIGHT];
     int width = viewWidth(view);
+    setWindowTarget(panel, WINDOW_WIDTH, WINDOW_HEIGHT);
     if (view != VIEW_MAP) {
-        renderScene();
+        for (int i = 0; i < WINDOW_WIDTH * WINDOW_HEIGHT; i++)
+            screenBuffer[i] = RGBtoABGR(0, 0, 0);
+        renderProjectedScene();
         copyPanel(pixels, width, 0, screenBuffer);
     }
     if (view != VIEW_SCENE) {
-        drawOverheadMap(mapPanel, WINDOW_WIDTH, WINDOW_HEIGHT, rayScale);
-        copyPanel(pixels, width, view == VIEW_BOTH ? WINDOW_WIDTH : 0, mapPanel);
+        clearRenderer();
+        setOverheadRayScale(rayScale);
+        renderOverheadMap();
+        copyPanel(pixels, width, view == VIEW_BOTH ? WINDOW_WIDTH : 0, panel);
     }
+    presentRenderer();
 }

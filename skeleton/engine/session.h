@@ -36,7 +36,7 @@ void setRayCasting(int on);
 /*
  * Key scripts: one character a frame.
  *   w s a d   forward, back, turn left, turn right
- *   W S A D   the same while running (twice the speed; turning is not faster)
+ *   W S A D   the same while running (twice as far or twice the turn)
  *   .         a frame with no key
  *   t f       toggle textures, toggle fisheye correction (each takes its frame)
  *   [...]     the keys inside the brackets held together for one frame, e.g. [wa]
@@ -63,7 +63,7 @@ int viewHeight(ViewKind view);
 /*
  * Renders a view into pixels (viewWidth x viewHeight, ABGR, row-major). The scene
  * is whatever renderProjectedScene draws into a screenBuffer cleared to black;
- * the map is drawOverheadMap with rays drawn rayScale times their length.
+ * the map is renderOverheadMap with rays drawn rayScale times their length.
  */
 void renderView(ViewKind view, float rayScale, uint32_t *pixels);
 

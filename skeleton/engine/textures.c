@@ -6,8 +6,9 @@
  * a lit edge on one side) so that a texture drawn mirrored or shifted shows.
  */
 #include "renderer.h"
+#include "world.h"
 
-uint32_t COLORS[WALL_KINDS] = {
+const Uint32 COLORS[WALL_KINDS] = {
     RGBtoABGR(178, 34, 34),   /* R */
     RGBtoABGR(46, 139, 87),   /* G */
     RGBtoABGR(65, 105, 225),  /* B */
@@ -15,7 +16,7 @@ uint32_t COLORS[WALL_KINDS] = {
 };
 
 static uint32_t texels[WALL_KINDS][TEXTURE_SIZE * TEXTURE_SIZE];
-uint32_t *TEXTURES[WALL_KINDS] = {texels[0], texels[1], texels[2], texels[3]};
+Uint32 *TEXTURES[WALL_KINDS] = {texels[0], texels[1], texels[2], texels[3]};
 
 /* Takes texel coordinates and a salt; returns a well-mixed 32-bit value. */
 static uint32_t hashTexel(int x, int y, uint32_t salt)
