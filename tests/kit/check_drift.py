@@ -11,16 +11,15 @@ Everything else (the file comment, the includes, each function's comment and
 signature, the order of the functions) must be the same, so that the comments
 students read are the ones the reference was written against.
 
-It also checks that every student function of the contract (SPEC.md section 2,
-listed below) is defined in both files, once, not static, with exactly its
+It also checks that every student function of the contract is defined in both files, once, not static, with exactly its
 signature (whitespace aside); that the file defines no other function with
 external linkage; that the header named for the file declares it with the same
 signature; that every skeleton body holds a TODO and no reference body does,
-and that every reference body differs from the skeleton's stub. With
---grader-table it checks the grader's own table of signatures
-(grader/core/functions.c) against the list; with --spec, SPEC.md itself.
+and that every reference body differs from the skeleton's stub. The list of
+student functions is the kit's own, skeleton/tools/kit_api.def (the grader's
+tables are made from it too); with --spec it is checked against SPEC.md.
 
-Usage: check_drift.py [--root DIR] [--grader-table FILE] [--spec SPEC.md]
+Usage: check_drift.py [--root DIR] [--spec SPEC.md]
 Prints "ok ..." or "FAIL ..." (with a unified diff for drift) per check.
 Exits 0 when all pass, 1 otherwise, 2 on a usage error. Standard library only.
 """
@@ -29,40 +28,24 @@ import os
 import re
 import sys
 
-# SPEC.md section 2: each student function in the file named for it, with exactly this signature.
-STUDENT_FUNCTIONS = {
-    "linalg.c": [
-        "Vector3f homogeneousVectorSubtract(Vector3f v1, Vector3f v2)",
-        "Vector3f homogeneousVectorScale(Vector3f v, float s)",
-        "Vector3f normalizeHomogeneousVector(Vector3f v)",
-        "float homogeneousVectorDotProduct(Vector3f v1, Vector3f v2)",
-        "Vector3f homogeneousVectorProjection(Vector3f v1, Vector3f v2)",
-        "Vector3f homogeneousReciprocalVectorProjection(Vector3f v1, Vector3f v2)",
-        "void matrixVectorMultiply(Matrix3f *m, Vector3f *v)",
-    ],
-    "player.c": [
-        "void rotatePlayer(Matrix3f *rotMatrix)",
-    ],
-    "raycaster.c": [
-        "void setupRaycaster(void)",
-        "void initializeRayDirections(void)",
-        "Vector3f findInitialVerticalRayStepVector(Vector3f rayVec, Vector3f rayStart)",
-        "Vector3f findInitialHorizontalRayStepVector(Vector3f rayVec, Vector3f rayStart)",
-        "Vector3f findVerticalRayStepVector(Vector3f rayVec)",
-        "Vector3f findHorizontalRayStepVector(Vector3f rayVec)",
-        "Ray raycast(Ray ray, Vector3f rayStart)",
-    ],
-    "renderer.c": [
-        "float calculateWallColumnHeight(float rayLength)",
-        "float getUndistortedRayLength(Ray ray)",
-        "void drawTexturedWallColumn(int x, float wallYStart, float length, uint32_t *texture, "
-        "int textureCol, float illumination)",
-        "void drawUntexturedWallColumn(int x, float wallYStart, float length, uint32_t abgrColor, "
-        "float illumination)",
-        "int getTextureColumnNumberForRay(Ray ray, Vector3f rayStart)",
-        "void renderProjectedScene(void)",
-    ],
-}
+# The kit's one list of functions: PART1_FUNCTION(id, name, FILE, STAGE, returns, (parameters)) lines.
+API_ENTRY = re.compile(r"^PART[12]_FUNCTION\(\s*\w+\s*,\s*(\w+)\s*,\s*(\w+)\s*,\s*\w+\s*,\s*([^,]+?)\s*,\s*(\(.*\))\)\s*$")
+
+
+def student_functions(root):
+    """{file name: [signature, ...]} from ROOT/skeleton/tools/kit_api.def, in its order."""
+    path = os.path.join(root, "skeleton", "tools", "kit_api.def")
+    functions = {}
+    with open(path, encoding="utf-8") as f:
+        for line in f:
+            found = API_ENTRY.match(line.strip())
+            if found:
+                name, file, returns, parameters = found.groups()
+                functions.setdefault(file.lower() + ".c", []).append(normalize("%s %s%s" % (returns, name, parameters)))
+    if not functions:
+        raise SystemExit("%s: no PART1_FUNCTION or PART2_FUNCTION entries" % path)
+    return functions
+
 
 NAME = re.compile(r"([A-Za-z_]\w*)\s*\(")
 
@@ -191,8 +174,8 @@ class Report:
         self.failures += 1
 
 
-def check_file(root, filename, report):
-    expected = {function_name(s): s for s in STUDENT_FUNCTIONS[filename]}
+def check_file(root, filename, signatures, report):
+    expected = {function_name(s): s for s in signatures}
     paths = {kind: os.path.join(root, kind, filename) for kind in ("skeleton", "reference")}
     lines, functions = {}, {}
     for kind, path in paths.items():
@@ -285,33 +268,7 @@ def check_file(root, filename, report):
                      " and the reference's static helpers %s" % ", ".join(sorted(helpers)) if helpers else ""))
 
 
-def check_grader_table(path, report):
-    """grader/core/functions.c: {"name", FILE_X, STAGE_Y, "signature"} for every graded function."""
-    try:
-        with open(path, encoding="utf-8") as f:
-            text = f.read()
-    except OSError as error:
-        report.fail("%s: %s" % (path, error.strerror))
-        return
-    entries = re.findall(r'\{\s*"(\w+)"\s*,\s*FILE_\w+\s*,\s*STAGE_\w+\s*,\s*"([^"]*)"\s*\}', text)
-    known = {function_name(s): s for signatures in STUDENT_FUNCTIONS.values() for s in signatures}
-    if not entries:
-        report.fail("%s: found no table of student functions" % path)
-        return
-    problems = []
-    for name, signature in entries:
-        if name not in known:
-            problems.append("%s is not a student function of the contract" % name)
-        elif normalize(signature) != known[name]:
-            problems.append("%s: the grader says\n    %s\n  the contract says\n    %s"
-                            % (name, signature, known[name]))
-    if problems:
-        report.fail("%s: the grader's table of signatures" % path, "\n".join(problems))
-    else:
-        report.ok("%s: the grader's %d signatures are the contract's" % (path, len(entries)))
-
-
-def check_spec(path, report):
+def check_spec(path, student_functions, report):
     """SPEC.md section 2: every `signature` there for a function of the list must match."""
     try:
         with open(path, encoding="utf-8") as f:
@@ -322,12 +279,13 @@ def check_spec(path, report):
     start = text.find("## 2.")
     end = text.find("## 3.", start)
     section = text[start:end if end > start else len(text)]
-    known = {function_name(s): s for signatures in STUDENT_FUNCTIONS.values() for s in signatures}
+    known = {function_name(s): s for signatures in student_functions.values() for s in signatures}
     seen = {}
     for span in re.findall(r"`([^`]*\([^`]*\))`", section):
         name = function_name(span)
         if name in known and re.match(r"^\w+(\s+\**|\s*\*+)\s*\w+\s*\(", span):
-            seen[name] = normalize(span)
+            # SPEC writes the 2015 kit's Uint32 as uint32_t, the same type.
+            seen[name] = normalize(span).replace("uint32_t", "Uint32")
     problems = ["%s is not in SPEC section 2" % n for n in known if n not in seen]
     problems += ["%s: SPEC says %s, the list says %s" % (n, s, known[n]) for n, s in seen.items() if s != known[n]]
     if problems:
@@ -338,27 +296,24 @@ def check_spec(path, report):
 
 def main(argv):
     root = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, os.pardir))
-    grader_table = spec = None
+    spec = None
     args = argv[1:]
     while args:
-        if args[0] in ("--root", "--grader-table", "--spec") and len(args) >= 2:
+        if args[0] in ("--root", "--spec") and len(args) >= 2:
             if args[0] == "--root":
                 root = args[1]
-            elif args[0] == "--grader-table":
-                grader_table = args[1]
             else:
                 spec = args[1]
             args = args[2:]
         else:
-            print("usage: check_drift.py [--root DIR] [--grader-table FILE] [--spec SPEC.md]", file=sys.stderr)
+            print("usage: check_drift.py [--root DIR] [--spec SPEC.md]", file=sys.stderr)
             return 2
     report = Report()
-    for filename in STUDENT_FUNCTIONS:
-        check_file(root, filename, report)
-    if grader_table:
-        check_grader_table(grader_table, report)
+    functions = student_functions(root)
+    for filename, signatures in functions.items():
+        check_file(root, filename, signatures, report)
     if spec:
-        check_spec(spec, report)
+        check_spec(spec, functions, report)
     if report.failures:
         print("%d check(s) failed" % report.failures)
         return 1

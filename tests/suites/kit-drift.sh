@@ -5,7 +5,7 @@
 # functions' bodies and the reference's own static helpers; that every student
 # function of the contract is defined in both, once, not static, with exactly
 # its signature, and declared so in its header; that every skeleton stub holds
-# a TODO; and that the grader's table of signatures agrees. Then it makes sure
+# a TODO; the list of functions is skeleton/tools/kit_api.def. Then it makes sure
 # the checker fails on copies with each kind of drift put in on purpose.
 # KIT_SPEC=path/to/SPEC.md also checks the list against the contract's text.
 . tests/suites/lib.sh
@@ -15,9 +15,9 @@ python=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null) && [ -n "$p
 spec_args=""
 [ -n "${KIT_SPEC:-}" ] && spec_args="--spec $KIT_SPEC"
 # shellcheck disable=SC2086
-expect_status 0 "$python" tests/kit/check_drift.py --grader-table grader/core/functions.c $spec_args
+expect_status 0 "$python" tests/kit/check_drift.py $spec_args
 printf '%s\n' "$OUT" | sed 's/^/    /'
-[ "$(printf '%s\n' "$OUT" | grep -c '^ok ')" -ge 21 ] || fail "check_drift.py made fewer checks than expected"
+[ "$(printf '%s\n' "$OUT" | grep -c '^ok ')" -ge 20 ] || fail "check_drift.py made fewer checks than expected"
 ok "check_drift.py: skeleton and reference agree$([ -n "$spec_args" ] && echo ", and with $KIT_SPEC")"
 
 # The checker must catch drift: each case is a fresh copy with one change.
@@ -54,7 +54,7 @@ fresh
 edit reference/player.c 's.replace("rotatePlayer(Matrix3f *rotMatrix)", "rotatePlayer(Matrix3f *m)", 1)'
 catches "a changed parameter name" "rotatePlayer has the signature"
 fresh
-edit skeleton/renderer.c 's.replace("float calculateWallColumnHeight(float rayLength)", "double calculateWallColumnHeight(float rayLength)", 1)'
+edit skeleton/renderer.c 's.replace("float calculateWallColumnHeight(float rayLength)\n{", "double calculateWallColumnHeight(float rayLength)\n{", 1)'
 catches "a changed return type" "calculateWallColumnHeight has the signature"
 fresh
 edit skeleton/linalg.c 's.replace("/* TODO (stage 1): return s * v in x and y, with z = 1. */", "/* return s * v */", 1)'

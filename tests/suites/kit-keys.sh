@@ -68,7 +68,7 @@ awk -v x="$dx" 'BEGIN { exit !(x > 0) }' || fail "after a, playerDir.x is $dx, n
 state d
 pose "d: turns right, toward the west" 160 160 -$sin3 $cos3 -$cos3 -$sin3
 state A
-pose "A: turning while running is no faster" 160 160 $sin3 $cos3 -$cos3 $sin3
+pose "A: running turns twice, 6 degrees (the 2015 kit's updatePlayer)" 160 160 0.104528 0.994522 -0.994522 0.104528
 state "$(repeat 30 a)"
 pose "a x30: a quarter turn left, facing east" 160 160 1 0 0 1
 state "$(repeat 60 d)"
@@ -90,22 +90,27 @@ pose "wwwwwaaaaa: walks to (160, 185), then turns 15 degrees left" 160 185 0.258
 state "tftf"
 pose "t and f take a frame each and do not move the player" 160 160 0 1 -1 0
 
-# Walls: the player is a box PLAYER_SIZE (20) across and stops just short of a
-# wall face, its edge 0.01 from it. South of the start, the wall cell (7, 2)
-# has its face at y = 448; west, the border's face is at x = 64.
+# Walls: the player is a box PLAYER_SIZE (20) across. As in the 2015 kit, a
+# step that would make it touch a wall is not taken (clipMovement), so it stops
+# at the last whole step clear of the face. South of the start, the wall cell
+# (7, 2) has its face at y = 448: from y 160 in steps of 5 the last clear one is
+# 435 (its edge at 445), in running steps of 10 it is 430. West, the border's
+# face is at x = 64: the last clear step is x 75.
 state "$(repeat 60 w)"
-pose "w x60: stops short of the wall at y 448" 160 437.99 0 1 -1 0
+pose "w x60: stops at the last step clear of the wall at y 448" 160 435 0 1 -1 0
 state "$(repeat 30 W)"
-pose "W x30: running stops at the same place" 160 437.99 0 1 -1 0
+pose "W x30: running stops at its own last clear step" 160 430 0 1 -1 0
 state "$(repeat 30 d)$(repeat 40 w)"
 near "d x30 w x40: playerDir.x" "$dx" -1 0.0001
-near "d x30 w x40: playerPos.x" "$px" 74.01 0.001
+near "d x30 w x40: playerPos.x" "$px" 75 0.01
 near "d x30 w x40: playerPos.y" "$py" 160 0.01
 ok "d x30 w x40: facing west, stops short of the border at x 64: ($px, $py)"
 state "$(repeat 60 s)"
-pose "s x60: backing north stops short of the border at y 64" 160 74.01 0 1 -1 0
+pose "s x60: backing north stops short of the border at y 64" 160 75 0 1 -1 0
+state "$(repeat 60 w)$(repeat 10 a)wwww"
+pose "at the wall, turned 30 degrees: each step slides east by its x part, 2.5" 170 435 0.5 0.866025 -0.866025 0.5
 state "$(repeat 60 w)$(repeat 10 w)$(repeat 20 s)"
-pose "after the wall, walking still works both ways" 160 337.99 0 1 -1 0
+pose "after the wall, walking still works both ways" 160 335 0 1 -1 0
 
 # The skeleton: walking is the engine's and works at once; turning is stage 3's.
 state wwwww build/skeleton/raycaster

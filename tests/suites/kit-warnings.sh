@@ -9,7 +9,7 @@
 
 scratchdir=$(scratch kit-warnings)
 flags="-std=gnu99 -O2 -Wall -Wextra -Werror"
-kit_includes="-Iskeleton -Iskeleton/engine"
+kit_includes="-Iskeleton -Iskeleton/engine -Iskeleton/tools"
 grader_includes=""
 for folder in core probe sandbox build oracle checks reports batch kit compare; do
     grader_includes="$grader_includes -Igrader/$folder"
@@ -48,6 +48,9 @@ for cc in $compilers; do
         expect_status 0 "$out/raycaster-$files" --png "$out/$files.png" --keys wwaa
         ok "$cc ($version): the engine with the $files's student files builds with $flags and runs"
     done
+    # shellcheck disable=SC2086
+    compile $cc "$out/unstatic" $flags -Iskeleton/tools skeleton/tools/*.c
+    ok "$cc: the kit's unstatic tool builds with $flags"
     count=0
     for source in $(find grader -name '*.c' | sort); do
         object=$out/$(printf '%s' "$source" | tr / _ | sed 's/\.c$/.o/')
