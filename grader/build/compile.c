@@ -169,8 +169,13 @@ static int findForbiddenInclude(const Builder *builder, const char *dependencies
         if (length && !seenTarget) {
             seenTarget = token[length - 1] == ':';
         } else if (length && strcmp(token, ":") != 0) {
-            char resolved[PATH_MAX];
-            if (realpath(token, resolved) && !readableByCompiler(builder, resolved)) {
+            /* The compiler ran in the work folder: its relative paths are relative to that, not to us. */
+            char absolute[BUILD_PATH_LIMIT + PATH_MAX], resolved[PATH_MAX];
+            if (token[0] == '/')
+                formatText(absolute, sizeof absolute, "%s", token);
+            else
+                joinPath(absolute, sizeof absolute, builder->build->workDir, token, NULL);
+            if (realpath(absolute, resolved) && !readableByCompiler(builder, resolved)) {
                 formatText(offender, size, "%s", token);
                 found = 1;
             }
@@ -517,14 +522,15 @@ static void recordRenames(const Job *job, FileBuild *result)
     }
 }
 
-/* Lists the kit's provided functions the file defines itself: files written against the 2015 kit carry them. */
+/* Lists the kit's provided functions the file defines itself: files written against the 2015 kit carry them
+   (and its globals, which a file may define as well, as every 2015 file did). */
 static void noteProvidedCopies(FileBuild *result)
 {
     result->providedNames[0] = '\0';
     for (size_t i = 0; i < result->symbols.count; i++) {
         const ObjectSymbol *symbol = &result->symbols.symbols[i];
-        if (symbol->defined && symbol->binding != SYMBOL_LOCAL && isProvidedName(symbol->name) &&
-            findSymbol(&result->symbols, symbol->name) == symbol)
+        if (symbol->defined && symbol->binding != SYMBOL_LOCAL && symbol->kind == SYMBOL_FUNCTION &&
+            isProvidedName(symbol->name) && findSymbol(&result->symbols, symbol->name) == symbol)
             appendName(result->providedNames, sizeof result->providedNames, symbol->name);
     }
 }

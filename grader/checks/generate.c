@@ -149,12 +149,12 @@ void baseCase(ProbeCase *input)
     input->ray.intersectionType = HORIZONTAL;
 }
 
-void poisonGlobals(ProbeCase *input)
+void startOfProgramGlobals(ProbeCase *input)
 {
-    input->distFromViewplane = NAN;
+    input->distFromViewplane = 1.0f;
     for (int row = 0; row < 3; row++)
         for (int col = 0; col < 3; col++)
-            input->clockwiseRotation[row][col] = input->counterClockwiseRotation[row][col] = NAN;
+            input->clockwiseRotation[row][col] = input->counterClockwiseRotation[row][col] = row == col;
 }
 
 double floatTolerance(double magnitude)

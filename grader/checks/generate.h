@@ -51,7 +51,14 @@ Vector3f randomOpenPoint(Random *random, const Grid grid, double margin);
 /* The state every case starts from: the default map, the start pose, setupRaycaster's values. */
 void baseCase(ProbeCase *input);
 /* Fills the globals with NaN, so that one a function should set but does not is seen. */
-void poisonGlobals(ProbeCase *input);
+/*
+ * Changes the globals setupRaycaster sets to what they hold when the program
+ * starts, before it is called: distFromViewplane 1 and both matrices the
+ * identity, as the kit's (and the 2015 kit's) initializers give them. A
+ * solution may rely on that (filling only the four entries that differ), and
+ * none of these values is a right answer, so a value left unset still fails.
+ */
+void startOfProgramGlobals(ProbeCase *input);
 
 /* Tolerance of a value whose terms add up, in absolute value, to `magnitude`. */
 double floatTolerance(double magnitude);

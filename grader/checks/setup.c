@@ -1,8 +1,8 @@
 /*
  * setup.c - the checks of stage 2: setupRaycaster's three values.
  *
- * setupRaycaster reads no variable, only constants, so one call says it all;
- * the globals start as NaN, so that a value left unset never passes.
+ * setupRaycaster reads no variable, only constants, so one call says it all,
+ * from the globals as the program starts (startOfProgramGlobals).
  */
 #include <math.h>
 #include "generate.h"
@@ -17,14 +17,15 @@ static Interval *matrixAnswer(Arena *arena, const double m[3][3])
     return answer;
 }
 
-/* One case from the start of a game with every global setupRaycaster sets poisoned. */
+/* One case: the call at the start of the program. */
 static TestCase *setupCase(Generator *g, const char *id, const char *name, Aspect aspect, const char *hint)
 {
     Check *check = beginCheck(g, id, name, FN_SETUP, aspect, 1, NULL, hint, 1, 1);
     TestCase *test = &check->cases[0];
     baseCase(&test->input);
-    poisonGlobals(&test->input);
-    test->description = "a call to setupRaycaster() with distFromViewplane and both matrices unset (NaN)";
+    startOfProgramGlobals(&test->input);
+    test->description = "a call to setupRaycaster() as the program starts (distFromViewplane 1, both matrices "
+                        "the identity)";
     return test;
 }
 

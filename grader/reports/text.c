@@ -76,8 +76,8 @@ static void writeFiles(const GradeResult *result, const TextReportOptions *optio
         if (file->definesMain)
             textPrintf(out, "               %s defines main(); the grader ignores it (the engine has its own)\n", name);
         if (file->providedNames[0])
-            textPrintf(out, "               its own copies of the kit's %s were set aside: the kit's are used, "
-                            "and they neither earn nor cost marks\n", file->providedNames);
+            textPrintf(out, "               carries its own copies of the kit's %s (as files of the 2015 kit did): "
+                            "the kit's are used instead, so they neither earn nor cost marks\n", file->providedNames);
         if (file->undefinedNames[0])
             textPrintf(out, "               uses %s, which neither the kit nor the C library defines: "
                             "a function that uses it cannot work\n", file->undefinedNames);
