@@ -7,6 +7,7 @@
  * arguments: sizes, coordinates and colours are clipped or clamped.
  */
 #include <limits.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "373gfx.h"
@@ -153,17 +154,49 @@ static void plot(long x, long y)
         window.pixels[y * window.width + x] = window.color;
 }
 
-/* Bresenham's line, stepping only over the part that can be on the window. */
+/*
+ * Clips the segment to the window (Liang-Barsky on its parameter t in [0, 1]).
+ * Returns FALSE when none of it is on the window.
+ */
+static int clipLine(double *x1, double *y1, double *x2, double *y2)
+{
+    double dx = *x2 - *x1, dy = *y2 - *y1;
+    double p[4] = {-dx, dx, -dy, dy};
+    double q[4] = {*x1, window.width - 1 - *x1, *y1, window.height - 1 - *y1};
+    double enter = 0, leave = 1;
+    for (int i = 0; i < 4; i++) {
+        if (p[i] == 0) {
+            if (q[i] < 0)
+                return 0;
+            continue;
+        }
+        double t = q[i] / p[i];
+        if (p[i] < 0 && t > enter)
+            enter = t;
+        if (p[i] > 0 && t < leave)
+            leave = t;
+    }
+    if (enter > leave)
+        return 0;
+    *x2 = *x1 + leave * dx;
+    *y2 = *y1 + leave * dy;
+    *x1 += enter * dx;
+    *y1 += enter * dy;
+    return 1;
+}
+
+/* Bresenham's line over the part of it on the window, so that far-off ends cost nothing. */
 void drawLine(int x1, int y1, int x2, int y2)
 {
-    if (!window.pixels)
+    double fx1 = x1, fy1 = y1, fx2 = x2, fy2 = y2;
+    if (!window.pixels || !clipLine(&fx1, &fy1, &fx2, &fy2))
         return;
-    long x = x1, y = y1, dx = labs((long)x2 - x1), dy = -labs((long)y2 - y1);
-    long sx = x1 < x2 ? 1 : -1, sy = y1 < y2 ? 1 : -1, error = dx + dy;
-    long limit = 4L * (window.width + window.height) + dx - dy; /* never more steps than the line has */
-    for (long step = 0; step <= limit; step++) {
+    long x = lround(fx1), y = lround(fy1), endX = lround(fx2), endY = lround(fy2);
+    long dx = labs(endX - x), dy = -labs(endY - y);
+    long sx = x < endX ? 1 : -1, sy = y < endY ? 1 : -1, error = dx + dy;
+    for (;;) {
         plot(x, y);
-        if (x == x2 && y == y2)
+        if (x == endX && y == endY)
             break;
         long twice = 2 * error;
         if (twice >= dy) {
