@@ -186,10 +186,10 @@ static int clipLine(double *x1, double *y1, double *x2, double *y2)
 }
 
 /* Bresenham's line over the part of it on the window, so that far-off ends cost nothing. */
-void drawLine(int x1, int y1, int x2, int y2)
+void drawWindowLine(double fx1, double fy1, double fx2, double fy2)
 {
-    double fx1 = x1, fy1 = y1, fx2 = x2, fy2 = y2;
-    if (!window.pixels || !clipLine(&fx1, &fy1, &fx2, &fy2))
+    if (!window.pixels || !isfinite(fx1) || !isfinite(fy1) || !isfinite(fx2) || !isfinite(fy2) ||
+        !clipLine(&fx1, &fy1, &fx2, &fy2))
         return;
     long x = lround(fx1), y = lround(fy1), endX = lround(fx2), endY = lround(fy2);
     long dx = labs(endX - x), dy = -labs(endY - y);
@@ -208,6 +208,11 @@ void drawLine(int x1, int y1, int x2, int y2)
             y += sy;
         }
     }
+}
+
+void drawLine(int x1, int y1, int x2, int y2)
+{
+    drawWindowLine(x1, y1, x2, y2);
 }
 
 void fillRect(int x, int y, int w, int h)

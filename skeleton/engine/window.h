@@ -18,7 +18,7 @@ Uint32 *currentWindowTarget(int *width, int *height);
 /* Changes how renderOverheadMap draws each ray: rayScale times its length (1 by default). */
 void setOverheadRayScale(float rayScale);
 
-/* Draws the map seen from above into pixels (width x height): what renderOverheadMap draws. */
-void drawOverheadMap(Uint32 *pixels, int width, int height, float rayScale);
+/* drawLine for ends anywhere, NaN and infinities included (a segment with one is skipped). */
+void drawWindowLine(double x1, double y1, double x2, double y2);
 
 #endif
