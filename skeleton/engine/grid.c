@@ -84,25 +84,32 @@ static float tileIndex(double coordinate, int count)
 }
 
 /*
- * The 2015 kit's lookups: the crossing rayStart + ray, pushed RAY_EPS further
- * across the grid line it lies on (so that float rounding cannot leave it on
- * the near side) and EPS along the other axis in the ray's direction.
+ * Takes a coordinate of a crossing and the ray's direction along its axis;
+ * returns the coordinate pushed the ray's way: RAY_EPS (in float, as the 2015
+ * kit added it) across the grid line the crossing lies on, so that float
+ * rounding cannot leave it on the near side, or EPS (in double) along it.
  */
+static double nudged(float coordinate, float direction, int acrossTheLine)
+{
+    if (acrossTheLine)
+        return (float)(coordinate + (direction < 0 ? -RAY_EPS : RAY_EPS));
+    return coordinate + (direction < 0 ? -EPS : EPS);
+}
+
+/* The 2015 kit's lookups, from the crossing rayStart + ray. */
 KIT_PROVIDED Vector3f getTileCoordinateForVerticalRay(Vector3f ray, Vector3f rayStart)
 {
     Vector3f crossing = {rayStart.x + ray.x, rayStart.y + ray.y, 1};
-    float across = crossing.x + (ray.x < 0 ? -RAY_EPS : RAY_EPS);
-    double along = crossing.y + (ray.y < 0 ? -EPS : EPS);
-    Vector3f tile = {tileIndex(across, WORLD_GRID_COLUMNS), tileIndex(along, WORLD_GRID_ROWS), 1};
+    Vector3f tile = {tileIndex(nudged(crossing.x, ray.x, TRUE), WORLD_GRID_COLUMNS),
+                     tileIndex(nudged(crossing.y, ray.y, FALSE), WORLD_GRID_ROWS), 1};
     return tile;
 }
 
 KIT_PROVIDED Vector3f getTileCoordinateForHorizontalRay(Vector3f ray, Vector3f rayStart)
 {
     Vector3f crossing = {rayStart.x + ray.x, rayStart.y + ray.y, 1};
-    double along = crossing.x + (ray.x < 0 ? -EPS : EPS);
-    float across = crossing.y + (ray.y < 0 ? -RAY_EPS : RAY_EPS);
-    Vector3f tile = {tileIndex(along, WORLD_GRID_COLUMNS), tileIndex(across, WORLD_GRID_ROWS), 1};
+    Vector3f tile = {tileIndex(nudged(crossing.x, ray.x, FALSE), WORLD_GRID_COLUMNS),
+                     tileIndex(nudged(crossing.y, ray.y, TRUE), WORLD_GRID_ROWS), 1};
     return tile;
 }
 
