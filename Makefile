@@ -119,7 +119,7 @@ SKELETON_LIBRARIES := $(STUDENT_FILES:%=$(BUILD)/grader/skeleton/%.so)
 
 # The comparison: the engine as a probe, and the reference as loadable libraries.
 RENDER_PROBE := $(BUILD)/grader/render-probe
-RENDER_ENGINE := $(filter-out $(BUILD)/engine/main.o $(BUILD)/engine/terminal.o $(BUILD)/engine/png.o,$(ENGINE_OBJECTS))
+RENDER_ENGINE := $(filter-out $(BUILD)/engine/main.o $(BUILD)/engine/terminal%.o $(BUILD)/engine/png.o,$(ENGINE_OBJECTS))
 $(RENDER_PROBE): $(BUILD)/grader/compare/render_probe.o $(BUILD)/grader/probe/channel.o \
                  $(BUILD)/grader/sandbox/seccomp.o $(RENDER_ENGINE)
 	$(CC) $(PROBE_LDFLAGS) -o $@ $^ $(PROBE_LIBRARIES)
@@ -144,7 +144,8 @@ SELFCHECK_FILES := $(wildcard grader/core/*.[ch] grader/sandbox/*.[ch] grader/re
                    grader/build/compile.c grader/build/compile.h grader/build/objectfile.c grader/build/objectfile.h \
                    grader/kit/vectors.c grader/kit/vectors.h grader/kit/check.c grader/kit/compare_kit.c \
                    grader/probe/probe.c grader/probe/protocol.h grader/probe/channel.c grader/probe/channel.h \
-                   $(addprefix grader/compare/,render.c render.h render_probe.c diff.c diff.h stored.c stored.h)
+                   $(addprefix grader/compare/,render.c render.h render_probe.c diff.c diff.h stored.c stored.h \
+                                               png_decode.c png_decode.h)
 
 dist: grader
 	rm -rf $(DIST) dist/raycaster-student.tar.gz

@@ -7,6 +7,7 @@
 #include <string.h>
 #include "files.h"
 #include "png.h"
+#include "png_decode.h"
 #include "stored.h"
 #include "text.h"
 

@@ -9,7 +9,7 @@ SELFCHECK_COMMON := $(wildcard $(SELFCHECK_SRC)/core/*.c $(SELFCHECK_SRC)/sandbo
                     $(SELFCHECK_SRC)/reports/*.c) $(SELFCHECK_SRC)/kit/vectors.c
 SELFCHECK_OBJECTS := $(SELFCHECK_COMMON:%.c=%.o) $(SELFCHECK_SRC)/kit/check.o
 COMPARE_OBJECTS := $(SELFCHECK_COMMON:%.c=%.o) $(SELFCHECK_SRC)/kit/compare_kit.o \
-                   $(addprefix $(SELFCHECK_SRC)/compare/,render.o diff.o stored.o) engine/png.o
+                   $(addprefix $(SELFCHECK_SRC)/compare/,render.o diff.o stored.o png_decode.o) engine/png.o
 SELFCHECK_HEADERS := $(wildcard $(SELFCHECK_SRC)/*/*.h) $(wildcard *.h engine/*.h)
 SELFCHECK_PROGRAM := selfcheck/bin/check
 # The probe runs your code in the sandbox; it holds no solution, so your stages use your own earlier ones.
@@ -30,7 +30,7 @@ selfcheck/probe: $(PROBE_OBJECTS)
 # The engine as a probe, its student functions bound to your compiled files at run time.
 RENDER_PROBE_OBJECTS := $(SELFCHECK_SRC)/compare/render_probe.o $(SELFCHECK_SRC)/probe/channel.o \
                         $(SELFCHECK_SRC)/sandbox/seccomp.o \
-                        $(filter-out engine/main.o engine/terminal.o engine/png.o,$(ENGINE_FILES:.c=.o))
+                        $(filter-out engine/main.o engine/terminal%.o engine/png.o,$(ENGINE_FILES:.c=.o))
 selfcheck/render-probe: $(RENDER_PROBE_OBJECTS)
 	$(CC) -rdynamic -Wl,-z,lazy -Wl,--unresolved-symbols=ignore-in-object-files -o $@ $(RENDER_PROBE_OBJECTS) -ldl -lm
 

@@ -25,14 +25,15 @@
  *
  * Exits non-zero, with a message, on any failure.
  *
- * Build: cc -std=gnu99 -Wall -Wextra -O2 -Iskeleton/engine \
- *            tests/unit/png_decode_test.c skeleton/engine/png.c -o png_decode_test
+ * Build: cc -std=gnu99 -Wall -Wextra -O2 -Iskeleton/engine -Igrader/compare tests/unit/png_decode_test.c \
+ *            grader/compare/png_decode.c skeleton/engine/png.c -o png_decode_test
  */
 #ifndef _POSIX_C_SOURCE
 #define _POSIX_C_SOURCE 200809L /* clock_gettime, opendir, getpid */
 #endif
 
 #include "png.h"
+#include "png_decode.h"
 
 #include <ctype.h>
 #include <dirent.h>
@@ -263,7 +264,7 @@ static void timeEncodedDecode(Image image)
 
 /* ---- pngRead, arguments and limits ---- */
 
-/* CRC-32 as PNG chunks use it, a bit at a time: slow, short, and independent of png.c. */
+/* CRC-32 as PNG chunks use it, a bit at a time: slow, short, and independent of png_decode.c. */
 static uint32_t crc32Of(const unsigned char *bytes, size_t count)
 {
     uint32_t crc = 0xFFFFFFFFu;
@@ -884,7 +885,7 @@ static void fuzzMutants(const Bytes *seeds, int seedCount, int mutants, uint32_t
     printTally(&streamTally, 12);
 }
 
-/* Adler-32 as RFC 1950 defines it, the slow way: independent of png.c. */
+/* Adler-32 as RFC 1950 defines it, the slow way: independent of png_decode.c. */
 static uint32_t adler32Of(const unsigned char *bytes, size_t count)
 {
     uint32_t a = 1, b = 0;
