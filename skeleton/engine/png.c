@@ -2,13 +2,14 @@
  * png.c - the PNG writer described in png.h.
  *
  * The pipeline, one section each below:
- *   pixels -> filtered scanlines -> LZ77 tokens -> Huffman-coded deflate
- *   blocks -> zlib stream -> PNG chunks (signature, IHDR, IDAT..., IEND).
+ *   pixels -> rows, each with the filter that predicts it best -> LZ77 with
+ *   hash chains -> Huffman-coded deflate blocks -> zlib stream -> PNG chunks.
  * The formats are those of RFC 1950 (zlib), RFC 1951 (deflate) and the PNG
- * specification (ISO/IEC 15948).
+ * specification (ISO/IEC 15948). Nothing here depends on memory addresses,
+ * time or earlier calls, so the same pixels always give the same bytes.
  */
 #ifndef _POSIX_C_SOURCE
-#define _POSIX_C_SOURCE 200809L /* getpid */
+#define _POSIX_C_SOURCE 200809L /* getpid, lstat */
 #endif
 
 #include "png.h"
@@ -20,1021 +21,550 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-/* The filtered data is indexed with int32_t positions in the LZ77 tables. */
-#define MAX_FILTERED_BYTES 0x7FFFFFFFu
+/* ---- A byte buffer that grows as it is appended to ---------------------- */
 
-/* ------------------------------------------------------------------------ */
-/* A byte buffer that grows as it is appended to                            */
-/* ------------------------------------------------------------------------ */
-
-/* Once an allocation fails, failed is set and every later append is ignored,
-   so callers check once at the end instead of after every byte. */
+/* After a failed allocation, failed is set and later appends are ignored, so callers check once, at the end. */
 typedef struct {
     unsigned char *bytes;
     size_t length, capacity;
     int failed;
-} ByteBuffer;
+} Buffer;
 
-static int reserveBytes(ByteBuffer *buffer, size_t extra)
+static void append(Buffer *buffer, const void *data, size_t count)
 {
-    size_t needed, capacity;
+    size_t capacity = buffer->capacity ? buffer->capacity : 4096;
     unsigned char *grown;
 
-    if (buffer->failed)
-        return 0;
-    if (extra <= buffer->capacity - buffer->length)
-        return 1;
-    if (extra > SIZE_MAX - buffer->length) {
+    if (buffer->failed || count == 0)
+        return;
+    while (capacity - buffer->length < count && capacity <= SIZE_MAX / 2)
+        capacity *= 2;
+    if (capacity - buffer->length < count) {
         buffer->failed = 1;
-        return 0;
+        return;
     }
-    needed = buffer->length + extra;
-    capacity = buffer->capacity ? buffer->capacity : 256;
-    while (capacity < needed)
-        capacity = capacity > SIZE_MAX / 2 ? needed : capacity * 2;
-    grown = realloc(buffer->bytes, capacity);
-    if (!grown) {
-        buffer->failed = 1;
-        return 0;
+    if (capacity != buffer->capacity) {
+        if (!(grown = realloc(buffer->bytes, capacity))) {
+            buffer->failed = 1;
+            return;
+        }
+        buffer->bytes = grown;
+        buffer->capacity = capacity;
     }
-    buffer->bytes = grown;
-    buffer->capacity = capacity;
-    return 1;
+    memcpy(buffer->bytes + buffer->length, data, count);
+    buffer->length += count;
 }
 
-static void appendBytes(ByteBuffer *buffer, const void *data, size_t count)
-{
-    if (count > 0 && reserveBytes(buffer, count)) {
-        memcpy(buffer->bytes + buffer->length, data, count);
-        buffer->length += count;
-    }
-}
-
-static void appendByte(ByteBuffer *buffer, unsigned char value)
-{
-    if (buffer->length < buffer->capacity)
-        buffer->bytes[buffer->length++] = value;
-    else
-        appendBytes(buffer, &value, 1);
-}
-
-static void storeBigEndian32(unsigned char *out, uint32_t value)
-{
-    out[0] = (unsigned char)(value >> 24);
-    out[1] = (unsigned char)(value >> 16);
-    out[2] = (unsigned char)(value >> 8);
-    out[3] = (unsigned char)value;
-}
-
-static void appendBigEndian32(ByteBuffer *buffer, uint32_t value)
+static void appendBigEndian32(Buffer *buffer, uint32_t value)
 {
     unsigned char bytes[4];
-    storeBigEndian32(bytes, value);
-    appendBytes(buffer, bytes, 4);
+
+    bytes[0] = (unsigned char)(value >> 24);
+    bytes[1] = (unsigned char)(value >> 16);
+    bytes[2] = (unsigned char)(value >> 8);
+    bytes[3] = (unsigned char)value;
+    append(buffer, bytes, 4);
 }
 
-/* ------------------------------------------------------------------------ */
-/* Checksums: CRC-32 for PNG chunks, Adler-32 for the zlib stream           */
-/* ------------------------------------------------------------------------ */
+/* ---- Row filters -------------------------------------------------------- */
 
-/* The table is rebuilt for every image (2048 cheap steps) so the encoder
-   keeps no global state and is safe to call from several threads. */
-static void buildCrcTable(uint32_t table[256])
-{
-    uint32_t n, c;
-    int k;
+#define CHANNELS 3                     /* RGB */
+#define MAX_FILTERED_BYTES 0x7FFFFFFFu /* positions in the filtered data are int32_t in the LZ77 tables */
 
-    for (n = 0; n < 256; n++) {
-        c = n;
-        for (k = 0; k < 8; k++)
-            c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-        table[n] = c;
-    }
-}
-
-static uint32_t updateCrc(const uint32_t table[256], uint32_t crc, const unsigned char *data, size_t count)
-{
-    while (count-- > 0)
-        crc = table[(crc ^ *data++) & 0xFF] ^ (crc >> 8);
-    return crc;
-}
-
-/* 5552 is the most bytes the two 32-bit sums can take, starting below 65521,
-   before they could overflow; so the slow modulo runs once per 5552 bytes. */
-#define ADLER_MODULUS 65521u
-#define ADLER_RUN 5552
-
-static uint32_t adler32(const unsigned char *data, size_t count)
-{
-    uint32_t a = 1, b = 0;
-
-    while (count > 0) {
-        size_t run = count < ADLER_RUN ? count : ADLER_RUN;
-        count -= run;
-        while (run-- > 0) {
-            a += *data++;
-            b += a;
-        }
-        a %= ADLER_MODULUS;
-        b %= ADLER_MODULUS;
-    }
-    return (b << 16) | a;
-}
-
-/* ------------------------------------------------------------------------ */
-/* Scanline filters                                                         */
-/* ------------------------------------------------------------------------ */
-
-enum { FILTER_NONE, FILTER_SUB, FILTER_UP, FILTER_AVERAGE, FILTER_PAETH, FILTER_COUNT };
-
-#define BYTES_PER_PIXEL 3
-
-/* The image data: every row is its filter type byte and then 3 * width bytes. */
-static size_t filteredSizeFor(int width, int height) /* 0 when the dimensions are unusable */
+/* The filtered data, a type byte then 3 * width bytes per row; 0 when the dimensions are unusable. */
+static size_t filteredSizeFor(int width, int height)
 {
     size_t rowBytes;
 
-    if (width <= 0 || height <= 0)
+    if (width <= 0 || height <= 0 || (size_t)width > (MAX_FILTERED_BYTES - 1) / CHANNELS)
         return 0;
-    if ((size_t)width > (MAX_FILTERED_BYTES - 1) / BYTES_PER_PIXEL)
-        return 0;
-    rowBytes = 1 + BYTES_PER_PIXEL * (size_t)width;
-    if ((size_t)height > MAX_FILTERED_BYTES / rowBytes)
-        return 0;
-    return rowBytes * (size_t)height;
+    rowBytes = 1 + CHANNELS * (size_t)width;
+    return (size_t)height > MAX_FILTERED_BYTES / rowBytes ? 0 : rowBytes * (size_t)height;
 }
 
-static void unpackRow(const uint32_t *abgr, int width, unsigned char *rgb)
-{
-    int x;
-
-    for (x = 0; x < width; x++) {
-        uint32_t p = abgr[x];
-        *rgb++ = (unsigned char)(p & 0xFF);
-        *rgb++ = (unsigned char)((p >> 8) & 0xFF);
-        *rgb++ = (unsigned char)((p >> 16) & 0xFF);
-    }
-}
-
-/* Of left, above and upper left, the one nearest left + above - upperLeft (ties in that order). */
-static unsigned char paethPredictor(int left, int above, int upperLeft)
+/* What filter type 0-4 predicts a byte to be from the same byte of the pixels left, above and upper left. */
+static int predict(int type, int left, int above, int upperLeft)
 {
     int estimate = left + above - upperLeft;
     int toLeft = abs(estimate - left), toAbove = abs(estimate - above), toUpperLeft = abs(estimate - upperLeft);
-    int nearer = toAbove <= toUpperLeft ? above : upperLeft;
-
-    return (unsigned char)(toLeft <= toAbove && toLeft <= toUpperLeft ? left : nearer);
-}
-
-/* Filters count bytes of row (prior is the unfiltered row above) into out.
-   The BYTES_PER_PIXEL bytes before row[0] and prior[0] must be readable: the
-   pixel to the left, or zero padding at the start of a row, which is the
-   value the spec gives that missing pixel. So no neighbour needs a bounds check. */
-static void applyFilter(int type, const unsigned char *restrict row, const unsigned char *restrict prior,
-                        size_t count, unsigned char *restrict out)
-{
-    const unsigned char *left = row - BYTES_PER_PIXEL, *upperLeft = prior - BYTES_PER_PIXEL;
-    size_t i;
 
     switch (type) {
-    case FILTER_NONE:
-        memcpy(out, row, count);
-        break;
-    case FILTER_SUB:
-        for (i = 0; i < count; i++)
-            out[i] = (unsigned char)(row[i] - left[i]);
-        break;
-    case FILTER_UP:
-        for (i = 0; i < count; i++)
-            out[i] = (unsigned char)(row[i] - prior[i]);
-        break;
-    case FILTER_AVERAGE:
-        for (i = 0; i < count; i++)
-            out[i] = (unsigned char)(row[i] - ((left[i] + prior[i]) >> 1));
-        break;
-    default:
-        for (i = 0; i < count; i++)
-            out[i] = (unsigned char)(row[i] - paethPredictor(left[i], prior[i], upperLeft[i]));
-        break;
+    case 0: return 0;                    /* None */
+    case 1: return left;                 /* Sub */
+    case 2: return above;                /* Up */
+    case 3: return (left + above) / 2;   /* Average */
+    default:                             /* Paeth: the neighbour nearest the estimate (ties in this order) */
+        return toLeft <= toAbove && toLeft <= toUpperLeft ? left : toAbove <= toUpperLeft ? above : upperLeft;
     }
 }
 
-/* Filtered bytes read as signed: small magnitudes mean the prediction was
-   close, and rows of small, similar values are what LZ77 and Huffman coding
-   shrink best. This is the heuristic the PNG specification recommends. */
-static uint64_t sumOfAbsoluteValues(const unsigned char *bytes, size_t count)
+/* Filters count bytes of row (prior: the row above, zeros above the first) with filter type 0-4 into out.
+   The CHANNELS bytes before row and prior must be zero: the missing pixel left of a row's first.
+   Returns the sum of the filtered bytes read as signed: small values mean the prediction was close, and
+   rows of small values are what deflate shrinks best, so the PNG specification suggests the filter with
+   the smallest sum. Gives up, returning more than giveUpAbove, as soon as the sum is past it. */
+static unsigned long filterRow(int type, const unsigned char *row, const unsigned char *prior, size_t count,
+                               unsigned char *out, unsigned long giveUpAbove)
 {
-    uint64_t total = 0;
+    const unsigned char *left = row - CHANNELS, *upperLeft = prior - CHANNELS;
+    unsigned long sum = 0;
     size_t i;
 
-    for (i = 0; i < count; i++) {
-        unsigned b = bytes[i];
-        total += b < 128 ? b : 256 - b;
+    for (i = 0; i < count && sum <= giveUpAbove; i++) {
+        out[i] = (unsigned char)(row[i] - predict(type, left[i], prior[i], upperLeft[i]));
+        sum += out[i] < 128 ? out[i] : 256u - out[i];
     }
-    return total;
+    return sum;
 }
 
-/* Scoring goes a piece at a time so that a filter can be given up as soon as
-   it is already worse than the best so far; most rows of a frame have a clear
-   winner (Up, on vertical stripes), and this skips most of the losers' work. */
-#define SCORE_PIECE 256
-
-/* Filters the row into out and returns its score, or something above giveUpAbove once it is clearly worse. */
-static uint64_t filterAndScore(int type, const unsigned char *row, const unsigned char *prior, size_t count,
-                               unsigned char *out, uint64_t giveUpAbove)
+/* Writes every row into out (filteredSizeFor bytes), each with the filter of the smallest sum. Up is tried
+   first, since it wins most rows of a frame (walls are vertical stripes; ceiling and floor are flat), so
+   that the others give up early; a sum of 0 cannot be beaten. Ties go to the filter tried first.
+   Returns 0, or -1 when memory runs out. */
+static int filterRows(const uint32_t *abgr, int width, int height, unsigned char *out)
 {
-    uint64_t score = 0;
-    size_t start, piece;
-
-    for (start = 0; start < count && score <= giveUpAbove; start += piece) {
-        piece = count - start < SCORE_PIECE ? count - start : SCORE_PIECE;
-        applyFilter(type, row + start, prior + start, piece, out + start);
-        score += sumOfAbsoluteValues(out + start, piece);
-    }
-    return score;
-}
-
-/* Up is tried first because it wins most rows of a frame (walls are vertical
-   stripes, ceiling and floor are flat), which lets the others give up early;
-   a score of zero cannot be beaten, so then the rest are not tried at all. */
-static const int filterTrialOrder[FILTER_COUNT] = {FILTER_UP, FILTER_SUB, FILTER_PAETH, FILTER_AVERAGE, FILTER_NONE};
-
-/* Tries the five filters on the row; leaves the winner in *best and returns its type. */
-static int chooseFilter(const unsigned char *row, const unsigned char *prior, size_t count,
-                        unsigned char **best, unsigned char **trial)
-{
-    uint64_t bestScore = UINT64_MAX;
-    int i, bestType = FILTER_NONE;
-
-    for (i = 0; i < FILTER_COUNT && bestScore > 0; i++) {
-        int type = filterTrialOrder[i];
-        uint64_t score = filterAndScore(type, row, prior, count, *trial, bestScore);
-        if (score < bestScore) {
-            unsigned char *swap = *best;
-            *best = *trial;
-            *trial = swap;
-            bestScore = score;
-            bestType = type;
-        }
-    }
-    return bestType;
-}
-
-/* Writes every row, filtered, to out (filteredSizeFor bytes). Returns 0, or -1 if out of memory. */
-static int filterScanlines(const uint32_t *abgr, int width, int height, unsigned char *out)
-{
-    size_t count = BYTES_PER_PIXEL * (size_t)width, padded = BYTES_PER_PIXEL + count;
-    unsigned char *work = calloc(2 * padded + 2 * count, 1);
-    unsigned char *row, *prior, *best, *trial;
-    int y;
+    static const int trialOrder[5] = {2, 1, 4, 3, 0}; /* Up, Sub, Paeth, Average, None */
+    size_t count = CHANNELS * (size_t)width, x;
+    unsigned char *work = calloc(4 * count + 2 * CHANNELS, 1), *swap;
+    unsigned char *prior = work + CHANNELS, *row = prior + count + CHANNELS, *trial = row + count, *best = trial + count;
+    int y, i;
 
     if (!work)
         return -1;
-    prior = work + BYTES_PER_PIXEL; /* all zero: the row above the first row */
-    row = prior + padded;
-    best = work + 2 * padded;
-    trial = best + count;
-    for (y = 0; y < height; y++) {
-        unsigned char *swap;
-        unpackRow(abgr + (size_t)y * (size_t)width, width, row);
-        *out++ = (unsigned char)chooseFilter(row, prior, count, &best, &trial);
-        memcpy(out, best, count);
-        out += count;
-        swap = prior;
-        prior = row;
-        row = swap;
+    for (y = 0; y < height; y++, out += 1 + count) {
+        unsigned long bestSum = (unsigned long)-1;
+        for (x = 0; x < (size_t)width; x++) {
+            uint32_t p = abgr[(size_t)y * (size_t)width + x];
+            row[3 * x] = (unsigned char)p;
+            row[3 * x + 1] = (unsigned char)(p >> 8);
+            row[3 * x + 2] = (unsigned char)(p >> 16);
+        }
+        for (i = 0; i < 5 && bestSum > 0; i++) {
+            unsigned long sum = filterRow(trialOrder[i], row, prior, count, trial, bestSum);
+            if (sum < bestSum) {
+                bestSum = sum;
+                out[0] = (unsigned char)trialOrder[i];
+                swap = best, best = trial, trial = swap;
+            }
+        }
+        memcpy(out + 1, best, count);
+        swap = prior, prior = row, row = swap;
     }
     free(work);
     return 0;
 }
 
-/* ------------------------------------------------------------------------ */
-/* Huffman codes                                                            */
-/* ------------------------------------------------------------------------ */
+/* ---- Huffman codes ------------------------------------------------------ */
 
-#define MAX_CODE_BITS 15          /* deflate's limit for literal/length and distance codes */
-#define MAX_CODE_LENGTH_BITS 7    /* and for the code that codes the code lengths */
-#define LITLEN_SYMBOLS 286        /* 0-255 literals, 256 end of block, 257-285 lengths */
+#define LITLEN_SYMBOLS 286 /* 0-255 literals, 256 end of block, 257-285 lengths */
+#define FIXED_SYMBOLS 288  /* the fixed code has two more, never used, which shape its codes */
 #define DISTANCE_SYMBOLS 30
 #define CODE_LENGTH_SYMBOLS 19
 #define END_OF_BLOCK 256
-#define FIRST_LENGTH_SYMBOL 257
 
 typedef struct {
-    uint32_t weight;
-    int symbol;
-} Leaf;
+    unsigned char length[FIXED_SYMBOLS]; /* 0 for a symbol without a code */
+    uint16_t code[FIXED_SYMBOLS];        /* bit-reversed, as deflate sends a code's first bit first */
+} Code;
 
-static int compareLeaves(const void *a, const void *b)
+/* Fills lengths with a Huffman code for the frequencies, no code longer than limit: the two lightest trees
+   are merged until one is left (ties: the lower index, so equal counts give equal codes); when a code
+   comes out too long, the counts are halved, keeping each used symbol used, which flattens the tree.
+   At least two symbols get a code, since a decoder may refuse a code of one. */
+static void buildLengths(const uint32_t *frequency, int count, int limit, unsigned char *lengths)
 {
-    const Leaf *x = a, *y = b;
-
-    if (x->weight != y->weight)
-        return x->weight < y->weight ? -1 : 1;
-    return x->symbol - y->symbol;
-}
-
-/*
- * Fills lengths[0..count-1] with the code lengths of an optimal prefix code
- * whose codes are at most maxBits long (0 for unused symbols).
- *
- * Why package-merge rather than a Huffman tree: deflate caps code lengths,
- * and a plain Huffman tree can exceed the cap on skewed counts. Package-merge
- * gives the best code within the cap directly. Picture maxBits lists, one per
- * code length: list 0 holds a coin per symbol (weight = frequency); each later
- * list merges those coins with "packages", the pairs of adjacent items of the
- * list before. Taking the cheapest 2n - 2 items of the last list, and the
- * items inside the packages taken, every coin taken adds a bit to its
- * symbol's length. Within a list the items taken are always its cheapest, so
- * it is enough to remember which positions of each list hold coins.
- *
- * At least two symbols always get a code, both length 1 if need be: a lone
- * code would be zero bits long, and decoders such as zlib reject a code whose
- * lengths do not fill the code space.
- */
-static void buildCodeLengths(const uint32_t *frequencies, int count, int maxBits, unsigned char *lengths)
-{
-    Leaf leaves[LITLEN_SYMBOLS];
-    uint32_t weights[2][2 * LITLEN_SYMBOLS];            /* the current list and the one before it */
-    unsigned char isCoin[MAX_CODE_BITS][2 * LITLEN_SYMBOLS];
-    int listLength[MAX_CODE_BITS];
-    int n = 0, level, i, take;
+    uint32_t weight[2 * LITLEN_SYMBOLS];
+    int parent[2 * LITLEN_SYMBOLS], used = 0, last = 0, nodes, i, longest;
 
     memset(lengths, 0, (size_t)count);
     for (i = 0; i < count; i++) {
-        if (frequencies[i] > 0) {
-            leaves[n].weight = frequencies[i];
-            leaves[n].symbol = i;
-            n++;
-        }
+        weight[i] = frequency[i];
+        if (frequency[i] > 0)
+            used++, last = i;
     }
-    if (n < 2) {
-        int only = n == 1 ? leaves[0].symbol : 0;
-        lengths[only] = 1;
-        lengths[only == 0 ? 1 : 0] = 1;
+    if (used < 2) {
+        lengths[last] = lengths[last == 0 ? 1 : 0] = 1;
         return;
     }
-    qsort(leaves, (size_t)n, sizeof leaves[0], compareLeaves);
-
-    for (i = 0; i < n; i++) {
-        weights[0][i] = leaves[i].weight;
-        isCoin[0][i] = 1;
-    }
-    listLength[0] = n;
-    for (level = 1; level < maxBits; level++) {
-        const uint32_t *before = weights[(level - 1) & 1];
-        uint32_t *list = weights[level & 1];
-        int packages = listLength[level - 1] / 2, coin = 0, package = 0, k = 0;
-
-        while (coin < n || package < packages) {
-            uint32_t packageWeight = package < packages ? before[2 * package] + before[2 * package + 1] : 0;
-            int takeCoin = package == packages || (coin < n && leaves[coin].weight <= packageWeight);
-            list[k] = takeCoin ? leaves[coin++].weight : packageWeight;
-            isCoin[level][k++] = (unsigned char)takeCoin;
-            package += !takeCoin;
+    do {
+        for (i = 0; i < count; i++)
+            parent[i] = weight[i] > 0 ? -1 : -2; /* -1: a tree not merged yet; -2: no tree */
+        for (nodes = count;; nodes++) {
+            int first = -1, second = -1;
+            for (i = 0; i < nodes; i++) {
+                if (parent[i] != -1)
+                    continue;
+                if (first < 0 || weight[i] < weight[first])
+                    second = first, first = i;
+                else if (second < 0 || weight[i] < weight[second])
+                    second = i;
+            }
+            if (second < 0)
+                break;
+            weight[nodes] = weight[first] + weight[second];
+            parent[nodes] = -1;
+            parent[first] = parent[second] = nodes;
         }
-        listLength[level] = k;
-    }
-
-    take = 2 * n - 2;
-    for (level = maxBits - 1; level >= 0; level--) {
-        int coinsTaken = 0;
-        for (i = 0; i < take; i++)
-            coinsTaken += isCoin[level][i];
-        for (i = 0; i < coinsTaken; i++)
-            lengths[leaves[i].symbol]++;
-        take = 2 * (take - coinsTaken);
-    }
+        for (i = 0, longest = 0; i < count; i++) {
+            int node = i, depth = 0;
+            while (parent[node] >= 0)
+                node = parent[node], depth++;
+            lengths[i] = (unsigned char)depth;
+            longest = depth > longest ? depth : longest;
+        }
+        for (i = 0; i < count; i++)
+            weight[i] = weight[i] ? (weight[i] >> 1) | 1 : 0;
+    } while (longest > limit);
 }
 
-static uint16_t reverseBits(unsigned code, int length)
+/* Gives the first count symbols the canonical code of their lengths (RFC 1951 section 3.2.2). */
+static void assignCodes(Code *code, int count)
 {
-    unsigned reversed = 0;
-
-    while (length-- > 0) {
-        reversed = (reversed << 1) | (code & 1);
-        code >>= 1;
-    }
-    return (uint16_t)reversed;
-}
-
-/* The canonical code of RFC 1951 section 3.2.2, stored bit-reversed because
-   deflate sends Huffman codes most significant bit first into a stream that
-   is otherwise filled from the least significant bit. */
-static void assignCanonicalCodes(const unsigned char *lengths, int count, uint16_t *codes)
-{
-    int lengthCount[MAX_CODE_BITS + 1] = {0};
-    unsigned nextCode[MAX_CODE_BITS + 1];
-    unsigned code = 0;
+    unsigned next[16] = {0}, lengthCount[16] = {0}, value = 0;
     int bits, symbol;
 
     for (symbol = 0; symbol < count; symbol++)
-        if (lengths[symbol] > 0)
-            lengthCount[lengths[symbol]]++;
-    for (bits = 1; bits <= MAX_CODE_BITS; bits++) {
-        code = (code + (unsigned)lengthCount[bits - 1]) << 1;
-        nextCode[bits] = code;
+        lengthCount[code->length[symbol]]++;
+    lengthCount[0] = 0;
+    for (bits = 1; bits < 16; bits++)
+        next[bits] = value = (value + lengthCount[bits - 1]) << 1;
+    for (symbol = 0; symbol < count; symbol++) {
+        unsigned length = code->length[symbol], forward = length ? next[length]++ : 0, reversed = 0;
+        while (length-- > 0)
+            reversed = reversed << 1 | (forward & 1), forward >>= 1;
+        code->code[symbol] = (uint16_t)reversed;
     }
-    for (symbol = 0; symbol < count; symbol++)
-        codes[symbol] = lengths[symbol] ? reverseBits(nextCode[lengths[symbol]]++, lengths[symbol]) : 0;
 }
 
-/* ------------------------------------------------------------------------ */
-/* Deflate's length and distance alphabets (RFC 1951 section 3.2.5)         */
-/* ------------------------------------------------------------------------ */
+/* ---- Deflate ------------------------------------------------------------ */
+
+/* Each length and distance is sent as a code and that many extra bits above the code's base. */
+static const uint16_t lengthBase[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
+                                        31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+static const unsigned char lengthExtra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                                              2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+static const uint16_t distanceBase[30] = {1,    2,    3,    4,    5,    7,     9,     13,    17,  25,
+                                          33,   49,   65,   97,   129,  193,   257,   385,   513, 769,
+                                          1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
+static const unsigned char distanceExtra[30] = {0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6,
+                                                6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
+/* The order in which a dynamic block sends the code-length code's own lengths. */
+static const unsigned char codeLengthOrder[CODE_LENGTH_SYMBOLS] = {16, 17, 18, 0, 8,  7, 9,  6, 10, 5,
+                                                                   11, 4,  12, 3, 13, 2, 14, 1, 15};
 
 #define MIN_MATCH 3
 #define MAX_MATCH 258
-#define LENGTH_CODES 29
+#define WINDOW 32768      /* deflate's farthest distance */
+#define HASH_BITS 15
+#define MAX_CHAIN 64      /* links followed per search: further back, a longer match is seldom found */
+#define LAZY_BELOW 8      /* a shorter match waits a byte, in case a longer one starts there */
+#define BLOCK_TOKENS 8192 /* enough to pay for a block's header; few enough for its codes to suit its part */
 
-static const uint16_t lengthBase[LENGTH_CODES] = {
-    3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 15, 17, 19, 23, 27, 31,
-    35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
-static const unsigned char lengthExtraBits[LENGTH_CODES] = {
-    0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2,
-    3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-static const uint16_t distanceBase[DISTANCE_SYMBOLS] = {
-    1, 2, 3, 4, 5, 7, 9, 13, 17, 25, 33, 49, 65, 97, 129, 193,
-    257, 385, 513, 769, 1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
-static const unsigned char distanceExtraBits[DISTANCE_SYMBOLS] = {
-    0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6,
-    7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
-
-/* One LZ77 output item: a literal byte, or a match and the codes of its length and distance. */
-typedef struct {
-    uint16_t length;   /* the byte itself, for a literal */
-    uint16_t distance; /* 0 for a literal */
-    unsigned char lengthCode, distanceCode;
-} Token;
-
-/* ------------------------------------------------------------------------ */
-/* The codes of one dynamic block (RFC 1951 section 3.2.7)                  */
-/* ------------------------------------------------------------------------ */
-
-/* One symbol of the code-length alphabet and the value of its extra bits. */
-typedef struct {
-    unsigned char symbol, extra;
-} LengthRun;
-
-typedef struct {
-    uint32_t litLenFrequency[LITLEN_SYMBOLS], distanceFrequency[DISTANCE_SYMBOLS];
-    unsigned char litLenLengths[LITLEN_SYMBOLS], distanceLengths[DISTANCE_SYMBOLS];
-    uint16_t litLenCodes[LITLEN_SYMBOLS], distanceCodes[DISTANCE_SYMBOLS];
-    LengthRun runs[LITLEN_SYMBOLS + DISTANCE_SYMBOLS];
-    int runCount;
-    unsigned char codeLengthLengths[CODE_LENGTH_SYMBOLS];
-    uint16_t codeLengthCodes[CODE_LENGTH_SYMBOLS];
-    int litLenCount, distanceCount, codeLengthCount; /* HLIT + 257, HDIST + 1, HCLEN + 4 */
-} BlockCodes;
-
-#define REPEAT_PREVIOUS 16   /* the previous length 3-6 times (2 extra bits) */
-#define REPEAT_ZERO_SHORT 17 /* 3-10 zeros (3 extra bits) */
-#define REPEAT_ZERO_LONG 18  /* 11-138 zeros (7 extra bits) */
-
-/* The order in which the code-length code's own lengths are sent. */
-static const unsigned char codeLengthOrder[CODE_LENGTH_SYMBOLS] = {
-    16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
-
-static int runExtraBits(int symbol)
-{
-    return symbol == REPEAT_PREVIOUS ? 2 : symbol == REPEAT_ZERO_SHORT ? 3 : symbol == REPEAT_ZERO_LONG ? 7 : 0;
-}
-
-static void countSymbols(const Token *tokens, size_t count, BlockCodes *codes)
-{
-    size_t i;
-
-    memset(codes->litLenFrequency, 0, sizeof codes->litLenFrequency);
-    memset(codes->distanceFrequency, 0, sizeof codes->distanceFrequency);
-    for (i = 0; i < count; i++) {
-        if (tokens[i].distance == 0) {
-            codes->litLenFrequency[tokens[i].length]++;
-        } else {
-            codes->litLenFrequency[FIRST_LENGTH_SYMBOL + tokens[i].lengthCode]++;
-            codes->distanceFrequency[tokens[i].distanceCode]++;
-        }
-    }
-    codes->litLenFrequency[END_OF_BLOCK] = 1;
-}
-
-/* How many lengths must be sent: trailing zeros are dropped, down to a minimum. */
-static int lengthsToSend(const unsigned char *lengths, int count, int minimum)
-{
-    while (count > minimum && lengths[count - 1] == 0)
-        count--;
-    return count;
-}
-
-static void appendRun(BlockCodes *codes, int symbol, int extra)
-{
-    codes->runs[codes->runCount].symbol = (unsigned char)symbol;
-    codes->runs[codes->runCount].extra = (unsigned char)extra;
-    codes->runCount++;
-}
-
-/* Sends count copies of the code length value, using the repeat codes where they are allowed. */
-static void appendRepeatedLength(BlockCodes *codes, int value, int count)
-{
-    if (value == 0) {
-        while (count >= 11) {
-            int run = count < 138 ? count : 138;
-            appendRun(codes, REPEAT_ZERO_LONG, run - 11);
-            count -= run;
-        }
-        if (count >= 3) {
-            appendRun(codes, REPEAT_ZERO_SHORT, count - 3);
-            count = 0;
-        }
-    } else {
-        appendRun(codes, value, 0);
-        count--;
-        while (count >= 3) {
-            int run = count < 6 ? count : 6;
-            appendRun(codes, REPEAT_PREVIOUS, run - 3);
-            count -= run;
-        }
-    }
-    while (count-- > 0)
-        appendRun(codes, value, 0);
-}
-
-/* The literal/length and distance lengths form one sequence, and runs may cross between them. */
-static void encodeCodeLengths(BlockCodes *codes)
-{
-    unsigned char all[LITLEN_SYMBOLS + DISTANCE_SYMBOLS];
-    int total = codes->litLenCount + codes->distanceCount, i = 0;
-
-    memcpy(all, codes->litLenLengths, (size_t)codes->litLenCount);
-    memcpy(all + codes->litLenCount, codes->distanceLengths, (size_t)codes->distanceCount);
-    codes->runCount = 0;
-    while (i < total) {
-        int run = 1;
-        while (i + run < total && all[i + run] == all[i])
-            run++;
-        appendRepeatedLength(codes, all[i], run);
-        i += run;
-    }
-}
-
-static void buildCodeLengthCode(BlockCodes *codes)
-{
-    uint32_t frequency[CODE_LENGTH_SYMBOLS] = {0};
-    unsigned char ordered[CODE_LENGTH_SYMBOLS];
-    int i;
-
-    for (i = 0; i < codes->runCount; i++)
-        frequency[codes->runs[i].symbol]++;
-    buildCodeLengths(frequency, CODE_LENGTH_SYMBOLS, MAX_CODE_LENGTH_BITS, codes->codeLengthLengths);
-    assignCanonicalCodes(codes->codeLengthLengths, CODE_LENGTH_SYMBOLS, codes->codeLengthCodes);
-    for (i = 0; i < CODE_LENGTH_SYMBOLS; i++)
-        ordered[i] = codes->codeLengthLengths[codeLengthOrder[i]];
-    codes->codeLengthCount = lengthsToSend(ordered, CODE_LENGTH_SYMBOLS, 4);
-}
-
-static void buildBlockCodes(const Token *tokens, size_t count, BlockCodes *codes)
-{
-    countSymbols(tokens, count, codes);
-    buildCodeLengths(codes->litLenFrequency, LITLEN_SYMBOLS, MAX_CODE_BITS, codes->litLenLengths);
-    buildCodeLengths(codes->distanceFrequency, DISTANCE_SYMBOLS, MAX_CODE_BITS, codes->distanceLengths);
-    assignCanonicalCodes(codes->litLenLengths, LITLEN_SYMBOLS, codes->litLenCodes);
-    assignCanonicalCodes(codes->distanceLengths, DISTANCE_SYMBOLS, codes->distanceCodes);
-    codes->litLenCount = lengthsToSend(codes->litLenLengths, LITLEN_SYMBOLS, FIRST_LENGTH_SYMBOL);
-    codes->distanceCount = lengthsToSend(codes->distanceLengths, DISTANCE_SYMBOLS, 1);
-    encodeCodeLengths(codes);
-    buildCodeLengthCode(codes);
-}
-
-/* The exact size of the block coded with these codes, header included. */
-static uint64_t dynamicBlockBits(const BlockCodes *codes)
-{
-    uint64_t bits = 3 + 5 + 5 + 4 + 3 * (uint64_t)codes->codeLengthCount;
-    int i;
-
-    for (i = 0; i < codes->runCount; i++)
-        bits += codes->codeLengthLengths[codes->runs[i].symbol] + (uint64_t)runExtraBits(codes->runs[i].symbol);
-    for (i = 0; i < LITLEN_SYMBOLS; i++) {
-        int extra = i >= FIRST_LENGTH_SYMBOL ? lengthExtraBits[i - FIRST_LENGTH_SYMBOL] : 0;
-        bits += (uint64_t)codes->litLenFrequency[i] * (uint64_t)(codes->litLenLengths[i] + extra);
-    }
-    for (i = 0; i < DISTANCE_SYMBOLS; i++)
-        bits += (uint64_t)codes->distanceFrequency[i] * (uint64_t)(codes->distanceLengths[i] + distanceExtraBits[i]);
-    return bits;
-}
-
-#define STORED_MAX 65535 /* a stored block holds at most this many bytes */
-
-/* Each stored block costs a 3-bit header, padding to a byte (at most 7 bits here), and LEN and NLEN. */
-static uint64_t storedBlockBits(size_t length)
-{
-    uint64_t blocks = length == 0 ? 1 : (length + STORED_MAX - 1) / STORED_MAX;
-    return blocks * (3 + 7 + 32) + 8 * (uint64_t)length;
-}
-
-/* ------------------------------------------------------------------------ */
-/* Writing bits and blocks                                                  */
-/* ------------------------------------------------------------------------ */
-
-/* Deflate fills each byte from its least significant bit. */
-typedef struct {
-    ByteBuffer bytes;
-    uint32_t pending;
-    int pendingBits;
-} BitWriter;
-
-static void putBits(BitWriter *writer, unsigned value, int count)
-{
-    writer->pending |= (uint32_t)value << writer->pendingBits;
-    writer->pendingBits += count;
-    while (writer->pendingBits >= 8) {
-        appendByte(&writer->bytes, (unsigned char)writer->pending);
-        writer->pending >>= 8;
-        writer->pendingBits -= 8;
-    }
-}
-
-static void alignToByte(BitWriter *writer)
-{
-    if (writer->pendingBits > 0)
-        putBits(writer, 0, 8 - writer->pendingBits);
-}
-
-static void putBlockHeader(BitWriter *writer, int final, int type)
-{
-    putBits(writer, (unsigned)(final ? 1 : 0) | (unsigned)type << 1, 3);
-}
-
-static void writeStoredBlocks(BitWriter *writer, const unsigned char *data, size_t length, int final)
-{
-    do {
-        size_t count = length < STORED_MAX ? length : STORED_MAX;
-        unsigned char lengths[4];
-
-        putBlockHeader(writer, final && count == length, 0);
-        alignToByte(writer);
-        lengths[0] = (unsigned char)(count & 0xFF);
-        lengths[1] = (unsigned char)(count >> 8);
-        lengths[2] = (unsigned char)(~count & 0xFF);
-        lengths[3] = (unsigned char)((~count >> 8) & 0xFF);
-        appendBytes(&writer->bytes, lengths, 4);
-        appendBytes(&writer->bytes, data, count);
-        data += count;
-        length -= count;
-    } while (length > 0);
-}
-
-static void putSymbol(BitWriter *writer, const uint16_t *codes, const unsigned char *lengths, int symbol)
-{
-    putBits(writer, codes[symbol], lengths[symbol]);
-}
-
-static void writeCodeLengths(BitWriter *writer, const BlockCodes *codes)
-{
-    int i;
-
-    putBits(writer, (unsigned)(codes->litLenCount - FIRST_LENGTH_SYMBOL), 5);
-    putBits(writer, (unsigned)(codes->distanceCount - 1), 5);
-    putBits(writer, (unsigned)(codes->codeLengthCount - 4), 4);
-    for (i = 0; i < codes->codeLengthCount; i++)
-        putBits(writer, codes->codeLengthLengths[codeLengthOrder[i]], 3);
-    for (i = 0; i < codes->runCount; i++) {
-        int symbol = codes->runs[i].symbol;
-        putSymbol(writer, codes->codeLengthCodes, codes->codeLengthLengths, symbol);
-        putBits(writer, codes->runs[i].extra, runExtraBits(symbol));
-    }
-}
-
-static void writeTokens(BitWriter *writer, const BlockCodes *codes, const Token *tokens, size_t count)
-{
-    size_t i;
-
-    for (i = 0; i < count; i++) {
-        int length = tokens[i].length, distance = tokens[i].distance;
-        if (distance == 0) {
-            putSymbol(writer, codes->litLenCodes, codes->litLenLengths, length);
-        } else {
-            int lengthCode = tokens[i].lengthCode, distanceCode = tokens[i].distanceCode;
-            putSymbol(writer, codes->litLenCodes, codes->litLenLengths, FIRST_LENGTH_SYMBOL + lengthCode);
-            putBits(writer, (unsigned)(length - lengthBase[lengthCode]), lengthExtraBits[lengthCode]);
-            putSymbol(writer, codes->distanceCodes, codes->distanceLengths, distanceCode);
-            putBits(writer, (unsigned)(distance - distanceBase[distanceCode]), distanceExtraBits[distanceCode]);
-        }
-    }
-    putSymbol(writer, codes->litLenCodes, codes->litLenLengths, END_OF_BLOCK);
-}
-
-/* ------------------------------------------------------------------------ */
-/* LZ77 with hash chains                                                    */
-/* ------------------------------------------------------------------------ */
-
-#define WINDOW_SIZE 32768   /* deflate's farthest match distance */
-#define HASH_BITS 15        /* as many chain heads as window positions */
-#define HASH_SIZE (1 << HASH_BITS)
-/* Following every earlier position with the same hash could cost the whole
-   window per byte; after this many links a longer match is rarely found. */
-#define MAX_CHAIN 64
-/* A match this long is kept without checking whether the next byte starts a better one. */
-#define LAZY_LIMIT 8
-/* Tokens per block: enough to amortise a block's header, few enough that the
-   codes follow changes in the image. */
-#define BLOCK_TOKENS 8192
-
+/* A token is a literal or a match, with all that writing it needs: bits 0-8 hold the literal/length
+   symbol, 9-13 the length's extra bits, 14-18 the distance code and 19-31 its extra bits. */
 typedef struct {
     const unsigned char *data;
     size_t size;
-    size_t blockStart; /* where the data in the pending tokens begins */
-    size_t covered;    /* where it ends */
-    size_t tokenCount;
-    BitWriter out;
-    int32_t head[HASH_SIZE];       /* the latest position with each hash, or -1 */
-    int32_t previous[WINDOW_SIZE]; /* by position mod window: the earlier position with its hash */
-    Token tokens[BLOCK_TOKENS];
-    /* Every match needs both codes, so they are looked up rather than searched for. */
-    unsigned char lengthCode[MAX_MATCH + 1];
-    unsigned char distanceCode[WINDOW_SIZE];
+    Buffer out;
+    uint32_t bits; /* bits not yet in out, first bit lowest */
+    int bitCount;
+    int32_t head[1 << HASH_BITS]; /* hash chains: the latest position with each hash, -1 for none, */
+    int32_t previous[WINDOW];     /* and by position modulo WINDOW, the position before it with its hash */
+    uint32_t tokens[BLOCK_TOKENS];
+    int tokenCount;
 } Deflater;
 
-/* Fills table[value] with the code whose range [base[code], base[code + 1]) holds value, up to end. */
-static void buildCodeTable(const uint16_t *base, int count, int end, unsigned char *table)
+/* Deflate fills each byte from its lowest bit. */
+static void putBits(Deflater *deflater, unsigned value, int count)
 {
-    int code, value;
-
-    for (code = 0; code < count; code++) {
-        int next = code + 1 < count ? base[code + 1] : end;
-        for (value = base[code]; value < next && value < end; value++)
-            table[value] = (unsigned char)code;
+    deflater->bits |= (uint32_t)value << deflater->bitCount;
+    for (deflater->bitCount += count; deflater->bitCount >= 8; deflater->bitCount -= 8, deflater->bits >>= 8) {
+        unsigned char byte = (unsigned char)deflater->bits;
+        append(&deflater->out, &byte, 1);
     }
 }
 
-typedef struct {
-    int length, distance;
-} Match;
+static void putToken(Deflater *deflater, uint32_t token, const Code *litLen, const Code *distances)
+{
+    unsigned symbol = token & 511, distanceCode = token >> 14 & 31;
+
+    putBits(deflater, litLen->code[symbol], litLen->length[symbol]);
+    if (symbol > END_OF_BLOCK) {
+        putBits(deflater, token >> 9 & 31, lengthExtra[symbol - 257]);
+        putBits(deflater, distances->code[distanceCode], distances->length[distanceCode]);
+        putBits(deflater, token >> 19, distanceExtra[distanceCode]);
+    }
+}
+
+/* The bits the symbols cost with these code lengths. */
+static uint64_t costOf(const uint32_t *frequency, const unsigned char *lengths, int count)
+{
+    uint64_t bits = 0;
+    int i;
+
+    for (i = 0; i < count; i++)
+        bits += (uint64_t)frequency[i] * lengths[i];
+    return bits;
+}
+
+/* Writes the pending tokens as one block, with the fixed codes or codes made for the block, whichever is
+   smaller (the extra bits cost the same in both). A dynamic block sends its code lengths plainly, without
+   the run-length codes: simpler, for a few dozen bytes a block. */
+static void writeBlock(Deflater *deflater, int final)
+{
+    uint32_t litLenCount[FIXED_SYMBOLS] = {0}, distanceCount[DISTANCE_SYMBOLS] = {0};
+    uint32_t lengthCount[CODE_LENGTH_SYMBOLS] = {0};
+    Code litLen = {{0}, {0}}, distances = {{0}, {0}}, lengthCode = {{0}, {0}};
+    Code fixedLitLen = {{0}, {0}}, fixedDistances = {{0}, {0}};
+    unsigned char sent[LITLEN_SYMBOLS + DISTANCE_SYMBOLS];
+    int i, litLenSent = LITLEN_SYMBOLS, distancesSent = DISTANCE_SYMBOLS, lengthsSent = CODE_LENGTH_SYMBOLS;
+    uint64_t dynamicBits, fixedBits;
+
+    for (i = 0; i < deflater->tokenCount; i++) {
+        litLenCount[deflater->tokens[i] & 511]++;
+        if ((deflater->tokens[i] & 511) > END_OF_BLOCK)
+            distanceCount[deflater->tokens[i] >> 14 & 31]++;
+    }
+    litLenCount[END_OF_BLOCK] = 1;
+    buildLengths(litLenCount, LITLEN_SYMBOLS, 15, litLen.length);
+    buildLengths(distanceCount, DISTANCE_SYMBOLS, 15, distances.length);
+    while (litLen.length[litLenSent - 1] == 0)
+        litLenSent--;
+    while (distances.length[distancesSent - 1] == 0)
+        distancesSent--;
+    memcpy(sent, litLen.length, (size_t)litLenSent);
+    memcpy(sent + litLenSent, distances.length, (size_t)distancesSent);
+    for (i = 0; i < litLenSent + distancesSent; i++)
+        lengthCount[sent[i]]++;
+    buildLengths(lengthCount, CODE_LENGTH_SYMBOLS, 7, lengthCode.length);
+    while (lengthsSent > 4 && lengthCode.length[codeLengthOrder[lengthsSent - 1]] == 0)
+        lengthsSent--;
+
+    memset(fixedLitLen.length, 8, 144);
+    memset(fixedLitLen.length + 144, 9, 256 - 144);
+    memset(fixedLitLen.length + 256, 7, 280 - 256);
+    memset(fixedLitLen.length + 280, 8, FIXED_SYMBOLS - 280);
+    memset(fixedDistances.length, 5, DISTANCE_SYMBOLS);
+    dynamicBits = 5 + 5 + 4 + 3 * (uint64_t)lengthsSent + costOf(lengthCount, lengthCode.length, CODE_LENGTH_SYMBOLS)
+                  + costOf(litLenCount, litLen.length, LITLEN_SYMBOLS)
+                  + costOf(distanceCount, distances.length, DISTANCE_SYMBOLS);
+    fixedBits = costOf(litLenCount, fixedLitLen.length, LITLEN_SYMBOLS)
+                + costOf(distanceCount, fixedDistances.length, DISTANCE_SYMBOLS);
+
+    putBits(deflater, (unsigned)final | (dynamicBits < fixedBits ? 2u : 1u) << 1, 3);
+    if (dynamicBits < fixedBits) {
+        assignCodes(&lengthCode, CODE_LENGTH_SYMBOLS);
+        putBits(deflater, (unsigned)(litLenSent - 257), 5);
+        putBits(deflater, (unsigned)(distancesSent - 1), 5);
+        putBits(deflater, (unsigned)(lengthsSent - 4), 4);
+        for (i = 0; i < lengthsSent; i++)
+            putBits(deflater, lengthCode.length[codeLengthOrder[i]], 3);
+        for (i = 0; i < litLenSent + distancesSent; i++)
+            putBits(deflater, lengthCode.code[sent[i]], lengthCode.length[sent[i]]);
+    } else {
+        litLen = fixedLitLen;
+        distances = fixedDistances;
+    }
+    assignCodes(&litLen, FIXED_SYMBOLS);
+    assignCodes(&distances, DISTANCE_SYMBOLS);
+    for (i = 0; i < deflater->tokenCount; i++)
+        putToken(deflater, deflater->tokens[i], &litLen, &distances);
+    putBits(deflater, litLen.code[END_OF_BLOCK], litLen.length[END_OF_BLOCK]);
+    deflater->tokenCount = 0;
+}
+
+static void addToken(Deflater *deflater, uint32_t token)
+{
+    if (deflater->tokenCount == BLOCK_TOKENS)
+        writeBlock(deflater, 0);
+    deflater->tokens[deflater->tokenCount++] = token;
+}
+
+/* The code whose range holds value: the last whose base is not above it. */
+static unsigned codeOf(const uint16_t *base, unsigned count, unsigned value)
+{
+    while (base[count - 1] > value)
+        count--;
+    return count - 1;
+}
+
+static void addMatch(Deflater *deflater, unsigned length, unsigned distance)
+{
+    unsigned lengthCode = codeOf(lengthBase, 29, length), distanceCode = codeOf(distanceBase, 30, distance);
+
+    addToken(deflater, (257 + lengthCode) | (length - lengthBase[lengthCode]) << 9 | distanceCode << 14
+                           | (uint32_t)(distance - distanceBase[distanceCode]) << 19);
+}
 
 static uint32_t hashAt(const unsigned char *p)
 {
-    uint32_t three = (uint32_t)p[0] << 16 | (uint32_t)p[1] << 8 | p[2];
-    return (three * 2654435761u) >> (32 - HASH_BITS); /* Knuth's multiplicative hash */
+    return ((uint32_t)p[0] << 16 | (uint32_t)p[1] << 8 | p[2]) * 2654435761u >> (32 - HASH_BITS);
 }
 
 static void insertPosition(Deflater *deflater, size_t position)
 {
     uint32_t hash;
 
-    if (position + MIN_MATCH > deflater->size)
-        return;
-    hash = hashAt(deflater->data + position);
-    deflater->previous[position & (WINDOW_SIZE - 1)] = deflater->head[hash];
-    deflater->head[hash] = (int32_t)position;
-}
-
-/* How many bytes from a and b agree, up to limit. Eight bytes are compared
-   at a time (memcpy is how C reads a word from any address) since long runs
-   of equal bytes are common in frames. */
-static int matchLength(const unsigned char *a, const unsigned char *b, int limit)
-{
-    int length = 0;
-
-    while (length + 8 <= limit) {
-        uint64_t x, y;
-        memcpy(&x, a + length, 8);
-        memcpy(&y, b + length, 8);
-        if (x != y)
-            break;
-        length += 8;
+    if (position + MIN_MATCH <= deflater->size) {
+        hash = hashAt(deflater->data + position);
+        deflater->previous[position % WINDOW] = deflater->head[hash];
+        deflater->head[hash] = (int32_t)position;
     }
-    while (length < limit && a[length] == b[length])
-        length++;
-    return length;
 }
 
-/* The longest earlier copy of the bytes at position within the window, found
-   by following at most MAX_CHAIN links of its hash chain; length 0 if none
-   reaches MIN_MATCH. Positions before this one must already be inserted. */
-static Match findLongestMatch(const Deflater *deflater, size_t position)
+/* The length of the longest earlier copy of the bytes at position, within the window, and its distance in
+   *distance; 0 if none reaches MIN_MATCH. Positions before this one must be inserted already. */
+static unsigned longestMatch(const Deflater *deflater, size_t position, unsigned *distance)
 {
-    Match best = {0, 0};
     const unsigned char *here = deflater->data + position;
-    size_t remaining = deflater->size - position;
-    int limit = remaining < MAX_MATCH ? (int)remaining : MAX_MATCH;
-    int bestLength = MIN_MATCH - 1, chain = MAX_CHAIN;
-    int32_t candidate;
+    size_t limit = deflater->size - position < MAX_MATCH ? deflater->size - position : MAX_MATCH;
+    size_t best = MIN_MATCH - 1;
+    int32_t candidate = limit < MIN_MATCH ? -1 : deflater->head[hashAt(here)];
+    int chain = MAX_CHAIN;
 
-    if (limit < MIN_MATCH)
-        return best;
-    candidate = deflater->head[hashAt(here)];
-    while (candidate >= 0 && position - (size_t)candidate < WINDOW_SIZE && chain-- > 0) {
+    for (; candidate >= 0 && position - (size_t)candidate < WINDOW && chain-- > 0 && best < limit;
+         candidate = deflater->previous[(size_t)candidate % WINDOW]) {
         const unsigned char *there = deflater->data + candidate;
-        /* the byte that would make this match beat the best is the likeliest to differ */
-        if (there[bestLength] == here[bestLength]) {
-            int length = matchLength(there, here, limit);
-            if (length > bestLength) {
-                bestLength = best.length = length;
-                best.distance = (int)(position - (size_t)candidate);
-                if (length == limit)
-                    break;
-            }
-        }
-        candidate = deflater->previous[candidate & (WINDOW_SIZE - 1)];
-    }
-    return best;
-}
-
-/* Codes the pending tokens as one block: dynamic Huffman, or stored if that would not shrink them. */
-static void flushBlock(Deflater *deflater, int final)
-{
-    BlockCodes codes;
-    size_t length = deflater->covered - deflater->blockStart;
-
-    buildBlockCodes(deflater->tokens, deflater->tokenCount, &codes);
-    if (storedBlockBits(length) <= dynamicBlockBits(&codes)) {
-        writeStoredBlocks(&deflater->out, deflater->data + deflater->blockStart, length, final);
-    } else {
-        putBlockHeader(&deflater->out, final, 2);
-        writeCodeLengths(&deflater->out, &codes);
-        writeTokens(&deflater->out, &codes, deflater->tokens, deflater->tokenCount);
-    }
-    deflater->blockStart = deflater->covered;
-    deflater->tokenCount = 0;
-}
-
-/* length is the literal byte when distance is 0. */
-static void addToken(Deflater *deflater, int length, int distance)
-{
-    Token *token;
-
-    if (deflater->tokenCount == BLOCK_TOKENS)
-        flushBlock(deflater, 0);
-    token = &deflater->tokens[deflater->tokenCount++];
-    token->length = (uint16_t)length;
-    token->distance = (uint16_t)distance;
-    token->lengthCode = distance ? deflater->lengthCode[length] : 0;
-    token->distanceCode = distance ? deflater->distanceCode[distance] : 0;
-    deflater->covered += distance ? (size_t)length : 1;
-}
-
-static void addLiteral(Deflater *deflater, size_t position)
-{
-    addToken(deflater, deflater->data[position], 0);
-}
-
-/* Greedy parsing with a lazy step: before taking a match, look one byte on;
-   if a longer match starts there, this byte goes out as a literal instead. */
-static void compressAll(Deflater *deflater)
-{
-    size_t position = 0;
-
-    while (position < deflater->size) {
-        Match match = findLongestMatch(deflater, position);
-        size_t end;
-
-        insertPosition(deflater, position);
-        if (match.length == 0) {
-            addLiteral(deflater, position++);
+        size_t length = 0;
+        uint64_t x, y;
+        if (there[best] != here[best]) /* the byte that would beat the best so far is the likeliest to differ */
             continue;
+        /* eight bytes at a time (memcpy is how C reads a word from any address): frames repeat a lot */
+        while (length + 8 <= limit && (memcpy(&x, there + length, 8), memcpy(&y, here + length, 8), x == y))
+            length += 8;
+        while (length < limit && there[length] == here[length])
+            length++;
+        if (length > best) {
+            best = length;
+            *distance = (unsigned)(position - (size_t)candidate);
         }
-        while (match.length < LAZY_LIMIT) {
-            Match next = findLongestMatch(deflater, position + 1);
-            if (next.length <= match.length)
-                break;
-            addLiteral(deflater, position++);
-            insertPosition(deflater, position);
-            match = next;
-        }
-        addToken(deflater, match.length, match.distance);
-        for (end = position + (size_t)match.length, position++; position < end; position++)
-            insertPosition(deflater, position);
     }
-    flushBlock(deflater, 1);
+    return best >= MIN_MATCH ? (unsigned)best : 0;
 }
 
-/* ------------------------------------------------------------------------ */
-/* The zlib stream and the PNG file                                         */
-/* ------------------------------------------------------------------------ */
-
-static void appendZlibHeader(ByteBuffer *out)
+/* The zlib stream's checksum. 5552 bytes are the most the two sums can take, starting below 65521, before
+   they could overflow, so the slow modulo runs once per 5552 bytes. */
+static uint32_t adler32(const unsigned char *data, size_t size)
 {
-    unsigned method = 0x78;      /* deflate with a 32 KiB window */
-    unsigned flags = 2 << 6;     /* "default" compression level, no dictionary */
-    flags += 31 - (method << 8 | flags) % 31; /* the two bytes must be a multiple of 31 */
-    appendByte(out, (unsigned char)method);
-    appendByte(out, (unsigned char)flags);
+    uint32_t a = 1, b = 0;
+    size_t run;
+
+    for (; size > 0; size -= run, a %= 65521, b %= 65521)
+        for (run = 0; run < size && run < 5552; run++)
+            a += *data++, b += a;
+    return b << 16 | a;
 }
 
-static Deflater *newDeflater(const unsigned char *data, size_t size)
+/* Compresses data into a zlib stream in *zlib, a new buffer the caller frees. Returns 0, or -1 when memory
+   runs out. The parse is greedy, with lazy matching: a short match gives way to a longer one a byte on. */
+static int deflateToZlib(const unsigned char *data, size_t size, Buffer *zlib)
 {
     Deflater *deflater = malloc(sizeof *deflater);
-    int i;
+    size_t position = 0, i;
+    unsigned length, distance = 0, aheadLength = 0, aheadDistance = 0;
+    int aheadIsBetter = 0;
 
     if (!deflater)
-        return NULL;
+        return -1;
+    memset(deflater, 0, sizeof *deflater);
+    memset(deflater->head, 0xFF, sizeof deflater->head); /* all -1 */
     deflater->data = data;
     deflater->size = size;
-    deflater->blockStart = deflater->covered = deflater->tokenCount = 0;
-    memset(&deflater->out, 0, sizeof deflater->out);
-    for (i = 0; i < HASH_SIZE; i++)
-        deflater->head[i] = -1;
-    buildCodeTable(lengthBase, LENGTH_CODES, MAX_MATCH + 1, deflater->lengthCode);
-    buildCodeTable(distanceBase, DISTANCE_SYMBOLS, WINDOW_SIZE, deflater->distanceCode);
-    return deflater;
-}
-
-/* Compresses data into *zlib (a fresh buffer the caller frees). Returns 0, or -1 if out of memory. */
-static int deflateToZlib(const unsigned char *data, size_t size, ByteBuffer *zlib)
-{
-    Deflater *deflater = newDeflater(data, size);
-    int ok = deflater && reserveBytes(&deflater->out.bytes, size / 8 + 64);
-
-    if (ok) {
-        appendZlibHeader(&deflater->out.bytes);
-        compressAll(deflater);
-        alignToByte(&deflater->out);
-        appendBigEndian32(&deflater->out.bytes, adler32(data, size));
-        ok = !deflater->out.bytes.failed;
-        *zlib = deflater->out.bytes;
-        if (!ok)
-            free(zlib->bytes);
+    append(&deflater->out, "\x78\x9C", 2); /* deflate, 32 KiB window, default level; a multiple of 31 */
+    while (position < size) {
+        if (aheadIsBetter)
+            length = aheadLength, distance = aheadDistance;
+        else
+            length = longestMatch(deflater, position, &distance);
+        insertPosition(deflater, position);
+        aheadIsBetter = length > 0 && length < LAZY_BELOW
+                        && (aheadLength = longestMatch(deflater, position + 1, &aheadDistance)) > length;
+        if (length == 0 || aheadIsBetter) {
+            addToken(deflater, data[position++]);
+            continue;
+        }
+        addMatch(deflater, length, distance);
+        for (i = 1; i < length; i++)
+            insertPosition(deflater, position + i);
+        position += length;
     }
+    writeBlock(deflater, 1);
+    if (deflater->bitCount > 0)
+        putBits(deflater, 0, 8 - deflater->bitCount); /* to the byte boundary */
+    appendBigEndian32(&deflater->out, adler32(data, size));
+    *zlib = deflater->out;
     free(deflater);
-    return ok ? 0 : -1;
+    if (!zlib->failed)
+        return 0;
+    free(zlib->bytes);
+    return -1;
 }
 
-/* The stream is split into chunks of at most this many bytes: PNG caps a
-   chunk at 2^31 - 1, and streaming readers take smaller pieces better; the
-   cost is 12 bytes per chunk. */
+/* ---- The PNG file ------------------------------------------------------- */
+
+/* The stream is split into IDAT chunks of at most this many bytes: a chunk may hold 2^31 - 1, and
+   streaming readers take smaller pieces better, at 12 bytes a chunk. */
 #define IDAT_MAX (1u << 16)
 
-static void appendChunk(ByteBuffer *png, const uint32_t crcTable[256], const char *type,
-                        const unsigned char *data, size_t length)
+/* Appends a chunk: its length, its type, its data, and the CRC-32 of type and data. */
+static void appendChunk(Buffer *png, const uint32_t crcTable[256], const char *type, const unsigned char *data,
+                        size_t length)
 {
     uint32_t crc = 0xFFFFFFFFu;
+    size_t i;
 
-    crc = updateCrc(crcTable, crc, (const unsigned char *)type, 4);
-    crc = updateCrc(crcTable, crc, data, length);
     appendBigEndian32(png, (uint32_t)length);
-    appendBytes(png, type, 4);
-    appendBytes(png, data, length);
+    append(png, type, 4);
+    append(png, data, length);
+    for (i = png->length - length - 4; i < png->length && !png->failed; i++)
+        crc = crcTable[(crc ^ png->bytes[i]) & 0xFF] ^ (crc >> 8);
     appendBigEndian32(png, crc ^ 0xFFFFFFFFu);
-}
-
-/* Every PNG file starts with these bytes. */
-static const unsigned char pngSignature[8] = {137, 'P', 'N', 'G', '\r', '\n', 26, '\n'};
-
-static unsigned char *assemblePng(int width, int height, const ByteBuffer *zlib, size_t *size)
-{
-    unsigned char header[13];
-    uint32_t crcTable[256];
-    ByteBuffer png = {NULL, 0, 0, 0};
-    size_t offset, chunkCount = zlib->length / IDAT_MAX + 1;
-
-    buildCrcTable(crcTable);
-    storeBigEndian32(header, (uint32_t)width);
-    storeBigEndian32(header + 4, (uint32_t)height);
-    header[8] = 8;  /* bits per sample */
-    header[9] = 2;  /* colour type: RGB */
-    header[10] = 0; /* compression: deflate */
-    header[11] = 0; /* filtering: adaptive, five types */
-    header[12] = 0; /* no interlacing */
-
-    reserveBytes(&png, sizeof pngSignature + 25 + zlib->length + 12 * chunkCount + 12);
-    appendBytes(&png, pngSignature, sizeof pngSignature);
-    appendChunk(&png, crcTable, "IHDR", header, sizeof header);
-    for (offset = 0; offset < zlib->length; offset += IDAT_MAX) {
-        size_t left = zlib->length - offset;
-        appendChunk(&png, crcTable, "IDAT", zlib->bytes + offset, left < IDAT_MAX ? left : IDAT_MAX);
-    }
-    appendChunk(&png, crcTable, "IEND", NULL, 0);
-    if (png.failed) {
-        free(png.bytes);
-        return NULL;
-    }
-    *size = png.length;
-    return png.bytes;
 }
 
 unsigned char *pngEncode(const uint32_t *abgr, int width, int height, size_t *size)
 {
-    size_t filteredSize = filteredSizeFor(width, height);
-    unsigned char *filtered, *png = NULL;
-    ByteBuffer zlib;
+    size_t filteredSize = filteredSizeFor(width, height), offset;
+    unsigned char *filtered, header[13] = {0, 0, 0, 0, 0, 0, 0, 0, 8, 2, 0, 0, 0}; /* 8-bit RGB, no interlace */
+    uint32_t crcTable[256], n;
+    Buffer zlib, png = {NULL, 0, 0, 0};
+    int k;
 
     if (filteredSize == 0 || !abgr || !size) {
         errno = EINVAL;
         return NULL;
     }
     filtered = malloc(filteredSize);
-    if (filtered && filterScanlines(abgr, width, height, filtered) == 0
-        && deflateToZlib(filtered, filteredSize, &zlib) == 0) {
-        png = assemblePng(width, height, &zlib, size);
-        free(zlib.bytes);
+    if (!filtered || filterRows(abgr, width, height, filtered) != 0
+        || deflateToZlib(filtered, filteredSize, &zlib) != 0) {
+        free(filtered);
+        errno = ENOMEM;
+        return NULL;
     }
     free(filtered);
-    if (!png)
+    for (n = 0; n < 256; n++) /* built for each image, so that no state is shared between threads */
+        for (crcTable[n] = n, k = 0; k < 8; k++)
+            crcTable[n] = crcTable[n] & 1 ? 0xEDB88320u ^ (crcTable[n] >> 1) : crcTable[n] >> 1;
+    for (k = 0; k < 4; k++) {
+        header[k] = (unsigned char)((uint32_t)width >> (24 - 8 * k));
+        header[4 + k] = (unsigned char)((uint32_t)height >> (24 - 8 * k));
+    }
+    append(&png, "\x89PNG\r\n\x1A\n", 8);
+    appendChunk(&png, crcTable, "IHDR", header, sizeof header);
+    for (offset = 0; offset < zlib.length; offset += IDAT_MAX)
+        appendChunk(&png, crcTable, "IDAT", zlib.bytes + offset,
+                    zlib.length - offset < IDAT_MAX ? zlib.length - offset : IDAT_MAX);
+    appendChunk(&png, crcTable, "IEND", NULL, 0);
+    free(zlib.bytes);
+    if (png.failed) {
+        free(png.bytes);
         errno = ENOMEM;
-    return png;
+        return NULL;
+    }
+    *size = png.length;
+    return png.bytes;
 }
 
-/* ------------------------------------------------------------------------ */
-/* Writing the file                                                         */
-/* ------------------------------------------------------------------------ */
+/* ---- Writing the file --------------------------------------------------- */
 
 /* The errno a failed call left, or EIO if it left none. */
 static int errnoOr(int fallback)
@@ -1049,8 +579,7 @@ static int writeWholeFile(const char *path, const unsigned char *bytes, size_t s
     int error = 0;
 
     errno = 0;
-    file = fopen(path, "wb");
-    if (!file)
+    if (!(file = fopen(path, "wb")))
         return errnoOr(EIO);
     if (fwrite(bytes, 1, size, file) != size)
         error = errnoOr(EIO);
@@ -1063,58 +592,40 @@ static int writeWholeFile(const char *path, const unsigned char *bytes, size_t s
     return error;
 }
 
-/* path + ".tmp-<pid>": in the same directory, so rename() can replace path in one step. */
-static char *temporaryPathFor(const char *path)
-{
-    size_t capacity = strlen(path) + sizeof ".tmp-" + 3 * sizeof(long);
-    char *temporary = malloc(capacity);
-
-    if (temporary)
-        snprintf(temporary, capacity, "%s.tmp-%ld", path, (long)getpid());
-    return temporary;
-}
-
 int pngWrite(const char *path, const uint32_t *abgr, int width, int height)
 {
-    size_t size;
+    size_t size, capacity;
     unsigned char *png;
-    char *temporary;
+    char *temporary = NULL;
+    struct stat status;
     int error;
 
     if (!path) {
         errno = EINVAL;
         return -1;
     }
-    png = pngEncode(abgr, width, height, &size);
-    if (!png)
+    if (!(png = pngEncode(abgr, width, height, &size)))
         return -1; /* errno is EINVAL or ENOMEM */
-    /* The rename trick suits a regular file (or none yet). A symbolic link, a
-       pipe or a device is written through instead: renaming over it would
-       replace the link or the node itself. */
-    struct stat status;
+    /* The rename trick suits a regular file (or none yet). A symbolic link, a pipe or a device is written
+       through instead: renaming over it would replace the link or the node itself. */
     if (lstat(path, &status) == 0 && !S_ISREG(status.st_mode)) {
         error = writeWholeFile(path, png, size);
-        free(png);
-        if (error != 0) {
-            errno = error;
-            return -1;
-        }
-        return 0;
-    }
-    temporary = temporaryPathFor(path);
-    error = temporary ? writeWholeFile(temporary, png, size) : ENOMEM;
-    if (error == 0) {
+    } else {
+        /* path + ".tmp-<pid>": in the same directory, so that rename() replaces path in one step */
+        capacity = strlen(path) + sizeof ".tmp-" + 3 * sizeof(long);
+        if ((temporary = malloc(capacity)))
+            snprintf(temporary, capacity, "%s.tmp-%ld", path, (long)getpid());
+        error = temporary ? writeWholeFile(temporary, png, size) : ENOMEM;
         errno = 0;
-        if (rename(temporary, path) != 0)
+        if (error == 0 && rename(temporary, path) != 0)
             error = errnoOr(EIO);
+        if (error != 0 && temporary)
+            remove(temporary);
     }
-    if (error != 0 && temporary)
-        remove(temporary);
     free(temporary);
     free(png);
-    if (error != 0) {
-        errno = error;
-        return -1;
-    }
-    return 0;
+    if (error == 0)
+        return 0;
+    errno = error;
+    return -1;
 }
