@@ -1,1045 +1,570 @@
 /*
- * png.c - the PNG encoder and decoder described in png.h.
+ * png.c - the PNG writer described in png.h.
  *
- * The encoder's pipeline, one section each below:
- *   pixels -> filtered scanlines -> LZ77 tokens -> Huffman-coded deflate
- *   blocks -> zlib stream -> PNG chunks (signature, IHDR, IDAT..., IEND).
- * The decoder, in the sections after it, runs the pipeline backwards:
- *   PNG chunks, each checked -> the IDAT data joined -> zlib stream inflated
- *   -> row filters undone -> pixels.
- * It shares the encoder's checksums, filter predictor and deflate tables.
+ * The pipeline, one section each below:
+ *   pixels -> rows, each with the filter that predicts it best -> LZ77 with
+ *   hash chains -> Huffman-coded deflate blocks -> zlib stream -> PNG chunks.
  * The formats are those of RFC 1950 (zlib), RFC 1951 (deflate) and the PNG
- * specification (ISO/IEC 15948).
+ * specification (ISO/IEC 15948). Nothing here depends on memory addresses,
+ * time or earlier calls, so the same pixels always give the same bytes.
  */
 #ifndef _POSIX_C_SOURCE
-#define _POSIX_C_SOURCE 200809L /* getpid */
+#define _POSIX_C_SOURCE 200809L /* getpid, lstat */
 #endif
 
 #include "png.h"
 
 #include <errno.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
-/* The filtered data is indexed with int32_t positions in the LZ77 tables. */
-#define MAX_FILTERED_BYTES 0x7FFFFFFFu
+/* ---- A byte buffer that grows as it is appended to ---------------------- */
 
-/* ------------------------------------------------------------------------ */
-/* A byte buffer that grows as it is appended to                            */
-/* ------------------------------------------------------------------------ */
-
-/* Once an allocation fails, failed is set and every later append is ignored,
-   so callers check once at the end instead of after every byte. */
+/* After a failed allocation, failed is set and later appends are ignored, so callers check once, at the end. */
 typedef struct {
     unsigned char *bytes;
     size_t length, capacity;
     int failed;
-} ByteBuffer;
+} Buffer;
 
-static int reserveBytes(ByteBuffer *buffer, size_t extra)
+static void append(Buffer *buffer, const void *data, size_t count)
 {
-    size_t needed, capacity;
+    size_t capacity = buffer->capacity ? buffer->capacity : 4096;
     unsigned char *grown;
 
-    if (buffer->failed)
-        return 0;
-    if (extra <= buffer->capacity - buffer->length)
-        return 1;
-    if (extra > SIZE_MAX - buffer->length) {
+    if (buffer->failed || count == 0)
+        return;
+    while (capacity - buffer->length < count && capacity <= SIZE_MAX / 2)
+        capacity *= 2;
+    if (capacity - buffer->length < count) {
         buffer->failed = 1;
-        return 0;
+        return;
     }
-    needed = buffer->length + extra;
-    capacity = buffer->capacity ? buffer->capacity : 256;
-    while (capacity < needed)
-        capacity = capacity > SIZE_MAX / 2 ? needed : capacity * 2;
-    grown = realloc(buffer->bytes, capacity);
-    if (!grown) {
-        buffer->failed = 1;
-        return 0;
+    if (capacity != buffer->capacity) {
+        if (!(grown = realloc(buffer->bytes, capacity))) {
+            buffer->failed = 1;
+            return;
+        }
+        buffer->bytes = grown;
+        buffer->capacity = capacity;
     }
-    buffer->bytes = grown;
-    buffer->capacity = capacity;
-    return 1;
+    memcpy(buffer->bytes + buffer->length, data, count);
+    buffer->length += count;
 }
 
-static void appendBytes(ByteBuffer *buffer, const void *data, size_t count)
-{
-    if (count > 0 && reserveBytes(buffer, count)) {
-        memcpy(buffer->bytes + buffer->length, data, count);
-        buffer->length += count;
-    }
-}
-
-static void appendByte(ByteBuffer *buffer, unsigned char value)
-{
-    if (buffer->length < buffer->capacity)
-        buffer->bytes[buffer->length++] = value;
-    else
-        appendBytes(buffer, &value, 1);
-}
-
-static void storeBigEndian32(unsigned char *out, uint32_t value)
-{
-    out[0] = (unsigned char)(value >> 24);
-    out[1] = (unsigned char)(value >> 16);
-    out[2] = (unsigned char)(value >> 8);
-    out[3] = (unsigned char)value;
-}
-
-static void appendBigEndian32(ByteBuffer *buffer, uint32_t value)
+static void appendBigEndian32(Buffer *buffer, uint32_t value)
 {
     unsigned char bytes[4];
-    storeBigEndian32(bytes, value);
-    appendBytes(buffer, bytes, 4);
+
+    bytes[0] = (unsigned char)(value >> 24);
+    bytes[1] = (unsigned char)(value >> 16);
+    bytes[2] = (unsigned char)(value >> 8);
+    bytes[3] = (unsigned char)value;
+    append(buffer, bytes, 4);
 }
 
-/* ------------------------------------------------------------------------ */
-/* Checksums: CRC-32 for PNG chunks, Adler-32 for the zlib stream           */
-/* ------------------------------------------------------------------------ */
+/* ---- Row filters -------------------------------------------------------- */
 
-/* The table is rebuilt for every image (2048 cheap steps) so the encoder
-   keeps no global state and is safe to call from several threads. */
-static void buildCrcTable(uint32_t table[256])
-{
-    uint32_t n, c;
-    int k;
+#define CHANNELS 3                     /* RGB */
+#define MAX_FILTERED_BYTES 0x7FFFFFFFu /* positions in the filtered data are int32_t in the LZ77 tables */
 
-    for (n = 0; n < 256; n++) {
-        c = n;
-        for (k = 0; k < 8; k++)
-            c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-        table[n] = c;
-    }
-}
-
-static uint32_t updateCrc(const uint32_t table[256], uint32_t crc, const unsigned char *data, size_t count)
-{
-    while (count-- > 0)
-        crc = table[(crc ^ *data++) & 0xFF] ^ (crc >> 8);
-    return crc;
-}
-
-/* 5552 is the most bytes the two 32-bit sums can take, starting below 65521,
-   before they could overflow; so the slow modulo runs once per 5552 bytes. */
-#define ADLER_MODULUS 65521u
-#define ADLER_RUN 5552
-
-static uint32_t adler32(const unsigned char *data, size_t count)
-{
-    uint32_t a = 1, b = 0;
-
-    while (count > 0) {
-        size_t run = count < ADLER_RUN ? count : ADLER_RUN;
-        count -= run;
-        while (run-- > 0) {
-            a += *data++;
-            b += a;
-        }
-        a %= ADLER_MODULUS;
-        b %= ADLER_MODULUS;
-    }
-    return (b << 16) | a;
-}
-
-/* ------------------------------------------------------------------------ */
-/* Scanline filters                                                         */
-/* ------------------------------------------------------------------------ */
-
-enum { FILTER_NONE, FILTER_SUB, FILTER_UP, FILTER_AVERAGE, FILTER_PAETH, FILTER_COUNT };
-
-#define BYTES_PER_PIXEL 3
-
-/* The image data: every row is its filter type byte and then 3 * width bytes. */
-static size_t filteredSizeFor(int width, int height) /* 0 when the dimensions are unusable */
+/* The filtered data, a type byte then 3 * width bytes per row; 0 when the dimensions are unusable. */
+static size_t filteredSizeFor(int width, int height)
 {
     size_t rowBytes;
 
-    if (width <= 0 || height <= 0)
+    if (width <= 0 || height <= 0 || (size_t)width > (MAX_FILTERED_BYTES - 1) / CHANNELS)
         return 0;
-    if ((size_t)width > (MAX_FILTERED_BYTES - 1) / BYTES_PER_PIXEL)
-        return 0;
-    rowBytes = 1 + BYTES_PER_PIXEL * (size_t)width;
-    if ((size_t)height > MAX_FILTERED_BYTES / rowBytes)
-        return 0;
-    return rowBytes * (size_t)height;
+    rowBytes = 1 + CHANNELS * (size_t)width;
+    return (size_t)height > MAX_FILTERED_BYTES / rowBytes ? 0 : rowBytes * (size_t)height;
 }
 
-static void unpackRow(const uint32_t *abgr, int width, unsigned char *rgb)
-{
-    int x;
-
-    for (x = 0; x < width; x++) {
-        uint32_t p = abgr[x];
-        *rgb++ = (unsigned char)(p & 0xFF);
-        *rgb++ = (unsigned char)((p >> 8) & 0xFF);
-        *rgb++ = (unsigned char)((p >> 16) & 0xFF);
-    }
-}
-
-/* Of left, above and upper left, the one nearest left + above - upperLeft (ties in that order). */
-static unsigned char paethPredictor(int left, int above, int upperLeft)
+/* What filter type 0-4 predicts a byte to be from the same byte of the pixels left, above and upper left. */
+static int predict(int type, int left, int above, int upperLeft)
 {
     int estimate = left + above - upperLeft;
     int toLeft = abs(estimate - left), toAbove = abs(estimate - above), toUpperLeft = abs(estimate - upperLeft);
-    int nearer = toAbove <= toUpperLeft ? above : upperLeft;
-
-    return (unsigned char)(toLeft <= toAbove && toLeft <= toUpperLeft ? left : nearer);
-}
-
-/* Filters count bytes of row (prior is the unfiltered row above) into out.
-   The BYTES_PER_PIXEL bytes before row[0] and prior[0] must be readable: the
-   pixel to the left, or zero padding at the start of a row, which is the
-   value the spec gives that missing pixel. So no neighbour needs a bounds check. */
-static void applyFilter(int type, const unsigned char *restrict row, const unsigned char *restrict prior,
-                        size_t count, unsigned char *restrict out)
-{
-    const unsigned char *left = row - BYTES_PER_PIXEL, *upperLeft = prior - BYTES_PER_PIXEL;
-    size_t i;
 
     switch (type) {
-    case FILTER_NONE:
-        memcpy(out, row, count);
-        break;
-    case FILTER_SUB:
-        for (i = 0; i < count; i++)
-            out[i] = (unsigned char)(row[i] - left[i]);
-        break;
-    case FILTER_UP:
-        for (i = 0; i < count; i++)
-            out[i] = (unsigned char)(row[i] - prior[i]);
-        break;
-    case FILTER_AVERAGE:
-        for (i = 0; i < count; i++)
-            out[i] = (unsigned char)(row[i] - ((left[i] + prior[i]) >> 1));
-        break;
-    default:
-        for (i = 0; i < count; i++)
-            out[i] = (unsigned char)(row[i] - paethPredictor(left[i], prior[i], upperLeft[i]));
-        break;
+    case 0: return 0;                    /* None */
+    case 1: return left;                 /* Sub */
+    case 2: return above;                /* Up */
+    case 3: return (left + above) / 2;   /* Average */
+    default:                             /* Paeth: the neighbour nearest the estimate (ties in this order) */
+        return toLeft <= toAbove && toLeft <= toUpperLeft ? left : toAbove <= toUpperLeft ? above : upperLeft;
     }
 }
 
-/* Filtered bytes read as signed: small magnitudes mean the prediction was
-   close, and rows of small, similar values are what LZ77 and Huffman coding
-   shrink best. This is the heuristic the PNG specification recommends. */
-static uint64_t sumOfAbsoluteValues(const unsigned char *bytes, size_t count)
+/* Filters count bytes of row (prior: the row above, zeros above the first) with filter type 0-4 into out.
+   The CHANNELS bytes before row and prior must be zero: the missing pixel left of a row's first.
+   Returns the sum of the filtered bytes read as signed: small values mean the prediction was close, and
+   rows of small values are what deflate shrinks best, so the PNG specification suggests the filter with
+   the smallest sum. Gives up, returning more than giveUpAbove, as soon as the sum is past it. */
+static unsigned long filterRow(int type, const unsigned char *row, const unsigned char *prior, size_t count,
+                               unsigned char *out, unsigned long giveUpAbove)
 {
-    uint64_t total = 0;
+    const unsigned char *left = row - CHANNELS, *upperLeft = prior - CHANNELS;
+    unsigned long sum = 0;
     size_t i;
 
-    for (i = 0; i < count; i++) {
-        unsigned b = bytes[i];
-        total += b < 128 ? b : 256 - b;
+    for (i = 0; i < count && sum <= giveUpAbove; i++) {
+        out[i] = (unsigned char)(row[i] - predict(type, left[i], prior[i], upperLeft[i]));
+        sum += out[i] < 128 ? out[i] : 256u - out[i];
     }
-    return total;
+    return sum;
 }
 
-/* Scoring goes a piece at a time so that a filter can be given up as soon as
-   it is already worse than the best so far; most rows of a frame have a clear
-   winner (Up, on vertical stripes), and this skips most of the losers' work. */
-#define SCORE_PIECE 256
-
-/* Filters the row into out and returns its score, or something above giveUpAbove once it is clearly worse. */
-static uint64_t filterAndScore(int type, const unsigned char *row, const unsigned char *prior, size_t count,
-                               unsigned char *out, uint64_t giveUpAbove)
+/* Writes every row into out (filteredSizeFor bytes), each with the filter of the smallest sum. Up is tried
+   first, since it wins most rows of a frame (walls are vertical stripes; ceiling and floor are flat), so
+   that the others give up early; a sum of 0 cannot be beaten. Ties go to the filter tried first.
+   Returns 0, or -1 when memory runs out. */
+static int filterRows(const uint32_t *abgr, int width, int height, unsigned char *out)
 {
-    uint64_t score = 0;
-    size_t start, piece;
-
-    for (start = 0; start < count && score <= giveUpAbove; start += piece) {
-        piece = count - start < SCORE_PIECE ? count - start : SCORE_PIECE;
-        applyFilter(type, row + start, prior + start, piece, out + start);
-        score += sumOfAbsoluteValues(out + start, piece);
-    }
-    return score;
-}
-
-/* Up is tried first because it wins most rows of a frame (walls are vertical
-   stripes, ceiling and floor are flat), which lets the others give up early;
-   a score of zero cannot be beaten, so then the rest are not tried at all. */
-static const int filterTrialOrder[FILTER_COUNT] = {FILTER_UP, FILTER_SUB, FILTER_PAETH, FILTER_AVERAGE, FILTER_NONE};
-
-/* Tries the five filters on the row; leaves the winner in *best and returns its type. */
-static int chooseFilter(const unsigned char *row, const unsigned char *prior, size_t count,
-                        unsigned char **best, unsigned char **trial)
-{
-    uint64_t bestScore = UINT64_MAX;
-    int i, bestType = FILTER_NONE;
-
-    for (i = 0; i < FILTER_COUNT && bestScore > 0; i++) {
-        int type = filterTrialOrder[i];
-        uint64_t score = filterAndScore(type, row, prior, count, *trial, bestScore);
-        if (score < bestScore) {
-            unsigned char *swap = *best;
-            *best = *trial;
-            *trial = swap;
-            bestScore = score;
-            bestType = type;
-        }
-    }
-    return bestType;
-}
-
-/* Writes every row, filtered, to out (filteredSizeFor bytes). Returns 0, or -1 if out of memory. */
-static int filterScanlines(const uint32_t *abgr, int width, int height, unsigned char *out)
-{
-    size_t count = BYTES_PER_PIXEL * (size_t)width, padded = BYTES_PER_PIXEL + count;
-    unsigned char *work = calloc(2 * padded + 2 * count, 1);
-    unsigned char *row, *prior, *best, *trial;
-    int y;
+    static const int trialOrder[5] = {2, 1, 4, 3, 0}; /* Up, Sub, Paeth, Average, None */
+    size_t count = CHANNELS * (size_t)width, x;
+    unsigned char *work = calloc(4 * count + 2 * CHANNELS, 1), *swap;
+    unsigned char *prior = work + CHANNELS, *row = prior + count + CHANNELS, *trial = row + count, *best = trial + count;
+    int y, i;
 
     if (!work)
         return -1;
-    prior = work + BYTES_PER_PIXEL; /* all zero: the row above the first row */
-    row = prior + padded;
-    best = work + 2 * padded;
-    trial = best + count;
-    for (y = 0; y < height; y++) {
-        unsigned char *swap;
-        unpackRow(abgr + (size_t)y * (size_t)width, width, row);
-        *out++ = (unsigned char)chooseFilter(row, prior, count, &best, &trial);
-        memcpy(out, best, count);
-        out += count;
-        swap = prior;
-        prior = row;
-        row = swap;
+    for (y = 0; y < height; y++, out += 1 + count) {
+        unsigned long bestSum = (unsigned long)-1;
+        for (x = 0; x < (size_t)width; x++) {
+            uint32_t p = abgr[(size_t)y * (size_t)width + x];
+            row[3 * x] = (unsigned char)p;
+            row[3 * x + 1] = (unsigned char)(p >> 8);
+            row[3 * x + 2] = (unsigned char)(p >> 16);
+        }
+        for (i = 0; i < 5 && bestSum > 0; i++) {
+            unsigned long sum = filterRow(trialOrder[i], row, prior, count, trial, bestSum);
+            if (sum < bestSum) {
+                bestSum = sum;
+                out[0] = (unsigned char)trialOrder[i];
+                swap = best, best = trial, trial = swap;
+            }
+        }
+        memcpy(out + 1, best, count);
+        swap = prior, prior = row, row = swap;
     }
     free(work);
     return 0;
 }
 
-/* ------------------------------------------------------------------------ */
-/* Huffman codes                                                            */
-/* ------------------------------------------------------------------------ */
+/* ---- Huffman codes ------------------------------------------------------ */
 
-#define MAX_CODE_BITS 15          /* deflate's limit for literal/length and distance codes */
-#define MAX_CODE_LENGTH_BITS 7    /* and for the code that codes the code lengths */
-#define LITLEN_SYMBOLS 286        /* 0-255 literals, 256 end of block, 257-285 lengths */
+#define LITLEN_SYMBOLS 286 /* 0-255 literals, 256 end of block, 257-285 lengths */
+#define FIXED_SYMBOLS 288  /* the fixed code has two more, never used, which shape its codes */
 #define DISTANCE_SYMBOLS 30
 #define CODE_LENGTH_SYMBOLS 19
 #define END_OF_BLOCK 256
-#define FIRST_LENGTH_SYMBOL 257
 
 typedef struct {
-    uint32_t weight;
-    int symbol;
-} Leaf;
+    unsigned char length[FIXED_SYMBOLS]; /* 0 for a symbol without a code */
+    uint16_t code[FIXED_SYMBOLS];        /* bit-reversed, as deflate sends a code's first bit first */
+} Code;
 
-static int compareLeaves(const void *a, const void *b)
+/* Fills lengths with a Huffman code for the frequencies, no code longer than limit: the two lightest trees
+   are merged until one is left (ties: the lower index, so equal counts give equal codes); when a code
+   comes out too long, the counts are halved, keeping each used symbol used, which flattens the tree.
+   At least two symbols get a code, since a decoder may refuse a code of one. */
+static void buildLengths(const uint32_t *frequency, int count, int limit, unsigned char *lengths)
 {
-    const Leaf *x = a, *y = b;
-
-    if (x->weight != y->weight)
-        return x->weight < y->weight ? -1 : 1;
-    return x->symbol - y->symbol;
-}
-
-/*
- * Fills lengths[0..count-1] with the code lengths of an optimal prefix code
- * whose codes are at most maxBits long (0 for unused symbols).
- *
- * Why package-merge rather than a Huffman tree: deflate caps code lengths,
- * and a plain Huffman tree can exceed the cap on skewed counts. Package-merge
- * gives the best code within the cap directly. Picture maxBits lists, one per
- * code length: list 0 holds a coin per symbol (weight = frequency); each later
- * list merges those coins with "packages", the pairs of adjacent items of the
- * list before. Taking the cheapest 2n - 2 items of the last list, and the
- * items inside the packages taken, every coin taken adds a bit to its
- * symbol's length. Within a list the items taken are always its cheapest, so
- * it is enough to remember which positions of each list hold coins.
- *
- * At least two symbols always get a code, both length 1 if need be: a lone
- * code would be zero bits long, and decoders such as zlib reject a code whose
- * lengths do not fill the code space.
- */
-static void buildCodeLengths(const uint32_t *frequencies, int count, int maxBits, unsigned char *lengths)
-{
-    Leaf leaves[LITLEN_SYMBOLS];
-    uint32_t weights[2][2 * LITLEN_SYMBOLS];            /* the current list and the one before it */
-    unsigned char isCoin[MAX_CODE_BITS][2 * LITLEN_SYMBOLS];
-    int listLength[MAX_CODE_BITS];
-    int n = 0, level, i, take;
+    uint32_t weight[2 * LITLEN_SYMBOLS];
+    int parent[2 * LITLEN_SYMBOLS], used = 0, last = 0, nodes, i, longest;
 
     memset(lengths, 0, (size_t)count);
     for (i = 0; i < count; i++) {
-        if (frequencies[i] > 0) {
-            leaves[n].weight = frequencies[i];
-            leaves[n].symbol = i;
-            n++;
-        }
+        weight[i] = frequency[i];
+        if (frequency[i] > 0)
+            used++, last = i;
     }
-    if (n < 2) {
-        int only = n == 1 ? leaves[0].symbol : 0;
-        lengths[only] = 1;
-        lengths[only == 0 ? 1 : 0] = 1;
+    if (used < 2) {
+        lengths[last] = lengths[last == 0 ? 1 : 0] = 1;
         return;
     }
-    qsort(leaves, (size_t)n, sizeof leaves[0], compareLeaves);
-
-    for (i = 0; i < n; i++) {
-        weights[0][i] = leaves[i].weight;
-        isCoin[0][i] = 1;
-    }
-    listLength[0] = n;
-    for (level = 1; level < maxBits; level++) {
-        const uint32_t *before = weights[(level - 1) & 1];
-        uint32_t *list = weights[level & 1];
-        int packages = listLength[level - 1] / 2, coin = 0, package = 0, k = 0;
-
-        while (coin < n || package < packages) {
-            uint32_t packageWeight = package < packages ? before[2 * package] + before[2 * package + 1] : 0;
-            int takeCoin = package == packages || (coin < n && leaves[coin].weight <= packageWeight);
-            list[k] = takeCoin ? leaves[coin++].weight : packageWeight;
-            isCoin[level][k++] = (unsigned char)takeCoin;
-            package += !takeCoin;
+    do {
+        for (i = 0; i < count; i++)
+            parent[i] = weight[i] > 0 ? -1 : -2; /* -1: a tree not merged yet; -2: no tree */
+        for (nodes = count;; nodes++) {
+            int first = -1, second = -1;
+            for (i = 0; i < nodes; i++) {
+                if (parent[i] != -1)
+                    continue;
+                if (first < 0 || weight[i] < weight[first])
+                    second = first, first = i;
+                else if (second < 0 || weight[i] < weight[second])
+                    second = i;
+            }
+            if (second < 0)
+                break;
+            weight[nodes] = weight[first] + weight[second];
+            parent[nodes] = -1;
+            parent[first] = parent[second] = nodes;
         }
-        listLength[level] = k;
-    }
-
-    take = 2 * n - 2;
-    for (level = maxBits - 1; level >= 0; level--) {
-        int coinsTaken = 0;
-        for (i = 0; i < take; i++)
-            coinsTaken += isCoin[level][i];
-        for (i = 0; i < coinsTaken; i++)
-            lengths[leaves[i].symbol]++;
-        take = 2 * (take - coinsTaken);
-    }
+        for (i = 0, longest = 0; i < count; i++) {
+            int node = i, depth = 0;
+            while (parent[node] >= 0)
+                node = parent[node], depth++;
+            lengths[i] = (unsigned char)depth;
+            longest = depth > longest ? depth : longest;
+        }
+        for (i = 0; i < count; i++)
+            weight[i] = weight[i] ? (weight[i] >> 1) | 1 : 0;
+    } while (longest > limit);
 }
 
-static uint16_t reverseBits(unsigned code, int length)
+/* Gives the first count symbols the canonical code of their lengths (RFC 1951 section 3.2.2). */
+static void assignCodes(Code *code, int count)
 {
-    unsigned reversed = 0;
-
-    while (length-- > 0) {
-        reversed = (reversed << 1) | (code & 1);
-        code >>= 1;
-    }
-    return (uint16_t)reversed;
-}
-
-/* The canonical code of RFC 1951 section 3.2.2, stored bit-reversed because
-   deflate sends Huffman codes most significant bit first into a stream that
-   is otherwise filled from the least significant bit. */
-static void assignCanonicalCodes(const unsigned char *lengths, int count, uint16_t *codes)
-{
-    int lengthCount[MAX_CODE_BITS + 1] = {0};
-    unsigned nextCode[MAX_CODE_BITS + 1];
-    unsigned code = 0;
+    unsigned next[16] = {0}, lengthCount[16] = {0}, value = 0;
     int bits, symbol;
 
     for (symbol = 0; symbol < count; symbol++)
-        if (lengths[symbol] > 0)
-            lengthCount[lengths[symbol]]++;
-    for (bits = 1; bits <= MAX_CODE_BITS; bits++) {
-        code = (code + (unsigned)lengthCount[bits - 1]) << 1;
-        nextCode[bits] = code;
+        lengthCount[code->length[symbol]]++;
+    lengthCount[0] = 0;
+    for (bits = 1; bits < 16; bits++)
+        next[bits] = value = (value + lengthCount[bits - 1]) << 1;
+    for (symbol = 0; symbol < count; symbol++) {
+        unsigned length = code->length[symbol], forward = length ? next[length]++ : 0, reversed = 0;
+        while (length-- > 0)
+            reversed = reversed << 1 | (forward & 1), forward >>= 1;
+        code->code[symbol] = (uint16_t)reversed;
     }
-    for (symbol = 0; symbol < count; symbol++)
-        codes[symbol] = lengths[symbol] ? reverseBits(nextCode[lengths[symbol]]++, lengths[symbol]) : 0;
 }
 
-/* ------------------------------------------------------------------------ */
-/* Deflate's length and distance alphabets (RFC 1951 section 3.2.5)         */
-/* ------------------------------------------------------------------------ */
+/* ---- Deflate ------------------------------------------------------------ */
+
+/* Each length and distance is sent as a code and that many extra bits above the code's base. */
+static const uint16_t lengthBase[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
+                                        31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+static const unsigned char lengthExtra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                                              2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+static const uint16_t distanceBase[30] = {1,    2,    3,    4,    5,    7,     9,     13,    17,  25,
+                                          33,   49,   65,   97,   129,  193,   257,   385,   513, 769,
+                                          1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
+static const unsigned char distanceExtra[30] = {0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6,
+                                                6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
+/* The order in which a dynamic block sends the code-length code's own lengths. */
+static const unsigned char codeLengthOrder[CODE_LENGTH_SYMBOLS] = {16, 17, 18, 0, 8,  7, 9,  6, 10, 5,
+                                                                   11, 4,  12, 3, 13, 2, 14, 1, 15};
 
 #define MIN_MATCH 3
 #define MAX_MATCH 258
-#define LENGTH_CODES 29
+#define WINDOW 32768      /* deflate's farthest distance */
+#define HASH_BITS 15
+#define MAX_CHAIN 64      /* links followed per search: further back, a longer match is seldom found */
+#define LAZY_BELOW 8      /* a shorter match waits a byte, in case a longer one starts there */
+#define BLOCK_TOKENS 8192 /* enough to pay for a block's header; few enough for its codes to suit its part */
 
-static const uint16_t lengthBase[LENGTH_CODES] = {
-    3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 15, 17, 19, 23, 27, 31,
-    35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
-static const unsigned char lengthExtraBits[LENGTH_CODES] = {
-    0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2,
-    3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-static const uint16_t distanceBase[DISTANCE_SYMBOLS] = {
-    1, 2, 3, 4, 5, 7, 9, 13, 17, 25, 33, 49, 65, 97, 129, 193,
-    257, 385, 513, 769, 1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
-static const unsigned char distanceExtraBits[DISTANCE_SYMBOLS] = {
-    0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6,
-    7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
-
-/* One LZ77 output item: a literal byte, or a match and the codes of its length and distance. */
-typedef struct {
-    uint16_t length;   /* the byte itself, for a literal */
-    uint16_t distance; /* 0 for a literal */
-    unsigned char lengthCode, distanceCode;
-} Token;
-
-/* ------------------------------------------------------------------------ */
-/* The codes of one dynamic block (RFC 1951 section 3.2.7)                  */
-/* ------------------------------------------------------------------------ */
-
-/* One symbol of the code-length alphabet and the value of its extra bits. */
-typedef struct {
-    unsigned char symbol, extra;
-} LengthRun;
-
-typedef struct {
-    uint32_t litLenFrequency[LITLEN_SYMBOLS], distanceFrequency[DISTANCE_SYMBOLS];
-    unsigned char litLenLengths[LITLEN_SYMBOLS], distanceLengths[DISTANCE_SYMBOLS];
-    uint16_t litLenCodes[LITLEN_SYMBOLS], distanceCodes[DISTANCE_SYMBOLS];
-    LengthRun runs[LITLEN_SYMBOLS + DISTANCE_SYMBOLS];
-    int runCount;
-    unsigned char codeLengthLengths[CODE_LENGTH_SYMBOLS];
-    uint16_t codeLengthCodes[CODE_LENGTH_SYMBOLS];
-    int litLenCount, distanceCount, codeLengthCount; /* HLIT + 257, HDIST + 1, HCLEN + 4 */
-} BlockCodes;
-
-#define REPEAT_PREVIOUS 16   /* the previous length 3-6 times (2 extra bits) */
-#define REPEAT_ZERO_SHORT 17 /* 3-10 zeros (3 extra bits) */
-#define REPEAT_ZERO_LONG 18  /* 11-138 zeros (7 extra bits) */
-
-/* The order in which the code-length code's own lengths are sent. */
-static const unsigned char codeLengthOrder[CODE_LENGTH_SYMBOLS] = {
-    16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
-
-static int runExtraBits(int symbol)
-{
-    return symbol == REPEAT_PREVIOUS ? 2 : symbol == REPEAT_ZERO_SHORT ? 3 : symbol == REPEAT_ZERO_LONG ? 7 : 0;
-}
-
-static void countSymbols(const Token *tokens, size_t count, BlockCodes *codes)
-{
-    size_t i;
-
-    memset(codes->litLenFrequency, 0, sizeof codes->litLenFrequency);
-    memset(codes->distanceFrequency, 0, sizeof codes->distanceFrequency);
-    for (i = 0; i < count; i++) {
-        if (tokens[i].distance == 0) {
-            codes->litLenFrequency[tokens[i].length]++;
-        } else {
-            codes->litLenFrequency[FIRST_LENGTH_SYMBOL + tokens[i].lengthCode]++;
-            codes->distanceFrequency[tokens[i].distanceCode]++;
-        }
-    }
-    codes->litLenFrequency[END_OF_BLOCK] = 1;
-}
-
-/* How many lengths must be sent: trailing zeros are dropped, down to a minimum. */
-static int lengthsToSend(const unsigned char *lengths, int count, int minimum)
-{
-    while (count > minimum && lengths[count - 1] == 0)
-        count--;
-    return count;
-}
-
-static void appendRun(BlockCodes *codes, int symbol, int extra)
-{
-    codes->runs[codes->runCount].symbol = (unsigned char)symbol;
-    codes->runs[codes->runCount].extra = (unsigned char)extra;
-    codes->runCount++;
-}
-
-/* Sends count copies of the code length value, using the repeat codes where they are allowed. */
-static void appendRepeatedLength(BlockCodes *codes, int value, int count)
-{
-    if (value == 0) {
-        while (count >= 11) {
-            int run = count < 138 ? count : 138;
-            appendRun(codes, REPEAT_ZERO_LONG, run - 11);
-            count -= run;
-        }
-        if (count >= 3) {
-            appendRun(codes, REPEAT_ZERO_SHORT, count - 3);
-            count = 0;
-        }
-    } else {
-        appendRun(codes, value, 0);
-        count--;
-        while (count >= 3) {
-            int run = count < 6 ? count : 6;
-            appendRun(codes, REPEAT_PREVIOUS, run - 3);
-            count -= run;
-        }
-    }
-    while (count-- > 0)
-        appendRun(codes, value, 0);
-}
-
-/* The literal/length and distance lengths form one sequence, and runs may cross between them. */
-static void encodeCodeLengths(BlockCodes *codes)
-{
-    unsigned char all[LITLEN_SYMBOLS + DISTANCE_SYMBOLS];
-    int total = codes->litLenCount + codes->distanceCount, i = 0;
-
-    memcpy(all, codes->litLenLengths, (size_t)codes->litLenCount);
-    memcpy(all + codes->litLenCount, codes->distanceLengths, (size_t)codes->distanceCount);
-    codes->runCount = 0;
-    while (i < total) {
-        int run = 1;
-        while (i + run < total && all[i + run] == all[i])
-            run++;
-        appendRepeatedLength(codes, all[i], run);
-        i += run;
-    }
-}
-
-static void buildCodeLengthCode(BlockCodes *codes)
-{
-    uint32_t frequency[CODE_LENGTH_SYMBOLS] = {0};
-    unsigned char ordered[CODE_LENGTH_SYMBOLS];
-    int i;
-
-    for (i = 0; i < codes->runCount; i++)
-        frequency[codes->runs[i].symbol]++;
-    buildCodeLengths(frequency, CODE_LENGTH_SYMBOLS, MAX_CODE_LENGTH_BITS, codes->codeLengthLengths);
-    assignCanonicalCodes(codes->codeLengthLengths, CODE_LENGTH_SYMBOLS, codes->codeLengthCodes);
-    for (i = 0; i < CODE_LENGTH_SYMBOLS; i++)
-        ordered[i] = codes->codeLengthLengths[codeLengthOrder[i]];
-    codes->codeLengthCount = lengthsToSend(ordered, CODE_LENGTH_SYMBOLS, 4);
-}
-
-static void buildBlockCodes(const Token *tokens, size_t count, BlockCodes *codes)
-{
-    countSymbols(tokens, count, codes);
-    buildCodeLengths(codes->litLenFrequency, LITLEN_SYMBOLS, MAX_CODE_BITS, codes->litLenLengths);
-    buildCodeLengths(codes->distanceFrequency, DISTANCE_SYMBOLS, MAX_CODE_BITS, codes->distanceLengths);
-    assignCanonicalCodes(codes->litLenLengths, LITLEN_SYMBOLS, codes->litLenCodes);
-    assignCanonicalCodes(codes->distanceLengths, DISTANCE_SYMBOLS, codes->distanceCodes);
-    codes->litLenCount = lengthsToSend(codes->litLenLengths, LITLEN_SYMBOLS, FIRST_LENGTH_SYMBOL);
-    codes->distanceCount = lengthsToSend(codes->distanceLengths, DISTANCE_SYMBOLS, 1);
-    encodeCodeLengths(codes);
-    buildCodeLengthCode(codes);
-}
-
-/* The exact size of the block coded with these codes, header included. */
-static uint64_t dynamicBlockBits(const BlockCodes *codes)
-{
-    uint64_t bits = 3 + 5 + 5 + 4 + 3 * (uint64_t)codes->codeLengthCount;
-    int i;
-
-    for (i = 0; i < codes->runCount; i++)
-        bits += codes->codeLengthLengths[codes->runs[i].symbol] + (uint64_t)runExtraBits(codes->runs[i].symbol);
-    for (i = 0; i < LITLEN_SYMBOLS; i++) {
-        int extra = i >= FIRST_LENGTH_SYMBOL ? lengthExtraBits[i - FIRST_LENGTH_SYMBOL] : 0;
-        bits += (uint64_t)codes->litLenFrequency[i] * (uint64_t)(codes->litLenLengths[i] + extra);
-    }
-    for (i = 0; i < DISTANCE_SYMBOLS; i++)
-        bits += (uint64_t)codes->distanceFrequency[i] * (uint64_t)(codes->distanceLengths[i] + distanceExtraBits[i]);
-    return bits;
-}
-
-#define STORED_MAX 65535 /* a stored block holds at most this many bytes */
-
-/* Each stored block costs a 3-bit header, padding to a byte (at most 7 bits here), and LEN and NLEN. */
-static uint64_t storedBlockBits(size_t length)
-{
-    uint64_t blocks = length == 0 ? 1 : (length + STORED_MAX - 1) / STORED_MAX;
-    return blocks * (3 + 7 + 32) + 8 * (uint64_t)length;
-}
-
-/* ------------------------------------------------------------------------ */
-/* Writing bits and blocks                                                  */
-/* ------------------------------------------------------------------------ */
-
-/* Deflate fills each byte from its least significant bit. */
-typedef struct {
-    ByteBuffer bytes;
-    uint32_t pending;
-    int pendingBits;
-} BitWriter;
-
-static void putBits(BitWriter *writer, unsigned value, int count)
-{
-    writer->pending |= (uint32_t)value << writer->pendingBits;
-    writer->pendingBits += count;
-    while (writer->pendingBits >= 8) {
-        appendByte(&writer->bytes, (unsigned char)writer->pending);
-        writer->pending >>= 8;
-        writer->pendingBits -= 8;
-    }
-}
-
-static void alignToByte(BitWriter *writer)
-{
-    if (writer->pendingBits > 0)
-        putBits(writer, 0, 8 - writer->pendingBits);
-}
-
-static void putBlockHeader(BitWriter *writer, int final, int type)
-{
-    putBits(writer, (unsigned)(final ? 1 : 0) | (unsigned)type << 1, 3);
-}
-
-static void writeStoredBlocks(BitWriter *writer, const unsigned char *data, size_t length, int final)
-{
-    do {
-        size_t count = length < STORED_MAX ? length : STORED_MAX;
-        unsigned char lengths[4];
-
-        putBlockHeader(writer, final && count == length, 0);
-        alignToByte(writer);
-        lengths[0] = (unsigned char)(count & 0xFF);
-        lengths[1] = (unsigned char)(count >> 8);
-        lengths[2] = (unsigned char)(~count & 0xFF);
-        lengths[3] = (unsigned char)((~count >> 8) & 0xFF);
-        appendBytes(&writer->bytes, lengths, 4);
-        appendBytes(&writer->bytes, data, count);
-        data += count;
-        length -= count;
-    } while (length > 0);
-}
-
-static void putSymbol(BitWriter *writer, const uint16_t *codes, const unsigned char *lengths, int symbol)
-{
-    putBits(writer, codes[symbol], lengths[symbol]);
-}
-
-static void writeCodeLengths(BitWriter *writer, const BlockCodes *codes)
-{
-    int i;
-
-    putBits(writer, (unsigned)(codes->litLenCount - FIRST_LENGTH_SYMBOL), 5);
-    putBits(writer, (unsigned)(codes->distanceCount - 1), 5);
-    putBits(writer, (unsigned)(codes->codeLengthCount - 4), 4);
-    for (i = 0; i < codes->codeLengthCount; i++)
-        putBits(writer, codes->codeLengthLengths[codeLengthOrder[i]], 3);
-    for (i = 0; i < codes->runCount; i++) {
-        int symbol = codes->runs[i].symbol;
-        putSymbol(writer, codes->codeLengthCodes, codes->codeLengthLengths, symbol);
-        putBits(writer, codes->runs[i].extra, runExtraBits(symbol));
-    }
-}
-
-static void writeTokens(BitWriter *writer, const BlockCodes *codes, const Token *tokens, size_t count)
-{
-    size_t i;
-
-    for (i = 0; i < count; i++) {
-        int length = tokens[i].length, distance = tokens[i].distance;
-        if (distance == 0) {
-            putSymbol(writer, codes->litLenCodes, codes->litLenLengths, length);
-        } else {
-            int lengthCode = tokens[i].lengthCode, distanceCode = tokens[i].distanceCode;
-            putSymbol(writer, codes->litLenCodes, codes->litLenLengths, FIRST_LENGTH_SYMBOL + lengthCode);
-            putBits(writer, (unsigned)(length - lengthBase[lengthCode]), lengthExtraBits[lengthCode]);
-            putSymbol(writer, codes->distanceCodes, codes->distanceLengths, distanceCode);
-            putBits(writer, (unsigned)(distance - distanceBase[distanceCode]), distanceExtraBits[distanceCode]);
-        }
-    }
-    putSymbol(writer, codes->litLenCodes, codes->litLenLengths, END_OF_BLOCK);
-}
-
-/* ------------------------------------------------------------------------ */
-/* LZ77 with hash chains                                                    */
-/* ------------------------------------------------------------------------ */
-
-#define WINDOW_SIZE 32768   /* deflate's farthest match distance */
-#define HASH_BITS 15        /* as many chain heads as window positions */
-#define HASH_SIZE (1 << HASH_BITS)
-/* Following every earlier position with the same hash could cost the whole
-   window per byte; after this many links a longer match is rarely found. */
-#define MAX_CHAIN 64
-/* A match this long is kept without checking whether the next byte starts a better one. */
-#define LAZY_LIMIT 8
-/* Tokens per block: enough to amortise a block's header, few enough that the
-   codes follow changes in the image. */
-#define BLOCK_TOKENS 8192
-
+/* A token is a literal or a match, with all that writing it needs: bits 0-8 hold the literal/length
+   symbol, 9-13 the length's extra bits, 14-18 the distance code and 19-31 its extra bits. */
 typedef struct {
     const unsigned char *data;
     size_t size;
-    size_t blockStart; /* where the data in the pending tokens begins */
-    size_t covered;    /* where it ends */
-    size_t tokenCount;
-    BitWriter out;
-    int32_t head[HASH_SIZE];       /* the latest position with each hash, or -1 */
-    int32_t previous[WINDOW_SIZE]; /* by position mod window: the earlier position with its hash */
-    Token tokens[BLOCK_TOKENS];
-    /* Every match needs both codes, so they are looked up rather than searched for. */
-    unsigned char lengthCode[MAX_MATCH + 1];
-    unsigned char distanceCode[WINDOW_SIZE];
+    Buffer out;
+    uint32_t bits; /* bits not yet in out, first bit lowest */
+    int bitCount;
+    int32_t head[1 << HASH_BITS]; /* hash chains: the latest position with each hash, -1 for none, */
+    int32_t previous[WINDOW];     /* and by position modulo WINDOW, the position before it with its hash */
+    uint32_t tokens[BLOCK_TOKENS];
+    int tokenCount;
 } Deflater;
 
-/* Fills table[value] with the code whose range [base[code], base[code + 1]) holds value, up to end. */
-static void buildCodeTable(const uint16_t *base, int count, int end, unsigned char *table)
+/* Deflate fills each byte from its lowest bit. */
+static void putBits(Deflater *deflater, unsigned value, int count)
 {
-    int code, value;
-
-    for (code = 0; code < count; code++) {
-        int next = code + 1 < count ? base[code + 1] : end;
-        for (value = base[code]; value < next && value < end; value++)
-            table[value] = (unsigned char)code;
+    deflater->bits |= (uint32_t)value << deflater->bitCount;
+    for (deflater->bitCount += count; deflater->bitCount >= 8; deflater->bitCount -= 8, deflater->bits >>= 8) {
+        unsigned char byte = (unsigned char)deflater->bits;
+        append(&deflater->out, &byte, 1);
     }
 }
 
-typedef struct {
-    int length, distance;
-} Match;
+static void putToken(Deflater *deflater, uint32_t token, const Code *litLen, const Code *distances)
+{
+    unsigned symbol = token & 511, distanceCode = token >> 14 & 31;
+
+    putBits(deflater, litLen->code[symbol], litLen->length[symbol]);
+    if (symbol > END_OF_BLOCK) {
+        putBits(deflater, token >> 9 & 31, lengthExtra[symbol - 257]);
+        putBits(deflater, distances->code[distanceCode], distances->length[distanceCode]);
+        putBits(deflater, token >> 19, distanceExtra[distanceCode]);
+    }
+}
+
+/* The bits the symbols cost with these code lengths. */
+static uint64_t costOf(const uint32_t *frequency, const unsigned char *lengths, int count)
+{
+    uint64_t bits = 0;
+    int i;
+
+    for (i = 0; i < count; i++)
+        bits += (uint64_t)frequency[i] * lengths[i];
+    return bits;
+}
+
+/* Writes the pending tokens as one block, with the fixed codes or codes made for the block, whichever is
+   smaller (the extra bits cost the same in both). A dynamic block sends its code lengths plainly, without
+   the run-length codes: simpler, for a few dozen bytes a block. */
+static void writeBlock(Deflater *deflater, int final)
+{
+    uint32_t litLenCount[FIXED_SYMBOLS] = {0}, distanceCount[DISTANCE_SYMBOLS] = {0};
+    uint32_t lengthCount[CODE_LENGTH_SYMBOLS] = {0};
+    Code litLen = {{0}, {0}}, distances = {{0}, {0}}, lengthCode = {{0}, {0}};
+    Code fixedLitLen = {{0}, {0}}, fixedDistances = {{0}, {0}};
+    unsigned char sent[LITLEN_SYMBOLS + DISTANCE_SYMBOLS];
+    int i, litLenSent = LITLEN_SYMBOLS, distancesSent = DISTANCE_SYMBOLS, lengthsSent = CODE_LENGTH_SYMBOLS;
+    uint64_t dynamicBits, fixedBits;
+
+    for (i = 0; i < deflater->tokenCount; i++) {
+        litLenCount[deflater->tokens[i] & 511]++;
+        if ((deflater->tokens[i] & 511) > END_OF_BLOCK)
+            distanceCount[deflater->tokens[i] >> 14 & 31]++;
+    }
+    litLenCount[END_OF_BLOCK] = 1;
+    buildLengths(litLenCount, LITLEN_SYMBOLS, 15, litLen.length);
+    buildLengths(distanceCount, DISTANCE_SYMBOLS, 15, distances.length);
+    while (litLen.length[litLenSent - 1] == 0)
+        litLenSent--;
+    while (distances.length[distancesSent - 1] == 0)
+        distancesSent--;
+    memcpy(sent, litLen.length, (size_t)litLenSent);
+    memcpy(sent + litLenSent, distances.length, (size_t)distancesSent);
+    for (i = 0; i < litLenSent + distancesSent; i++)
+        lengthCount[sent[i]]++;
+    buildLengths(lengthCount, CODE_LENGTH_SYMBOLS, 7, lengthCode.length);
+    while (lengthsSent > 4 && lengthCode.length[codeLengthOrder[lengthsSent - 1]] == 0)
+        lengthsSent--;
+
+    memset(fixedLitLen.length, 8, 144);
+    memset(fixedLitLen.length + 144, 9, 256 - 144);
+    memset(fixedLitLen.length + 256, 7, 280 - 256);
+    memset(fixedLitLen.length + 280, 8, FIXED_SYMBOLS - 280);
+    memset(fixedDistances.length, 5, DISTANCE_SYMBOLS);
+    dynamicBits = 5 + 5 + 4 + 3 * (uint64_t)lengthsSent + costOf(lengthCount, lengthCode.length, CODE_LENGTH_SYMBOLS)
+                  + costOf(litLenCount, litLen.length, LITLEN_SYMBOLS)
+                  + costOf(distanceCount, distances.length, DISTANCE_SYMBOLS);
+    fixedBits = costOf(litLenCount, fixedLitLen.length, LITLEN_SYMBOLS)
+                + costOf(distanceCount, fixedDistances.length, DISTANCE_SYMBOLS);
+
+    putBits(deflater, (unsigned)final | (dynamicBits < fixedBits ? 2u : 1u) << 1, 3);
+    if (dynamicBits < fixedBits) {
+        assignCodes(&lengthCode, CODE_LENGTH_SYMBOLS);
+        putBits(deflater, (unsigned)(litLenSent - 257), 5);
+        putBits(deflater, (unsigned)(distancesSent - 1), 5);
+        putBits(deflater, (unsigned)(lengthsSent - 4), 4);
+        for (i = 0; i < lengthsSent; i++)
+            putBits(deflater, lengthCode.length[codeLengthOrder[i]], 3);
+        for (i = 0; i < litLenSent + distancesSent; i++)
+            putBits(deflater, lengthCode.code[sent[i]], lengthCode.length[sent[i]]);
+    } else {
+        litLen = fixedLitLen;
+        distances = fixedDistances;
+    }
+    assignCodes(&litLen, FIXED_SYMBOLS);
+    assignCodes(&distances, DISTANCE_SYMBOLS);
+    for (i = 0; i < deflater->tokenCount; i++)
+        putToken(deflater, deflater->tokens[i], &litLen, &distances);
+    putBits(deflater, litLen.code[END_OF_BLOCK], litLen.length[END_OF_BLOCK]);
+    deflater->tokenCount = 0;
+}
+
+static void addToken(Deflater *deflater, uint32_t token)
+{
+    if (deflater->tokenCount == BLOCK_TOKENS)
+        writeBlock(deflater, 0);
+    deflater->tokens[deflater->tokenCount++] = token;
+}
+
+/* The code whose range holds value: the last whose base is not above it. */
+static unsigned codeOf(const uint16_t *base, unsigned count, unsigned value)
+{
+    while (base[count - 1] > value)
+        count--;
+    return count - 1;
+}
+
+static void addMatch(Deflater *deflater, unsigned length, unsigned distance)
+{
+    unsigned lengthCode = codeOf(lengthBase, 29, length), distanceCode = codeOf(distanceBase, 30, distance);
+
+    addToken(deflater, (257 + lengthCode) | (length - lengthBase[lengthCode]) << 9 | distanceCode << 14
+                           | (uint32_t)(distance - distanceBase[distanceCode]) << 19);
+}
 
 static uint32_t hashAt(const unsigned char *p)
 {
-    uint32_t three = (uint32_t)p[0] << 16 | (uint32_t)p[1] << 8 | p[2];
-    return (three * 2654435761u) >> (32 - HASH_BITS); /* Knuth's multiplicative hash */
+    return ((uint32_t)p[0] << 16 | (uint32_t)p[1] << 8 | p[2]) * 2654435761u >> (32 - HASH_BITS);
 }
 
 static void insertPosition(Deflater *deflater, size_t position)
 {
     uint32_t hash;
 
-    if (position + MIN_MATCH > deflater->size)
-        return;
-    hash = hashAt(deflater->data + position);
-    deflater->previous[position & (WINDOW_SIZE - 1)] = deflater->head[hash];
-    deflater->head[hash] = (int32_t)position;
-}
-
-/* How many bytes from a and b agree, up to limit. Eight bytes are compared
-   at a time (memcpy is how C reads a word from any address) since long runs
-   of equal bytes are common in frames. */
-static int matchLength(const unsigned char *a, const unsigned char *b, int limit)
-{
-    int length = 0;
-
-    while (length + 8 <= limit) {
-        uint64_t x, y;
-        memcpy(&x, a + length, 8);
-        memcpy(&y, b + length, 8);
-        if (x != y)
-            break;
-        length += 8;
+    if (position + MIN_MATCH <= deflater->size) {
+        hash = hashAt(deflater->data + position);
+        deflater->previous[position % WINDOW] = deflater->head[hash];
+        deflater->head[hash] = (int32_t)position;
     }
-    while (length < limit && a[length] == b[length])
-        length++;
-    return length;
 }
 
-/* The longest earlier copy of the bytes at position within the window, found
-   by following at most MAX_CHAIN links of its hash chain; length 0 if none
-   reaches MIN_MATCH. Positions before this one must already be inserted. */
-static Match findLongestMatch(const Deflater *deflater, size_t position)
+/* The length of the longest earlier copy of the bytes at position, within the window, and its distance in
+   *distance; 0 if none reaches MIN_MATCH. Positions before this one must be inserted already. */
+static unsigned longestMatch(const Deflater *deflater, size_t position, unsigned *distance)
 {
-    Match best = {0, 0};
     const unsigned char *here = deflater->data + position;
-    size_t remaining = deflater->size - position;
-    int limit = remaining < MAX_MATCH ? (int)remaining : MAX_MATCH;
-    int bestLength = MIN_MATCH - 1, chain = MAX_CHAIN;
-    int32_t candidate;
+    size_t limit = deflater->size - position < MAX_MATCH ? deflater->size - position : MAX_MATCH;
+    size_t best = MIN_MATCH - 1;
+    int32_t candidate = limit < MIN_MATCH ? -1 : deflater->head[hashAt(here)];
+    int chain = MAX_CHAIN;
 
-    if (limit < MIN_MATCH)
-        return best;
-    candidate = deflater->head[hashAt(here)];
-    while (candidate >= 0 && position - (size_t)candidate < WINDOW_SIZE && chain-- > 0) {
+    for (; candidate >= 0 && position - (size_t)candidate < WINDOW && chain-- > 0 && best < limit;
+         candidate = deflater->previous[(size_t)candidate % WINDOW]) {
         const unsigned char *there = deflater->data + candidate;
-        /* the byte that would make this match beat the best is the likeliest to differ */
-        if (there[bestLength] == here[bestLength]) {
-            int length = matchLength(there, here, limit);
-            if (length > bestLength) {
-                bestLength = best.length = length;
-                best.distance = (int)(position - (size_t)candidate);
-                if (length == limit)
-                    break;
-            }
-        }
-        candidate = deflater->previous[candidate & (WINDOW_SIZE - 1)];
-    }
-    return best;
-}
-
-/* Codes the pending tokens as one block: dynamic Huffman, or stored if that would not shrink them. */
-static void flushBlock(Deflater *deflater, int final)
-{
-    BlockCodes codes;
-    size_t length = deflater->covered - deflater->blockStart;
-
-    buildBlockCodes(deflater->tokens, deflater->tokenCount, &codes);
-    if (storedBlockBits(length) <= dynamicBlockBits(&codes)) {
-        writeStoredBlocks(&deflater->out, deflater->data + deflater->blockStart, length, final);
-    } else {
-        putBlockHeader(&deflater->out, final, 2);
-        writeCodeLengths(&deflater->out, &codes);
-        writeTokens(&deflater->out, &codes, deflater->tokens, deflater->tokenCount);
-    }
-    deflater->blockStart = deflater->covered;
-    deflater->tokenCount = 0;
-}
-
-/* length is the literal byte when distance is 0. */
-static void addToken(Deflater *deflater, int length, int distance)
-{
-    Token *token;
-
-    if (deflater->tokenCount == BLOCK_TOKENS)
-        flushBlock(deflater, 0);
-    token = &deflater->tokens[deflater->tokenCount++];
-    token->length = (uint16_t)length;
-    token->distance = (uint16_t)distance;
-    token->lengthCode = distance ? deflater->lengthCode[length] : 0;
-    token->distanceCode = distance ? deflater->distanceCode[distance] : 0;
-    deflater->covered += distance ? (size_t)length : 1;
-}
-
-static void addLiteral(Deflater *deflater, size_t position)
-{
-    addToken(deflater, deflater->data[position], 0);
-}
-
-/* Greedy parsing with a lazy step: before taking a match, look one byte on;
-   if a longer match starts there, this byte goes out as a literal instead. */
-static void compressAll(Deflater *deflater)
-{
-    size_t position = 0;
-
-    while (position < deflater->size) {
-        Match match = findLongestMatch(deflater, position);
-        size_t end;
-
-        insertPosition(deflater, position);
-        if (match.length == 0) {
-            addLiteral(deflater, position++);
+        size_t length = 0;
+        uint64_t x, y;
+        if (there[best] != here[best]) /* the byte that would beat the best so far is the likeliest to differ */
             continue;
+        /* eight bytes at a time (memcpy is how C reads a word from any address): frames repeat a lot */
+        while (length + 8 <= limit && (memcpy(&x, there + length, 8), memcpy(&y, here + length, 8), x == y))
+            length += 8;
+        while (length < limit && there[length] == here[length])
+            length++;
+        if (length > best) {
+            best = length;
+            *distance = (unsigned)(position - (size_t)candidate);
         }
-        while (match.length < LAZY_LIMIT) {
-            Match next = findLongestMatch(deflater, position + 1);
-            if (next.length <= match.length)
-                break;
-            addLiteral(deflater, position++);
-            insertPosition(deflater, position);
-            match = next;
-        }
-        addToken(deflater, match.length, match.distance);
-        for (end = position + (size_t)match.length, position++; position < end; position++)
-            insertPosition(deflater, position);
     }
-    flushBlock(deflater, 1);
+    return best >= MIN_MATCH ? (unsigned)best : 0;
 }
 
-/* ------------------------------------------------------------------------ */
-/* The zlib stream and the PNG file                                         */
-/* ------------------------------------------------------------------------ */
-
-static void appendZlibHeader(ByteBuffer *out)
+/* The zlib stream's checksum. 5552 bytes are the most the two sums can take, starting below 65521, before
+   they could overflow, so the slow modulo runs once per 5552 bytes. */
+static uint32_t adler32(const unsigned char *data, size_t size)
 {
-    unsigned method = 0x78;      /* deflate with a 32 KiB window */
-    unsigned flags = 2 << 6;     /* "default" compression level, no dictionary */
-    flags += 31 - (method << 8 | flags) % 31; /* the two bytes must be a multiple of 31 */
-    appendByte(out, (unsigned char)method);
-    appendByte(out, (unsigned char)flags);
+    uint32_t a = 1, b = 0;
+    size_t run;
+
+    for (; size > 0; size -= run, a %= 65521, b %= 65521)
+        for (run = 0; run < size && run < 5552; run++)
+            a += *data++, b += a;
+    return b << 16 | a;
 }
 
-static Deflater *newDeflater(const unsigned char *data, size_t size)
+/* Compresses data into a zlib stream in *zlib, a new buffer the caller frees. Returns 0, or -1 when memory
+   runs out. The parse is greedy, with lazy matching: a short match gives way to a longer one a byte on. */
+static int deflateToZlib(const unsigned char *data, size_t size, Buffer *zlib)
 {
     Deflater *deflater = malloc(sizeof *deflater);
-    int i;
+    size_t position = 0, i;
+    unsigned length, distance = 0, aheadLength = 0, aheadDistance = 0;
+    int aheadIsBetter = 0;
 
     if (!deflater)
-        return NULL;
+        return -1;
+    memset(deflater, 0, sizeof *deflater);
+    memset(deflater->head, 0xFF, sizeof deflater->head); /* all -1 */
     deflater->data = data;
     deflater->size = size;
-    deflater->blockStart = deflater->covered = deflater->tokenCount = 0;
-    memset(&deflater->out, 0, sizeof deflater->out);
-    for (i = 0; i < HASH_SIZE; i++)
-        deflater->head[i] = -1;
-    buildCodeTable(lengthBase, LENGTH_CODES, MAX_MATCH + 1, deflater->lengthCode);
-    buildCodeTable(distanceBase, DISTANCE_SYMBOLS, WINDOW_SIZE, deflater->distanceCode);
-    return deflater;
-}
-
-/* Compresses data into *zlib (a fresh buffer the caller frees). Returns 0, or -1 if out of memory. */
-static int deflateToZlib(const unsigned char *data, size_t size, ByteBuffer *zlib)
-{
-    Deflater *deflater = newDeflater(data, size);
-    int ok = deflater && reserveBytes(&deflater->out.bytes, size / 8 + 64);
-
-    if (ok) {
-        appendZlibHeader(&deflater->out.bytes);
-        compressAll(deflater);
-        alignToByte(&deflater->out);
-        appendBigEndian32(&deflater->out.bytes, adler32(data, size));
-        ok = !deflater->out.bytes.failed;
-        *zlib = deflater->out.bytes;
-        if (!ok)
-            free(zlib->bytes);
+    append(&deflater->out, "\x78\x9C", 2); /* deflate, 32 KiB window, default level; a multiple of 31 */
+    while (position < size) {
+        if (aheadIsBetter)
+            length = aheadLength, distance = aheadDistance;
+        else
+            length = longestMatch(deflater, position, &distance);
+        insertPosition(deflater, position);
+        aheadIsBetter = length > 0 && length < LAZY_BELOW
+                        && (aheadLength = longestMatch(deflater, position + 1, &aheadDistance)) > length;
+        if (length == 0 || aheadIsBetter) {
+            addToken(deflater, data[position++]);
+            continue;
+        }
+        addMatch(deflater, length, distance);
+        for (i = 1; i < length; i++)
+            insertPosition(deflater, position + i);
+        position += length;
     }
+    writeBlock(deflater, 1);
+    if (deflater->bitCount > 0)
+        putBits(deflater, 0, 8 - deflater->bitCount); /* to the byte boundary */
+    appendBigEndian32(&deflater->out, adler32(data, size));
+    *zlib = deflater->out;
     free(deflater);
-    return ok ? 0 : -1;
+    if (!zlib->failed)
+        return 0;
+    free(zlib->bytes);
+    return -1;
 }
 
-/* The stream is split into chunks of at most this many bytes: PNG caps a
-   chunk at 2^31 - 1, and streaming readers take smaller pieces better; the
-   cost is 12 bytes per chunk. */
+/* ---- The PNG file ------------------------------------------------------- */
+
+/* The stream is split into IDAT chunks of at most this many bytes: a chunk may hold 2^31 - 1, and
+   streaming readers take smaller pieces better, at 12 bytes a chunk. */
 #define IDAT_MAX (1u << 16)
 
-static void appendChunk(ByteBuffer *png, const uint32_t crcTable[256], const char *type,
-                        const unsigned char *data, size_t length)
+/* Appends a chunk: its length, its type, its data, and the CRC-32 of type and data. */
+static void appendChunk(Buffer *png, const uint32_t crcTable[256], const char *type, const unsigned char *data,
+                        size_t length)
 {
     uint32_t crc = 0xFFFFFFFFu;
+    size_t i;
 
-    crc = updateCrc(crcTable, crc, (const unsigned char *)type, 4);
-    crc = updateCrc(crcTable, crc, data, length);
     appendBigEndian32(png, (uint32_t)length);
-    appendBytes(png, type, 4);
-    appendBytes(png, data, length);
+    append(png, type, 4);
+    append(png, data, length);
+    for (i = png->length - length - 4; i < png->length && !png->failed; i++)
+        crc = crcTable[(crc ^ png->bytes[i]) & 0xFF] ^ (crc >> 8);
     appendBigEndian32(png, crc ^ 0xFFFFFFFFu);
-}
-
-/* Every PNG file starts with these bytes. */
-static const unsigned char pngSignature[8] = {137, 'P', 'N', 'G', '\r', '\n', 26, '\n'};
-
-static unsigned char *assemblePng(int width, int height, const ByteBuffer *zlib, size_t *size)
-{
-    unsigned char header[13];
-    uint32_t crcTable[256];
-    ByteBuffer png = {NULL, 0, 0, 0};
-    size_t offset, chunkCount = zlib->length / IDAT_MAX + 1;
-
-    buildCrcTable(crcTable);
-    storeBigEndian32(header, (uint32_t)width);
-    storeBigEndian32(header + 4, (uint32_t)height);
-    header[8] = 8;  /* bits per sample */
-    header[9] = 2;  /* colour type: RGB */
-    header[10] = 0; /* compression: deflate */
-    header[11] = 0; /* filtering: adaptive, five types */
-    header[12] = 0; /* no interlacing */
-
-    reserveBytes(&png, sizeof pngSignature + 25 + zlib->length + 12 * chunkCount + 12);
-    appendBytes(&png, pngSignature, sizeof pngSignature);
-    appendChunk(&png, crcTable, "IHDR", header, sizeof header);
-    for (offset = 0; offset < zlib->length; offset += IDAT_MAX) {
-        size_t left = zlib->length - offset;
-        appendChunk(&png, crcTable, "IDAT", zlib->bytes + offset, left < IDAT_MAX ? left : IDAT_MAX);
-    }
-    appendChunk(&png, crcTable, "IEND", NULL, 0);
-    if (png.failed) {
-        free(png.bytes);
-        return NULL;
-    }
-    *size = png.length;
-    return png.bytes;
 }
 
 unsigned char *pngEncode(const uint32_t *abgr, int width, int height, size_t *size)
 {
-    size_t filteredSize = filteredSizeFor(width, height);
-    unsigned char *filtered, *png = NULL;
-    ByteBuffer zlib;
+    size_t filteredSize = filteredSizeFor(width, height), offset;
+    unsigned char *filtered, header[13] = {0, 0, 0, 0, 0, 0, 0, 0, 8, 2, 0, 0, 0}; /* 8-bit RGB, no interlace */
+    uint32_t crcTable[256], n;
+    Buffer zlib, png = {NULL, 0, 0, 0};
+    int k;
 
     if (filteredSize == 0 || !abgr || !size) {
         errno = EINVAL;
         return NULL;
     }
     filtered = malloc(filteredSize);
-    if (filtered && filterScanlines(abgr, width, height, filtered) == 0
-        && deflateToZlib(filtered, filteredSize, &zlib) == 0) {
-        png = assemblePng(width, height, &zlib, size);
-        free(zlib.bytes);
+    if (!filtered || filterRows(abgr, width, height, filtered) != 0
+        || deflateToZlib(filtered, filteredSize, &zlib) != 0) {
+        free(filtered);
+        errno = ENOMEM;
+        return NULL;
     }
     free(filtered);
-    if (!png)
+    for (n = 0; n < 256; n++) /* built for each image, so that no state is shared between threads */
+        for (crcTable[n] = n, k = 0; k < 8; k++)
+            crcTable[n] = crcTable[n] & 1 ? 0xEDB88320u ^ (crcTable[n] >> 1) : crcTable[n] >> 1;
+    for (k = 0; k < 4; k++) {
+        header[k] = (unsigned char)((uint32_t)width >> (24 - 8 * k));
+        header[4 + k] = (unsigned char)((uint32_t)height >> (24 - 8 * k));
+    }
+    append(&png, "\x89PNG\r\n\x1A\n", 8);
+    appendChunk(&png, crcTable, "IHDR", header, sizeof header);
+    for (offset = 0; offset < zlib.length; offset += IDAT_MAX)
+        appendChunk(&png, crcTable, "IDAT", zlib.bytes + offset,
+                    zlib.length - offset < IDAT_MAX ? zlib.length - offset : IDAT_MAX);
+    appendChunk(&png, crcTable, "IEND", NULL, 0);
+    free(zlib.bytes);
+    if (png.failed) {
+        free(png.bytes);
         errno = ENOMEM;
-    return png;
+        return NULL;
+    }
+    *size = png.length;
+    return png.bytes;
 }
 
-/* ------------------------------------------------------------------------ */
-/* Writing the file                                                         */
-/* ------------------------------------------------------------------------ */
+/* ---- Writing the file --------------------------------------------------- */
 
 /* The errno a failed call left, or EIO if it left none. */
 static int errnoOr(int fallback)
@@ -1054,8 +579,7 @@ static int writeWholeFile(const char *path, const unsigned char *bytes, size_t s
     int error = 0;
 
     errno = 0;
-    file = fopen(path, "wb");
-    if (!file)
+    if (!(file = fopen(path, "wb")))
         return errnoOr(EIO);
     if (fwrite(bytes, 1, size, file) != size)
         error = errnoOr(EIO);
@@ -1068,1073 +592,40 @@ static int writeWholeFile(const char *path, const unsigned char *bytes, size_t s
     return error;
 }
 
-/* path + ".tmp-<pid>": in the same directory, so rename() can replace path in one step. */
-static char *temporaryPathFor(const char *path)
-{
-    size_t capacity = strlen(path) + sizeof ".tmp-" + 3 * sizeof(long);
-    char *temporary = malloc(capacity);
-
-    if (temporary)
-        snprintf(temporary, capacity, "%s.tmp-%ld", path, (long)getpid());
-    return temporary;
-}
-
 int pngWrite(const char *path, const uint32_t *abgr, int width, int height)
 {
-    size_t size;
+    size_t size, capacity;
     unsigned char *png;
-    char *temporary;
+    char *temporary = NULL;
+    struct stat status;
     int error;
 
     if (!path) {
         errno = EINVAL;
         return -1;
     }
-    png = pngEncode(abgr, width, height, &size);
-    if (!png)
+    if (!(png = pngEncode(abgr, width, height, &size)))
         return -1; /* errno is EINVAL or ENOMEM */
-    /* The rename trick suits a regular file (or none yet). A symbolic link, a
-       pipe or a device is written through instead: renaming over it would
-       replace the link or the node itself. */
-    struct stat status;
+    /* The rename trick suits a regular file (or none yet). A symbolic link, a pipe or a device is written
+       through instead: renaming over it would replace the link or the node itself. */
     if (lstat(path, &status) == 0 && !S_ISREG(status.st_mode)) {
         error = writeWholeFile(path, png, size);
-        free(png);
-        if (error != 0) {
-            errno = error;
-            return -1;
-        }
-        return 0;
-    }
-    temporary = temporaryPathFor(path);
-    error = temporary ? writeWholeFile(temporary, png, size) : ENOMEM;
-    if (error == 0) {
+    } else {
+        /* path + ".tmp-<pid>": in the same directory, so that rename() replaces path in one step */
+        capacity = strlen(path) + sizeof ".tmp-" + 3 * sizeof(long);
+        if ((temporary = malloc(capacity)))
+            snprintf(temporary, capacity, "%s.tmp-%ld", path, (long)getpid());
+        error = temporary ? writeWholeFile(temporary, png, size) : ENOMEM;
         errno = 0;
-        if (rename(temporary, path) != 0)
+        if (error == 0 && rename(temporary, path) != 0)
             error = errnoOr(EIO);
+        if (error != 0 && temporary)
+            remove(temporary);
     }
-    if (error != 0 && temporary)
-        remove(temporary);
     free(temporary);
     free(png);
-    if (error != 0) {
-        errno = error;
-        return -1;
-    }
-    return 0;
-}
-
-/* ======================================================================== */
-/* The decoder                                                              */
-/* ======================================================================== */
-
-/* ------------------------------------------------------------------------ */
-/* Why a decode failed                                                      */
-/* ------------------------------------------------------------------------ */
-
-#if defined(__GNUC__)
-#define PRINTF_LIKE(formatIndex, firstArgument) __attribute__((format(printf, formatIndex, firstArgument)))
-#else
-#define PRINTF_LIKE(formatIndex, firstArgument)
-#endif
-
-/* Only the first failure is recorded: anything that fails after it is
-   usually a consequence, and the first says best what is wrong. */
-typedef struct {
-    char *text;  /* the caller's buffer for the reason */
-    size_t size; /* 0 when there is no buffer */
-    int number;  /* the errno value to return; 0 while nothing has failed */
-} DecodeError;
-
-/* Records why the data is refused (errno EINVAL) and returns -1, for the caller to return. */
-static int PRINTF_LIKE(2, 3) refuse(DecodeError *error, const char *format, ...)
-{
-    va_list arguments;
-
-    if (error->number == 0) {
-        error->number = EINVAL;
-        if (error->size > 0) {
-            va_start(arguments, format);
-            vsnprintf(error->text, error->size, format, arguments);
-            va_end(arguments);
-        }
-    }
+    if (error == 0)
+        return 0;
+    errno = error;
     return -1;
-}
-
-static int runOutOfMemory(DecodeError *error)
-{
-    if (error->number == 0) {
-        error->number = ENOMEM;
-        if (error->size > 0)
-            snprintf(error->text, error->size, "out of memory");
-    }
-    return -1;
-}
-
-static int refuseEarlyEnd(DecodeError *error)
-{
-    return refuse(error, "the compressed image data ends too soon (truncated)");
-}
-
-/* ------------------------------------------------------------------------ */
-/* Reading bits                                                             */
-/* ------------------------------------------------------------------------ */
-
-/* Deflate fills each byte from its least significant bit, as BitWriter
-   does. Up to 64 bits are held at a time. Past the end of the data the
-   reader offers zero bits, so a Huffman code can be looked up without
-   checking how much data is left; running out is caught in dropBits, which
-   will not consume bits the data never had. */
-typedef struct {
-    const unsigned char *next, *end;
-    uint64_t bits;
-    int bitCount;
-} BitReader;
-
-static void refillBits(BitReader *reader)
-{
-    while (reader->bitCount <= 56 && reader->next < reader->end) {
-        reader->bits |= (uint64_t)*reader->next++ << reader->bitCount;
-        reader->bitCount += 8;
-    }
-}
-
-/* The next count (at most 16) bits, first bit lowest, without consuming them. */
-static unsigned peekBits(BitReader *reader, int count)
-{
-    if (reader->bitCount < count)
-        refillBits(reader);
-    return (unsigned)(reader->bits & ((1u << count) - 1));
-}
-
-/* Returns 0, or -1 if fewer than count bits are left. */
-static int dropBits(BitReader *reader, int count)
-{
-    if (count > reader->bitCount)
-        return -1;
-    reader->bits >>= count;
-    reader->bitCount -= count;
-    return 0;
-}
-
-/* Reads count (at most 16) bits into *value, first bit lowest. Returns 0, or -1 if the data runs out. */
-static int readBits(BitReader *reader, int count, unsigned *value)
-{
-    *value = peekBits(reader, count);
-    return dropBits(reader, count);
-}
-
-/* Skips to the next byte boundary and hands back the whole bytes still held
-   (they are the last ones taken from the data), so that what follows can be
-   read straight from reader->next. */
-static void alignReaderToByte(BitReader *reader)
-{
-    reader->next -= reader->bitCount / 8;
-    reader->bits = 0;
-    reader->bitCount = 0;
-}
-
-/* ------------------------------------------------------------------------ */
-/* Huffman decoding tables                                                  */
-/* ------------------------------------------------------------------------ */
-
-/* A code of up to FAST_BITS bits is found with one look-up of the next
-   FAST_BITS bits; a longer one by trying each longer length in turn against
-   the canonical code. 2^10 entries cover almost every code in practice and
-   are still cheap to rebuild for every block. */
-#define FAST_BITS 10
-#define FAST_SIZE (1 << FAST_BITS)
-#define MAX_DECODE_SYMBOLS 288 /* the fixed literal/length code has 288, two of them never used */
-
-typedef struct {
-    uint16_t fast[FAST_SIZE];               /* by the next FAST_BITS bits: symbol << 4 | length, 0 if longer */
-    uint16_t count[MAX_CODE_BITS + 1];      /* how many codes have each length */
-    uint16_t firstCode[MAX_CODE_BITS + 1];  /* the numerically first code of each length */
-    uint16_t firstIndex[MAX_CODE_BITS + 1]; /* where that code's symbol is in symbols */
-    uint16_t symbols[MAX_DECODE_SYMBOLS];   /* every coded symbol, in code order */
-} HuffmanDecoder;
-
-/* A code that leaves part of the code space unused is accepted only where
-   zlib, which wrote most of the world's PNGs, accepts one: a literal/length
-   or distance code with a single one-bit code, or a distance code with no
-   codes at all (a block without matches). Every other gap means damage. */
-enum { CODE_MUST_BE_COMPLETE, CODE_MAY_BE_SPARSE };
-
-#define SYMBOL_INVALID (-1)  /* the next bits are no code's */
-#define SYMBOL_PAST_END (-2) /* the data ends inside a code */
-
-static int countCodeLengths(HuffmanDecoder *decoder, const unsigned char *lengths, int symbolCount, int rule,
-                            const char *name, DecodeError *error)
-{
-    int symbol, bits, total = 0;
-    long unusedCodes = 1; /* codes of the current length not yet taken, nor begun by a shorter code */
-
-    memset(decoder->count, 0, sizeof decoder->count);
-    for (symbol = 0; symbol < symbolCount; symbol++)
-        decoder->count[lengths[symbol]]++;
-    decoder->count[0] = 0;
-    for (bits = 1; bits <= MAX_CODE_BITS; bits++) {
-        unusedCodes = 2 * unusedCodes - decoder->count[bits];
-        if (unusedCodes < 0)
-            return refuse(error, "the %s code is over-subscribed (its lengths do not form a prefix code)", name);
-        total += decoder->count[bits];
-    }
-    if (unusedCodes > 0 && !(rule == CODE_MAY_BE_SPARSE && (total == 0 || (total == 1 && decoder->count[1] == 1))))
-        return refuse(error, "the %s code is incomplete", name);
-    return 0;
-}
-
-/* Every FAST_BITS-bit window that begins with this code (as read: first bit lowest) leads to the symbol. */
-static void addFastEntry(HuffmanDecoder *decoder, int symbol, int length, unsigned code)
-{
-    unsigned window;
-
-    for (window = reverseBits(code, length); window < FAST_SIZE; window += 1u << length)
-        decoder->fast[window] = (uint16_t)(symbol << 4 | length);
-}
-
-/* Builds the decoder of the canonical code with these lengths (0 for an unused symbol; none over
-   MAX_CODE_BITS). Returns 0, or -1 if the lengths are not a code that rule accepts. */
-static int buildHuffmanDecoder(HuffmanDecoder *decoder, const unsigned char *lengths, int symbolCount, int rule,
-                               const char *name, DecodeError *error)
-{
-    uint16_t nextIndex[MAX_CODE_BITS + 1];
-    unsigned code = 0, index = 0;
-    int bits, symbol;
-
-    if (countCodeLengths(decoder, lengths, symbolCount, rule, name, error) != 0)
-        return -1;
-    for (bits = 1; bits <= MAX_CODE_BITS; bits++) {
-        decoder->firstCode[bits] = (uint16_t)code;
-        decoder->firstIndex[bits] = nextIndex[bits] = (uint16_t)index;
-        code = (code + decoder->count[bits]) << 1;
-        index += decoder->count[bits];
-    }
-    memset(decoder->fast, 0, sizeof decoder->fast);
-    for (symbol = 0; symbol < symbolCount; symbol++) {
-        int length = lengths[symbol];
-        if (length > 0) {
-            unsigned position = nextIndex[length]++;
-            unsigned symbolCode = decoder->firstCode[length] + (position - decoder->firstIndex[length]);
-            decoder->symbols[position] = (uint16_t)symbol;
-            if (length <= FAST_BITS)
-                addFastEntry(decoder, symbol, length, symbolCode);
-        }
-    }
-    return 0;
-}
-
-/* The reason a SYMBOL_PAST_END or SYMBOL_INVALID came back. */
-static int refuseBadSymbol(DecodeError *error, int symbol, const char *name)
-{
-    if (symbol == SYMBOL_PAST_END)
-        return refuseEarlyEnd(error);
-    return refuse(error, "invalid %s code in the compressed image data", name);
-}
-
-/* Returns the next symbol, SYMBOL_INVALID, or SYMBOL_PAST_END. */
-static int decodeSymbol(BitReader *reader, const HuffmanDecoder *decoder)
-{
-    unsigned window = peekBits(reader, MAX_CODE_BITS);
-    unsigned entry = decoder->fast[window & (FAST_SIZE - 1)], code;
-    int bits;
-
-    if (entry != 0)
-        return dropBits(reader, (int)(entry & 15)) == 0 ? (int)(entry >> 4) : SYMBOL_PAST_END;
-    /* no code of FAST_BITS or fewer bits starts the window, so try the longer lengths */
-    code = reverseBits(window, MAX_CODE_BITS); /* first bit highest, as canonical codes are numbered */
-    for (bits = FAST_BITS + 1; bits <= MAX_CODE_BITS; bits++) {
-        unsigned offset = (code >> (MAX_CODE_BITS - bits)) - decoder->firstCode[bits]; /* wraps if below */
-        if (offset < decoder->count[bits]) {
-            int symbol = decoder->symbols[decoder->firstIndex[bits] + offset];
-            return dropBits(reader, bits) == 0 ? symbol : SYMBOL_PAST_END;
-        }
-    }
-    /* the zero bits offered past the end may be what matched no code */
-    return reader->bitCount < MAX_CODE_BITS ? SYMBOL_PAST_END : SYMBOL_INVALID;
-}
-
-/* ------------------------------------------------------------------------ */
-/* Inflating the zlib stream                                                */
-/* ------------------------------------------------------------------------ */
-
-/* The output grows as it is written, up to the size the image header calls
-   for, so a damaged file that claims a huge image costs only as much memory
-   as its data really inflates to. */
-typedef struct {
-    BitReader in;
-    unsigned char *out;
-    size_t length, capacity, limit;
-    DecodeError *error;
-    /* A stream can hold any number of fixed-code blocks, some only ten bits
-       long; building the fixed codes once keeps each of those cheap. */
-    int haveFixedCodes;
-    HuffmanDecoder fixedLiterals, fixedDistances;
-} Inflater;
-
-/* Makes room for count more bytes. Returns 0, or -1 past the limit or when memory runs out. */
-static int makeRoom(Inflater *inflater, size_t count)
-{
-    size_t capacity = inflater->capacity;
-    unsigned char *grown;
-
-    if (count > inflater->limit - inflater->length)
-        return refuse(inflater->error, "the compressed data inflates to more than the %zu bytes the image needs",
-                      inflater->limit);
-    if (count <= capacity - inflater->length)
-        return 0;
-    while (count > capacity - inflater->length)
-        capacity = capacity > inflater->limit / 2 ? inflater->limit : 2 * capacity;
-    grown = realloc(inflater->out, capacity);
-    if (!grown)
-        return runOutOfMemory(inflater->error);
-    inflater->out = grown;
-    inflater->capacity = capacity;
-    return 0;
-}
-
-static int putLiteral(Inflater *inflater, int byte)
-{
-    if (inflater->length == inflater->capacity && makeRoom(inflater, 1) != 0)
-        return -1;
-    inflater->out[inflater->length++] = (unsigned char)byte;
-    return 0;
-}
-
-/* Copies length bytes from distance back. The two may overlap: distance 1
-   repeats one byte length times, since deflate means each byte to be read
-   after the one before it is written. The bytes from `from` on then repeat
-   with period distance, so after `done` bytes (a multiple of distance) the
-   first done + distance of them can be copied in one memcpy without
-   overlapping; the pieces double, and a long run takes a few memcpy calls
-   rather than a loop over every byte, which flat rows are full of. A short
-   match is copied a byte at a time: that is cheaper than calling memcpy. */
-#define SHORT_MATCH 16
-
-static int copyMatch(Inflater *inflater, size_t length, size_t distance)
-{
-    unsigned char *to;
-    const unsigned char *from;
-    size_t done = 0;
-
-    if (distance > inflater->length)
-        return refuse(inflater->error, "invalid distance %zu at byte %zu: it reaches back before the data starts",
-                      distance, inflater->length);
-    if (makeRoom(inflater, length) != 0)
-        return -1;
-    to = inflater->out + inflater->length;
-    from = to - distance;
-    inflater->length += length;
-    if (length <= SHORT_MATCH) {
-        for (; done < length; done++)
-            to[done] = from[done];
-        return 0;
-    }
-    while (done < length) {
-        size_t piece = done + distance < length - done ? done + distance : length - done;
-        memcpy(to + done, from, piece);
-        done += piece;
-    }
-    return 0;
-}
-
-/* A length symbol has been read: reads the rest of the match and copies it. */
-static int inflateMatch(Inflater *inflater, int lengthSymbol, const HuffmanDecoder *distances)
-{
-    int lengthCode = lengthSymbol - FIRST_LENGTH_SYMBOL, distanceCode;
-    unsigned lengthExtra, distanceExtra;
-
-    if (lengthCode >= LENGTH_CODES)
-        return refuse(inflater->error, "invalid length symbol %d in the compressed image data", lengthSymbol);
-    if (readBits(&inflater->in, lengthExtraBits[lengthCode], &lengthExtra) != 0)
-        return refuseEarlyEnd(inflater->error);
-    distanceCode = decodeSymbol(&inflater->in, distances);
-    if (distanceCode < 0)
-        return refuseBadSymbol(inflater->error, distanceCode, "distance");
-    if (distanceCode >= DISTANCE_SYMBOLS)
-        return refuse(inflater->error, "invalid distance symbol %d in the compressed image data", distanceCode);
-    if (readBits(&inflater->in, distanceExtraBits[distanceCode], &distanceExtra) != 0)
-        return refuseEarlyEnd(inflater->error);
-    return copyMatch(inflater, lengthBase[lengthCode] + lengthExtra, distanceBase[distanceCode] + distanceExtra);
-}
-
-/* The symbols of a fixed or dynamic block, up to its end-of-block symbol. */
-static int inflateCodedBlock(Inflater *inflater, const HuffmanDecoder *literals, const HuffmanDecoder *distances)
-{
-    for (;;) {
-        int symbol = decodeSymbol(&inflater->in, literals);
-        if (symbol < 0)
-            return refuseBadSymbol(inflater->error, symbol, "literal/length");
-        if (symbol < END_OF_BLOCK) {
-            if (putLiteral(inflater, symbol) != 0)
-                return -1;
-        } else if (symbol == END_OF_BLOCK) {
-            return 0;
-        } else if (inflateMatch(inflater, symbol, distances) != 0) {
-            return -1;
-        }
-    }
-}
-
-static int inflateStoredBlock(Inflater *inflater)
-{
-    BitReader *in = &inflater->in;
-    size_t length, check;
-
-    alignReaderToByte(in);
-    if (in->end - in->next < 4)
-        return refuseEarlyEnd(inflater->error);
-    length = in->next[0] | (size_t)in->next[1] << 8;
-    check = in->next[2] | (size_t)in->next[3] << 8;
-    if (check != (~length & 0xFFFF))
-        return refuse(inflater->error, "a stored block's length check fails (LEN %zu, NLEN %zu)", length, check);
-    in->next += 4;
-    if (length > (size_t)(in->end - in->next))
-        return refuseEarlyEnd(inflater->error);
-    if (makeRoom(inflater, length) != 0)
-        return -1;
-    memcpy(inflater->out + inflater->length, in->next, length);
-    inflater->length += length;
-    in->next += length;
-    return 0;
-}
-
-/* The fixed codes of RFC 1951 section 3.2.6. The distance code is given all
-   32 of its five-bit codes, which makes it complete; 30 and 31 are refused
-   when they are read, as the two unused literal/length codes are. */
-static int buildFixedCodes(Inflater *inflater)
-{
-    unsigned char lengths[MAX_DECODE_SYMBOLS];
-
-    memset(lengths, 8, 144);
-    memset(lengths + 144, 9, 256 - 144);
-    memset(lengths + 256, 7, 280 - 256);
-    memset(lengths + 280, 8, MAX_DECODE_SYMBOLS - 280);
-    if (buildHuffmanDecoder(&inflater->fixedLiterals, lengths, MAX_DECODE_SYMBOLS, CODE_MUST_BE_COMPLETE,
-                            "fixed literal/length", inflater->error) != 0)
-        return -1;
-    memset(lengths, 5, 32);
-    if (buildHuffmanDecoder(&inflater->fixedDistances, lengths, 32, CODE_MUST_BE_COMPLETE, "fixed distance",
-                            inflater->error) != 0)
-        return -1;
-    inflater->haveFixedCodes = 1;
-    return 0;
-}
-
-static int inflateFixedBlock(Inflater *inflater)
-{
-    if (!inflater->haveFixedCodes && buildFixedCodes(inflater) != 0)
-        return -1;
-    return inflateCodedBlock(inflater, &inflater->fixedLiterals, &inflater->fixedDistances);
-}
-
-/* Reads total code lengths, themselves coded with the code-length code, into lengths. */
-static int readCodeLengths(Inflater *inflater, const HuffmanDecoder *codeLengthCode, unsigned char *lengths,
-                           int total)
-{
-    int i = 0;
-
-    while (i < total) {
-        int symbol = decodeSymbol(&inflater->in, codeLengthCode), value = 0, repeat;
-        unsigned extra;
-
-        if (symbol < 0)
-            return refuseBadSymbol(inflater->error, symbol, "code length");
-        if (symbol < REPEAT_PREVIOUS) {
-            lengths[i++] = (unsigned char)symbol;
-            continue;
-        }
-        if (symbol == REPEAT_PREVIOUS) {
-            if (i == 0)
-                return refuse(inflater->error, "a dynamic block repeats a code length before giving one");
-            value = lengths[i - 1];
-        }
-        if (readBits(&inflater->in, runExtraBits(symbol), &extra) != 0)
-            return refuseEarlyEnd(inflater->error);
-        repeat = (int)extra + (symbol == REPEAT_ZERO_LONG ? 11 : 3);
-        if (repeat > total - i)
-            return refuse(inflater->error, "a dynamic block's code lengths run past the %d it declared", total);
-        memset(lengths + i, value, (size_t)repeat);
-        i += repeat;
-    }
-    return 0;
-}
-
-/* The header of a dynamic block (RFC 1951 section 3.2.7), then its data. */
-static int inflateDynamicBlock(Inflater *inflater)
-{
-    BitReader *in = &inflater->in;
-    unsigned litLenCount, distanceCount, codeLengthCount, i;
-    unsigned char codeLengthLengths[CODE_LENGTH_SYMBOLS] = {0};
-    unsigned char lengths[LITLEN_SYMBOLS + DISTANCE_SYMBOLS];
-    HuffmanDecoder codeLengthCode, literals, distances;
-
-    if (readBits(in, 5, &litLenCount) != 0 || readBits(in, 5, &distanceCount) != 0
-        || readBits(in, 4, &codeLengthCount) != 0)
-        return refuseEarlyEnd(inflater->error);
-    litLenCount += FIRST_LENGTH_SYMBOL;
-    distanceCount += 1;
-    codeLengthCount += 4;
-    if (litLenCount > LITLEN_SYMBOLS || distanceCount > DISTANCE_SYMBOLS)
-        return refuse(inflater->error, "a dynamic block declares %u literal/length and %u distance codes"
-                      " (at most %d and %d)", litLenCount, distanceCount, LITLEN_SYMBOLS, DISTANCE_SYMBOLS);
-    for (i = 0; i < codeLengthCount; i++) {
-        unsigned length;
-        if (readBits(in, 3, &length) != 0)
-            return refuseEarlyEnd(inflater->error);
-        codeLengthLengths[codeLengthOrder[i]] = (unsigned char)length;
-    }
-    if (buildHuffmanDecoder(&codeLengthCode, codeLengthLengths, CODE_LENGTH_SYMBOLS, CODE_MUST_BE_COMPLETE,
-                            "code length", inflater->error) != 0
-        || readCodeLengths(inflater, &codeLengthCode, lengths, (int)(litLenCount + distanceCount)) != 0)
-        return -1;
-    if (lengths[END_OF_BLOCK] == 0)
-        return refuse(inflater->error, "a dynamic block has no end-of-block code");
-    if (buildHuffmanDecoder(&literals, lengths, (int)litLenCount, CODE_MAY_BE_SPARSE, "literal/length",
-                            inflater->error) != 0
-        || buildHuffmanDecoder(&distances, lengths + litLenCount, (int)distanceCount, CODE_MAY_BE_SPARSE, "distance",
-                               inflater->error) != 0)
-        return -1;
-    return inflateCodedBlock(inflater, &literals, &distances);
-}
-
-static int inflateBlocks(Inflater *inflater)
-{
-    unsigned final = 0, type;
-
-    while (!final) {
-        int status;
-        if (readBits(&inflater->in, 1, &final) != 0 || readBits(&inflater->in, 2, &type) != 0)
-            return refuseEarlyEnd(inflater->error);
-        if (type == 0)
-            status = inflateStoredBlock(inflater);
-        else if (type == 1)
-            status = inflateFixedBlock(inflater);
-        else if (type == 2)
-            status = inflateDynamicBlock(inflater);
-        else
-            return refuse(inflater->error, "a deflate block has the reserved block type 3");
-        if (status != 0)
-            return -1;
-    }
-    return 0;
-}
-
-static uint32_t loadBigEndian32(const unsigned char *in)
-{
-    return (uint32_t)in[0] << 24 | (uint32_t)in[1] << 16 | (uint32_t)in[2] << 8 | in[3];
-}
-
-/* The two bytes before the deflate data (RFC 1950 section 2.2). */
-static int checkZlibHeader(const unsigned char *data, size_t size, DecodeError *error)
-{
-    unsigned method, flags;
-
-    if (size < 2)
-        return refuse(error, "the image data is too short to be a zlib stream");
-    method = data[0];
-    flags = data[1];
-    if ((method << 8 | flags) % 31 != 0)
-        return refuse(error, "bad zlib header: its check bits are wrong");
-    if ((method & 15) != 8)
-        return refuse(error, "bad zlib header: compression method %u is not deflate", method & 15);
-    if (method >> 4 > 7)
-        return refuse(error, "bad zlib header: window size code %u is over 7", method >> 4);
-    if (flags & 0x20)
-        return refuse(error, "bad zlib header: it needs a preset dictionary, which PNG does not allow");
-    return 0;
-}
-
-/* After the last block comes the Adler-32 and then nothing: a byte more
-   means the data is not what was written, so it is refused too. */
-static int checkZlibTrailer(Inflater *inflater)
-{
-    BitReader *in = &inflater->in;
-    uint32_t stored, computed;
-
-    alignReaderToByte(in);
-    if (in->end - in->next < 4)
-        return refuse(inflater->error, "the zlib stream ends before its Adler-32 checksum (truncated)");
-    if (in->end - in->next > 4)
-        return refuse(inflater->error, "%ld unexpected bytes follow the end of the zlib stream",
-                      (long)(in->end - in->next - 4));
-    stored = loadBigEndian32(in->next);
-    computed = adler32(inflater->out, inflater->length);
-    if (stored != computed)
-        return refuse(inflater->error, "bad Adler-32 checksum: the zlib stream says %08lx, its data gives %08lx",
-                      (unsigned long)stored, (unsigned long)computed);
-    return 0;
-}
-
-/* Where the output buffer starts: a frame's data seldom inflates to more
-   than 16 times its size, and the buffer grows if it does. */
-static size_t initialCapacity(size_t compressedSize, size_t expected)
-{
-    size_t guess = compressedSize < (SIZE_MAX - 65536) / 16 ? 16 * compressedSize + 65536 : SIZE_MAX;
-
-    return guess < expected ? guess : expected;
-}
-
-/* Inflates the zlib stream into *out, a new buffer of exactly expected bytes, which must be what it holds. */
-static int inflateZlib(const unsigned char *data, size_t size, size_t expected, unsigned char **out,
-                       DecodeError *error)
-{
-    Inflater inflater;
-    int status;
-
-    if (checkZlibHeader(data, size, error) != 0)
-        return -1;
-    inflater.in.next = data + 2;
-    inflater.in.end = data + size;
-    inflater.in.bits = 0;
-    inflater.in.bitCount = 0;
-    inflater.length = 0;
-    inflater.limit = expected;
-    inflater.capacity = initialCapacity(size, expected);
-    inflater.out = malloc(inflater.capacity);
-    inflater.error = error;
-    inflater.haveFixedCodes = 0;
-    if (!inflater.out)
-        return runOutOfMemory(error);
-    status = inflateBlocks(&inflater) == 0 && checkZlibTrailer(&inflater) == 0 ? 0 : -1;
-    if (status == 0 && inflater.length < expected)
-        status = refuse(error, "the image data is too short: %zu bytes, where the image needs %zu", inflater.length,
-                        expected);
-    if (status != 0) {
-        free(inflater.out);
-        return -1;
-    }
-    *out = inflater.out;
-    return 0;
-}
-
-/* ------------------------------------------------------------------------ */
-/* Undoing the row filters                                                  */
-/* ------------------------------------------------------------------------ */
-
-/* Undoes one row's filter in place. prior is the row above, already
-   unfiltered (zeros above the first row); a pixel left of the row's start
-   counts as zero, so the first pixel's bytes are handled on their own. */
-static void undoFilter(int type, unsigned char *restrict row, const unsigned char *restrict prior, size_t count,
-                       size_t bytesPerPixel)
-{
-    size_t i;
-
-    switch (type) {
-    case FILTER_NONE:
-        break;
-    case FILTER_SUB:
-        for (i = bytesPerPixel; i < count; i++)
-            row[i] = (unsigned char)(row[i] + row[i - bytesPerPixel]);
-        break;
-    case FILTER_UP:
-        for (i = 0; i < count; i++)
-            row[i] = (unsigned char)(row[i] + prior[i]);
-        break;
-    case FILTER_AVERAGE:
-        for (i = 0; i < bytesPerPixel; i++)
-            row[i] = (unsigned char)(row[i] + (prior[i] >> 1));
-        for (; i < count; i++)
-            row[i] = (unsigned char)(row[i] + ((row[i - bytesPerPixel] + prior[i]) >> 1));
-        break;
-    default: /* Paeth, whose predictor is prior[i] when left and upper left are zero */
-        for (i = 0; i < bytesPerPixel; i++)
-            row[i] = (unsigned char)(row[i] + prior[i]);
-        for (; i < count; i++) {
-            unsigned char predicted = paethPredictor(row[i - bytesPerPixel], prior[i], prior[i - bytesPerPixel]);
-            row[i] = (unsigned char)(row[i] + predicted);
-        }
-        break;
-    }
-}
-
-enum { COLOUR_GREY = 0, COLOUR_RGB = 2, COLOUR_PALETTE = 3, COLOUR_GREY_ALPHA = 4, COLOUR_RGBA = 6 };
-
-/* What the chunks say: the image header, and the zlib stream the IDAT chunks carry between them. */
-typedef struct {
-    uint32_t width, height;
-    int colourType, channels;
-    const unsigned char *stream; /* the zlib stream: in the file itself while there is one IDAT, else in joined */
-    size_t streamLength;
-    ByteBuffer joined;
-} PngContents;
-
-/* The bytes of one row's samples, after its filter type byte. */
-static size_t rowBytesOf(const PngContents *png)
-{
-    return (size_t)png->width * (size_t)png->channels;
-}
-
-/* The inflated data: every row is its filter type byte and then its samples. */
-static size_t scanlineBytesOf(const PngContents *png)
-{
-    return (size_t)png->height * (1 + rowBytesOf(png));
-}
-
-static int undoFilters(unsigned char *scanlines, const PngContents *png, DecodeError *error)
-{
-    size_t rowBytes = rowBytesOf(png);
-    unsigned char *zeros = calloc(rowBytes, 1); /* the row above the first */
-    const unsigned char *prior = zeros;
-    uint32_t y;
-
-    if (!zeros)
-        return runOutOfMemory(error);
-    for (y = 0; y < png->height; y++) {
-        unsigned char *row = scanlines + (size_t)y * (1 + rowBytes);
-        if (row[0] >= FILTER_COUNT) {
-            free(zeros);
-            return refuse(error, "row %lu has filter type %d, but only types 0 to 4 exist", (unsigned long)y,
-                          row[0]);
-        }
-        undoFilter(row[0], row + 1, prior, rowBytes, (size_t)png->channels);
-        prior = row + 1;
-    }
-    free(zeros);
-    return 0;
-}
-
-/* ------------------------------------------------------------------------ */
-/* From samples to ABGR pixels                                              */
-/* ------------------------------------------------------------------------ */
-
-static uint32_t abgrOf(unsigned red, unsigned green, unsigned blue, unsigned alpha)
-{
-    return (uint32_t)alpha << 24 | (uint32_t)blue << 16 | (uint32_t)green << 8 | red;
-}
-
-static void convertRow(const unsigned char *in, uint32_t width, int colourType, uint32_t *out)
-{
-    uint32_t x;
-
-    switch (colourType) {
-    case COLOUR_GREY:
-        for (x = 0; x < width; x++, in++)
-            out[x] = abgrOf(in[0], in[0], in[0], 0xFF);
-        break;
-    case COLOUR_GREY_ALPHA:
-        for (x = 0; x < width; x++, in += 2)
-            out[x] = abgrOf(in[0], in[0], in[0], in[1]);
-        break;
-    case COLOUR_RGB:
-        for (x = 0; x < width; x++, in += 3)
-            out[x] = abgrOf(in[0], in[1], in[2], 0xFF);
-        break;
-    default:
-        for (x = 0; x < width; x++, in += 4)
-            out[x] = abgrOf(in[0], in[1], in[2], in[3]);
-        break;
-    }
-}
-
-/* The pixels of the unfiltered scanlines, in a new array; NULL if memory runs out. */
-static uint32_t *convertToAbgr(const unsigned char *scanlines, const PngContents *png, DecodeError *error)
-{
-    size_t rowBytes = rowBytesOf(png);
-    uint32_t *pixels = malloc((size_t)png->width * (size_t)png->height * sizeof *pixels);
-    uint32_t y;
-
-    if (!pixels) {
-        runOutOfMemory(error);
-        return NULL;
-    }
-    for (y = 0; y < png->height; y++)
-        convertRow(scanlines + (size_t)y * (1 + rowBytes) + 1, png->width, png->colourType,
-                   pixels + (size_t)y * png->width);
-    return pixels;
-}
-
-/* ------------------------------------------------------------------------ */
-/* Reading the chunks                                                       */
-/* ------------------------------------------------------------------------ */
-
-/* Decoding is refused beyond these, before any memory is set aside for the image. */
-#define MAX_DECODE_SIDE 16384u
-#define MAX_DECODE_PIXELS (64u << 20)
-#define MAX_CHUNK_LENGTH 0x7FFFFFFFu /* the PNG specification's limit */
-
-typedef struct {
-    uint32_t length;
-    char type[5]; /* four letters and a terminating zero */
-    const unsigned char *data;
-} Chunk;
-
-/* Where the reader is in the file's sequence of chunks. */
-typedef struct {
-    int chunksRead;
-    int idatState; /* IDAT_NOT_YET, IDAT_RUNNING or IDAT_OVER: IDAT chunks must come one after another */
-    int sawEnd;
-} ChunkOrder;
-
-enum { IDAT_NOT_YET, IDAT_RUNNING, IDAT_OVER };
-
-/* Chunk types are four ASCII letters; checking keeps garbage out of messages. */
-static int isChunkType(const unsigned char *type)
-{
-    int i;
-
-    for (i = 0; i < 4; i++)
-        if (!((type[i] >= 'A' && type[i] <= 'Z') || (type[i] >= 'a' && type[i] <= 'z')))
-            return 0;
-    return 1;
-}
-
-/* A lowercase first letter marks a chunk a decoder may skip without understanding it. */
-static int isAncillary(const Chunk *chunk)
-{
-    return chunk->type[0] >= 'a';
-}
-
-static int isChunkNamed(const Chunk *chunk, const char *type)
-{
-    return memcmp(chunk->type, type, 4) == 0;
-}
-
-/* Reads the chunk at *offset and moves past it. Returns 0, or -1 if it is cut short, misnamed or fails its CRC. */
-static int readChunk(const unsigned char *file, size_t size, size_t *offset, const uint32_t crcTable[256],
-                     Chunk *chunk, DecodeError *error)
-{
-    const unsigned char *at = file + *offset;
-    size_t left = size - *offset;
-    uint32_t crc;
-
-    if (left < 12)
-        return refuse(error, "the file is truncated in the middle of a chunk header at byte %zu", *offset);
-    if (!isChunkType(at + 4))
-        return refuse(error, "the chunk at byte %zu has an invalid type (not four letters)", *offset);
-    chunk->length = loadBigEndian32(at);
-    memcpy(chunk->type, at + 4, 4);
-    chunk->type[4] = '\0';
-    if (chunk->length > MAX_CHUNK_LENGTH)
-        return refuse(error, "the %s chunk claims %lu bytes, more than a PNG chunk may hold", chunk->type,
-                      (unsigned long)chunk->length);
-    if (chunk->length > left - 12)
-        return refuse(error, "the file is truncated inside the %s chunk", chunk->type);
-    chunk->data = at + 8;
-    crc = updateCrc(crcTable, 0xFFFFFFFFu, at + 4, 4 + (size_t)chunk->length) ^ 0xFFFFFFFFu;
-    if (crc != loadBigEndian32(chunk->data + chunk->length))
-        return refuse(error, "bad CRC in the %s chunk (the file is damaged)", chunk->type);
-    *offset += 12 + (size_t)chunk->length;
-    return 0;
-}
-
-static int channelsOf(int colourType)
-{
-    return colourType == COLOUR_GREY ? 1 : colourType == COLOUR_GREY_ALPHA ? 2 : colourType == COLOUR_RGB ? 3 : 4;
-}
-
-static int readColourFormat(const unsigned char *header, PngContents *png, DecodeError *error)
-{
-    int depth = header[8], colourType = header[9];
-
-    if (colourType == COLOUR_PALETTE)
-        return refuse(error, "palette images are not supported (colour type 3); save it as RGB or RGBA");
-    if (colourType != COLOUR_GREY && colourType != COLOUR_RGB && colourType != COLOUR_GREY_ALPHA
-        && colourType != COLOUR_RGBA)
-        return refuse(error, "invalid colour type %d", colourType);
-    if (depth != 8)
-        return refuse(error, "bit depth %d is not supported: only 8-bit images are", depth);
-    png->colourType = colourType;
-    png->channels = channelsOf(colourType);
-    return 0;
-}
-
-static int readHeader(const Chunk *chunk, PngContents *png, DecodeError *error)
-{
-    const unsigned char *header = chunk->data;
-    uint32_t width, height;
-
-    if (chunk->length != 13)
-        return refuse(error, "the IHDR chunk is %lu bytes long, not 13", (unsigned long)chunk->length);
-    width = loadBigEndian32(header);
-    height = loadBigEndian32(header + 4);
-    if (width == 0 || height == 0)
-        return refuse(error, "the image is %lu x %lu: zero width or height", (unsigned long)width,
-                      (unsigned long)height);
-    if (width > MAX_DECODE_SIDE || height > MAX_DECODE_SIDE || (uint64_t)width * height > MAX_DECODE_PIXELS)
-        return refuse(error, "the image is %lu x %lu, too large: at most %u x %u and %u Mi pixels are decoded",
-                      (unsigned long)width, (unsigned long)height, MAX_DECODE_SIDE, MAX_DECODE_SIDE,
-                      MAX_DECODE_PIXELS >> 20);
-    if (readColourFormat(header, png, error) != 0)
-        return -1;
-    if (header[10] != 0)
-        return refuse(error, "unknown compression method %d in IHDR", header[10]);
-    if (header[11] != 0)
-        return refuse(error, "unknown filter method %d in IHDR", header[11]);
-    if (header[12] == 1)
-        return refuse(error, "interlaced images are not supported; save it without interlacing");
-    if (header[12] != 0)
-        return refuse(error, "unknown interlace method %d in IHDR", header[12]);
-    png->width = width;
-    png->height = height;
-    return 0;
-}
-
-/* Most files hold their stream in one IDAT chunk, which is used where it
-   lies; only a stream split over several is copied, to join its pieces. */
-static int addStreamPiece(PngContents *png, const Chunk *chunk, DecodeError *error)
-{
-    if (!png->stream) {
-        png->stream = chunk->data;
-        png->streamLength = chunk->length;
-        return 0;
-    }
-    if (png->joined.length == 0)
-        appendBytes(&png->joined, png->stream, png->streamLength);
-    appendBytes(&png->joined, chunk->data, chunk->length);
-    if (png->joined.failed)
-        return runOutOfMemory(error);
-    png->stream = png->joined.bytes;
-    png->streamLength = png->joined.length;
-    return 0;
-}
-
-/* Acts on one chunk, in its place in the order. */
-static int takeChunk(const Chunk *chunk, ChunkOrder *order, PngContents *png, DecodeError *error)
-{
-    int isData = isChunkNamed(chunk, "IDAT");
-
-    if (order->chunksRead++ == 0 && !isChunkNamed(chunk, "IHDR"))
-        return refuse(error, "the first chunk is %s, not IHDR: the image header is missing", chunk->type);
-    if (order->idatState == IDAT_RUNNING && !isData)
-        order->idatState = IDAT_OVER;
-    if (isChunkNamed(chunk, "IHDR")) {
-        if (order->chunksRead > 1)
-            return refuse(error, "the file has a second IHDR chunk");
-        return readHeader(chunk, png, error);
-    }
-    if (isData) {
-        if (order->idatState == IDAT_OVER)
-            return refuse(error, "the IDAT chunks are not consecutive");
-        order->idatState = IDAT_RUNNING;
-        return addStreamPiece(png, chunk, error);
-    }
-    if (isChunkNamed(chunk, "IEND")) {
-        order->sawEnd = 1;
-        return order->idatState == IDAT_NOT_YET ? refuse(error, "the file has no IDAT chunk: no image data") : 0;
-    }
-    /* A truecolour image may suggest a palette for screens with few colours; it can be ignored. */
-    if (isChunkNamed(chunk, "PLTE"))
-        return png->channels >= 3 ? 0 : refuse(error, "a greyscale image has a PLTE chunk");
-    if (!isAncillary(chunk))
-        return refuse(error, "unknown critical chunk %s", chunk->type);
-    return 0; /* tEXt, gAMA, pHYs and the like: nothing in them changes the pixels here */
-}
-
-/* Checks the signature and reads every chunk up to IEND; anything after IEND is ignored. */
-static int readChunks(const unsigned char *file, size_t size, PngContents *png, DecodeError *error)
-{
-    uint32_t crcTable[256];
-    ChunkOrder order = {0, IDAT_NOT_YET, 0};
-    size_t offset = sizeof pngSignature;
-
-    if (size < sizeof pngSignature || memcmp(file, pngSignature, sizeof pngSignature) != 0)
-        return refuse(error, "not a PNG file (bad signature)");
-    buildCrcTable(crcTable);
-    while (!order.sawEnd) {
-        Chunk chunk;
-        if (offset == size)
-            return refuse(error, "the file ends without an IEND chunk (truncated)");
-        if (readChunk(file, size, &offset, crcTable, &chunk, error) != 0
-            || takeChunk(&chunk, &order, png, error) != 0)
-            return -1;
-    }
-    return 0;
-}
-
-/* ------------------------------------------------------------------------ */
-/* Decoding and reading files                                               */
-/* ------------------------------------------------------------------------ */
-
-static void clearSize(int *width, int *height)
-{
-    if (width)
-        *width = 0;
-    if (height)
-        *height = 0;
-}
-
-uint32_t *pngDecode(const unsigned char *data, size_t size, int *width, int *height, char *error, size_t errorSize)
-{
-    DecodeError why;
-    PngContents png;
-    unsigned char *scanlines = NULL;
-    uint32_t *pixels = NULL;
-
-    why.text = error;
-    why.size = error ? errorSize : 0;
-    why.number = 0;
-    if (why.size > 0)
-        error[0] = '\0';
-    memset(&png, 0, sizeof png);
-    if (!data || !width || !height)
-        refuse(&why, "pngDecode was given a NULL pointer for its data, width or height");
-    else if (readChunks(data, size, &png, &why) == 0
-             && inflateZlib(png.stream, png.streamLength, scanlineBytesOf(&png), &scanlines, &why) == 0
-             && undoFilters(scanlines, &png, &why) == 0)
-        pixels = convertToAbgr(scanlines, &png, &why);
-    free(scanlines);
-    free(png.joined.bytes);
-    if (!pixels) {
-        clearSize(width, height);
-        errno = why.number != 0 ? why.number : EINVAL;
-        return NULL;
-    }
-    *width = (int)png.width;
-    *height = (int)png.height;
-    return pixels;
-}
-
-#define READ_PIECE (1u << 16) /* bytes asked of fread at a time: the file's size is not known in advance */
-
-/* Reads the whole file into *contents (a fresh buffer the caller frees). Returns 0 or an errno value. */
-static int readWholeFile(const char *path, ByteBuffer *contents)
-{
-    FILE *file;
-    int error = 0;
-
-    errno = 0;
-    file = fopen(path, "rb");
-    if (!file)
-        return errnoOr(EIO);
-    for (;;) {
-        size_t got;
-        if (!reserveBytes(contents, READ_PIECE)) {
-            error = ENOMEM;
-            break;
-        }
-        errno = 0;
-        got = fread(contents->bytes + contents->length, 1, READ_PIECE, file);
-        contents->length += got;
-        if (got < READ_PIECE) {
-            if (ferror(file))
-                error = errnoOr(EIO);
-            break;
-        }
-    }
-    fclose(file);
-    return error;
-}
-
-uint32_t *pngRead(const char *path, int *width, int *height, char *error, size_t errorSize)
-{
-    ByteBuffer contents = {NULL, 0, 0, 0};
-    uint32_t *pixels;
-    int failure;
-
-    failure = path ? readWholeFile(path, &contents) : EINVAL;
-    if (failure != 0) {
-        free(contents.bytes);
-        clearSize(width, height);
-        if (error && errorSize > 0)
-            snprintf(error, errorSize, "cannot read %s: %s", path ? path : "(no path)", strerror(failure));
-        errno = failure;
-        return NULL;
-    }
-    pixels = pngDecode(contents.bytes, contents.length, width, height, error, errorSize);
-    failure = errno; /* free may not change it, but C does not promise so */
-    free(contents.bytes);
-    errno = failure;
-    return pixels;
 }
