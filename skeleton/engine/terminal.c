@@ -64,14 +64,17 @@ static int fitToTerminal(Viewer *viewer)
     return failed;
 }
 
-/* Acts on what the keys just read asked the viewer for: the next view, a redraw. */
-static void takeKeyRequests(Viewer *viewer)
+/* Acts on what the keys just read asked the viewer for: the next view (laid out anew, since each
+   view has its own shape), a redraw. Returns 0, or -1 out of memory. */
+static int takeKeyRequests(Viewer *viewer)
 {
+    int viewChanged = viewer->keys.viewPresses > 0;
     for (; viewer->keys.viewPresses > 0; viewer->keys.viewPresses--)
         viewer->view = nextView(viewer->view);
-    if (viewer->keys.redrawWanted)
+    if (viewer->keys.redrawWanted || viewChanged)
         viewer->redrawWanted = 1;
     viewer->keys.redrawWanted = 0;
+    return viewChanged ? fitToTerminal(viewer) : 0;
 }
 
 /* ---- The frame loop ---- */
@@ -189,7 +192,8 @@ static int waitForInput(Viewer *viewer, double now)
         return fail(viewer, "the terminal has gone");
     }
     giveUpOnStaleSequence(&viewer->keys, now);
-    takeKeyRequests(viewer);
+    if (takeKeyRequests(viewer) != 0)
+        return fail(viewer, "out of memory");
     return 0;
 }
 
