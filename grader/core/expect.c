@@ -186,6 +186,38 @@ void midpoints(const Interval *intervals, int count, double *values)
     }
 }
 
+static int allNaN(const double *values, int count)
+{
+    for (int i = 0; i < count; i++)
+        if (!isnan(values[i]))
+            return 0;
+    return count > 0;
+}
+
+const char *unsetGlobalHint(Aspect aspect, const double *values, int focus)
+{
+    switch (aspect) {
+    case ASPECT_RAYS:
+        return allNaN(values + 2 * focus, 2) ? "this ray was not set: rays[] holds NaN before the call, and "
+                                               "initializeRayDirections must set rays[n].vec for every n from 0 "
+                                               "to VIEWPLANE_LENGTH - 1 (or it computed NaN)" : NULL;
+    case ASPECT_RAYS_Z:
+        return allNaN(values + focus, 1) ? "this ray was not set: rays[] holds NaN before the call, and "
+                                           "initializeRayDirections must set rays[n].vec for every n" : NULL;
+    case ASPECT_VIEWPLANE_DISTANCE:
+        return allNaN(values, 1) ? "distFromViewplane was not set: it holds NaN before the call, and "
+                                   "setupRaycaster must set it (or it computed NaN)" : NULL;
+    case ASPECT_CLOCKWISE:
+        return allNaN(values, 9) ? "clockwiseRotation was not filled: it holds NaN before the call, and "
+                                   "setupRaycaster must fill it" : NULL;
+    case ASPECT_COUNTER_CLOCKWISE:
+        return allNaN(values, 9) ? "counterClockwiseRotation was not filled: it holds NaN before the call, and "
+                                   "setupRaycaster must fill it" : NULL;
+    default:
+        return NULL;
+    }
+}
+
 int firstMisfit(Aspect aspect, const Interval *intervals, const double *values)
 {
     int group = ASPECTS[aspect].groupSize;

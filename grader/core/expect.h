@@ -88,6 +88,13 @@ void describeValues(Aspect aspect, const double *values, int focus, char *text, 
 void describeExpected(Aspect aspect, const Interval *intervals, int focus, char *text, size_t size);
 void midpoints(const Interval *intervals, int count, double *values);
 
+/*
+ * When what an aspect shows at focus is all NaN and the probe fills that
+ * global with NaN before the call (rays[], and the globals of setupRaycaster's
+ * cases), the hint that the function never set it; NULL otherwise.
+ */
+const char *unsetGlobalHint(Aspect aspect, const double *values, int focus);
+
 /* The first index where values leave the intervals, grouped as the aspect displays them. */
 int firstMisfit(Aspect aspect, const Interval *intervals, const double *values);
 

@@ -56,27 +56,45 @@ static const char *const PROVIDED_NAMES[] = {
     "distortion", "texturesOn", "COLORS", "TEXTURES",
 };
 
+/*
+ * The student functions that the reference's version of each function calls,
+ * in report order. tests/suites/prerequisites.sh reads the calls out of the
+ * compiled reference and fails when this table differs from them.
+ */
+typedef struct {
+    int count;
+    FunctionId functions[4];
+} Prerequisites;
+
+static const Prerequisites PREREQUISITES[FUNCTION_COUNT] = {
+    [FN_NORMALIZE] = {1, {FN_SCALE}},
+    [FN_PROJECTION] = {2, {FN_SCALE, FN_DOT}},
+    [FN_RECIPROCAL] = {2, {FN_SCALE, FN_DOT}},
+    [FN_ROTATE] = {1, {FN_MATRIX_VECTOR}},
+    [FN_RAY_DIRECTIONS] = {3, {FN_SUBTRACT, FN_SCALE, FN_NORMALIZE}},
+    [FN_INITIAL_VERTICAL] = {1, {FN_RECIPROCAL}},
+    [FN_INITIAL_HORIZONTAL] = {1, {FN_RECIPROCAL}},
+    [FN_VERTICAL_STEP] = {1, {FN_RECIPROCAL}},
+    [FN_HORIZONTAL_STEP] = {1, {FN_RECIPROCAL}},
+    [FN_RAYCAST] = {4, {FN_INITIAL_VERTICAL, FN_INITIAL_HORIZONTAL, FN_VERTICAL_STEP, FN_HORIZONTAL_STEP}},
+};
+
 int functionPrerequisites(FunctionId function, FunctionId *prerequisites, int capacity)
 {
-    static const FunctionId rayDirections[] = {FN_SUBTRACT, FN_SCALE, FN_NORMALIZE};
-    static const FunctionId steps[] = {FN_RECIPROCAL};
-    static const FunctionId cast[] = {FN_INITIAL_VERTICAL, FN_INITIAL_HORIZONTAL, FN_VERTICAL_STEP,
-                                      FN_HORIZONTAL_STEP};
-    static const FunctionId rotate[] = {FN_MATRIX_VECTOR};
-    const FunctionId *list = NULL;
-    int count = 0;
-    switch (function) {
-    case FN_ROTATE: list = rotate, count = 1; break;
-    case FN_RAY_DIRECTIONS: list = rayDirections, count = 3; break;
-    case FN_INITIAL_VERTICAL: case FN_INITIAL_HORIZONTAL: case FN_VERTICAL_STEP: case FN_HORIZONTAL_STEP:
-        list = steps, count = 1;
-        break;
-    case FN_RAYCAST: list = cast, count = 4; break;
-    default: break;
-    }
-    for (int i = 0; i < count && i < capacity; i++)
-        prerequisites[i] = list[i];
-    return count < capacity ? count : capacity;
+    const Prerequisites *list = &PREREQUISITES[function];
+    int count = list->count < capacity ? list->count : capacity;
+    for (int i = 0; i < count; i++)
+        prerequisites[i] = list->functions[i];
+    return count;
+}
+
+int functionLeansOn(FunctionId function, FunctionId other)
+{
+    const Prerequisites *list = &PREREQUISITES[function];
+    for (int i = 0; i < list->count; i++)
+        if (list->functions[i] == other || functionLeansOn(list->functions[i], other))
+            return 1;
+    return 0;
 }
 
 int findStudentFunction(const char *name)

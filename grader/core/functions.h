@@ -61,11 +61,15 @@ int findStudentFunction(const char *name);
 int findStage(const char *id);
 
 /*
- * The student functions a solution normally calls from this one (the handout's
- * way). The self-check, where a stage runs on the student's own earlier work,
- * uses them to say "fix linalg first" rather than pile up failures.
+ * The student functions the reference's version of this one calls (a solution
+ * written the handout's way calls the same). The self-check, where a stage runs
+ * on the student's own earlier work, uses them to say "fix linalg first" rather
+ * than pile up failures. Fills up to capacity of them; returns how many.
  */
 int functionPrerequisites(FunctionId function, FunctionId *prerequisites, int capacity);
+
+/* TRUE when function calls other, directly or through its other prerequisites. */
+int functionLeansOn(FunctionId function, FunctionId other);
 
 /* TRUE for the names of the functions and globals the engine provides (never graded). */
 int isProvidedName(const char *name);

@@ -21,17 +21,27 @@ double roundMarks(double marks)
     return round(marks * 100) / 100;
 }
 
-/* "expected A (or B, or C: more than one answer is right here)". */
+/*
+ * "expected A (or B, or C: more than one answer is right here)". Answers that
+ * differ by less than they are shown to (hits a hair apart) are shown once.
+ */
 static void describeAccepted(const Check *check, const Expectation *expect, int focus, Text *text)
 {
-    char words[600];
+    char shown[MAX_ACCEPTED][600];
+    int distinct = 0;
     for (int i = 0; i < expect->accepted; i++) {
-        describeExpected(check->aspect, expect->answers[i], focus, words, sizeof words);
-        textPrintf(text, "%s%s", i == 0 ? "" : i == 1 ? " (or " : ", or ", words);
+        describeExpected(check->aspect, expect->answers[i], focus, shown[distinct], sizeof shown[distinct]);
+        int repeated = 0;
+        for (int k = 0; k < distinct; k++)
+            repeated |= strcmp(shown[k], shown[distinct]) == 0;
+        if (!repeated) {
+            textPrintf(text, "%s%s", distinct == 0 ? "" : distinct == 1 ? " (or " : ", or ", shown[distinct]);
+            distinct++;
+        }
     }
-    if (expect->accepted > 1 && (check->aspect == ASPECT_HIT || check->aspect == ASPECT_HIT_TYPE))
+    if (distinct > 1 && (check->aspect == ASPECT_HIT || check->aspect == ASPECT_HIT_TYPE))
         textAppend(text, ": the ray passes so close to a corner or an edge that each is right)");
-    else if (expect->accepted > 1)
+    else if (distinct > 1)
         textAppend(text, ": each is right here)");
 }
 
@@ -127,11 +137,17 @@ static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckRes
         if (verdicts[i].failed && (!hint || fitsHint(&verdicts[i], hint)))
             shown = i;
     const CaseOutcome *outcome = &outcomes[shown];
+    const TestCase *test = &check->cases[shown];
+    if (outcome->status == CASE_ANSWERED) {
+        observe(check->aspect, &test->input, &outcome->result, outcome->rays, values);
+        /* A global left as the probe filled it says more than the check's general advice. */
+        int focus = test->expect.accepted ? firstMisfit(check->aspect, test->expect.answers[0], values) : 0;
+        if (!hint)
+            hint = unsetGlobalHint(check->aspect, values, focus);
+    }
     /* Skipped cases say why themselves; a crash or a wrong answer gets the check's own advice. */
     if (!hint && outcome->status != CASE_NOT_RUN)
         hint = check->hint;
-    if (outcome->status == CASE_ANSWERED)
-        observe(check->aspect, &check->cases[shown].input, &outcome->result, outcome->rays, values);
     result->hint = hint;
     result->message = describeFailure(check, &check->cases[shown], outcome, values, hint, arena);
     if (result->total > 1 && fits && fits < failures)
@@ -261,6 +277,52 @@ static SubmissionStatus decideStatus(const GradeResult *result)
     return crashes ? STATUS_CRASHED : STATUS_GRADED;
 }
 
+/* TRUE when the stage is graded: every stage, or the one --stage asked for. */
+static int stageAsked(const GradeOptions *options, int stage)
+{
+    return options->onlyStage < 0 || options->onlyStage == stage;
+}
+
+/*
+ * Whether a function's cases run: those of the stage asked for, and in the
+ * self-check (where a stage runs on the student's own earlier functions) the
+ * functions that stage leans on, so that "fix X first" rests on X's own checks
+ * rather than on X not having been run.
+ */
+static int functionNeeded(const GradeOptions *options, FunctionId function)
+{
+    if (stageAsked(options, STUDENT_FUNCTIONS[function].stage))
+        return 1;
+    for (int f = 0; !options->isolated && f < FUNCTION_COUNT; f++)
+        if ((int)STUDENT_FUNCTIONS[f].stage == options->onlyStage && functionLeansOn((FunctionId)f, function))
+            return 1;
+    return 0;
+}
+
+/* Makes a check's result that of a check not run: skipped, no marks, no verdict of its own. */
+static void markNotAsked(CheckResult *check)
+{
+    const Check *definition = check->check;
+    memset(check, 0, sizeof *check);
+    check->check = definition;
+    check->skipped = check->notAsked = 1;
+    check->total = definition->caseCount;
+    check->message = "not run: only another stage was asked for (--stage)";
+}
+
+/* Takes the judged checks of the function's stage; returns whether every check of the function passed. */
+static FunctionVerdict verdictOf(const StageResult *stage, FunctionId function)
+{
+    int any = 0;
+    for (int c = 0; c < stage->checkCount; c++)
+        if (stage->checks[c].check->function == function) {
+            if (!stage->checks[c].passed)
+                return FUNCTION_FAILED;
+            any = 1;
+        }
+    return any ? FUNCTION_PASSED : FUNCTION_NOT_RUN;
+}
+
 int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *options, uint64_t seed,
                     GradeResult *result, Arena *arena, char *error, size_t errorSize)
 {
@@ -283,8 +345,7 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
     }
     const Check **checks = arenaAlloc(arena, sizeof(Check *) * (size_t)(set->count + 1));
     for (int f = 0; f < FUNCTION_COUNT; f++) {
-        StageId stageId = STUDENT_FUNCTIONS[f].stage;
-        StageResult *stage = &result->stages[stageId];
+        StageResult *stage = &result->stages[STUDENT_FUNCTIONS[f].stage];
         int count = 0, total = 0;
         for (int c = 0; c < stage->checkCount; c++)
             if ((int)stage->checks[c].check->function == f) {
@@ -293,29 +354,37 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
             }
         if (count == 0)
             continue;
-        int wanted = options->onlyStage < 0 || options->onlyStage == (int)stageId;
+        int needed = functionNeeded(options, (FunctionId)f);
         CaseOutcome *outcomes = arenaAlloc(arena, sizeof(CaseOutcome) * (size_t)(total + 1));
-        if (wanted && runFunction(options, (FunctionId)f, checks, count, outcomes, result, deadline, arena, error,
+        if (needed && runFunction(options, (FunctionId)f, checks, count, outcomes, result, deadline, arena, error,
                                   errorSize) != 0)
             return -1;
         for (int c = 0, at = 0; c < stage->checkCount; c++) {
             CheckResult *check = &stage->checks[c];
             if ((int)check->check->function != f)
                 continue;
-            if (wanted) {
+            if (needed)
                 judgeCheck(check->check, outcomes + at, check, arena);
-            } else {
-                check->skipped = 1;
-                check->total = check->check->caseCount;
-                check->message = "not run: only another stage was asked for (--stage)";
-            }
+            else
+                markNotAsked(check);
             at += check->check->caseCount;
         }
     }
+    for (int s = 0; s < STAGE_COUNT; s++)
+        applyDependencies(&result->stages[s], arena);
+    for (int f = 0; f < FUNCTION_COUNT; f++) {
+        StageId stageId = STUDENT_FUNCTIONS[f].stage;
+        StageResult *stage = &result->stages[stageId];
+        result->verdicts[f] = functionNeeded(options, (FunctionId)f) ? verdictOf(stage, (FunctionId)f)
+                                                                      : FUNCTION_NOT_RUN;
+        /* A function run only for the stage asked for keeps its verdict, not its marks or its report. */
+        for (int c = 0; !stageAsked(options, stageId) && c < stage->checkCount; c++)
+            if (stage->checks[c].check->function == (FunctionId)f)
+                markNotAsked(&stage->checks[c]);
+    }
     for (int s = 0; s < STAGE_COUNT; s++) {
         StageResult *stage = &result->stages[s];
-        applyDependencies(stage, arena);
-        shareMarks(options->scheme, stage, options->scheme->stageMarks[s]);
+        shareMarks(options->scheme, stage, stageAsked(options, s) ? options->scheme->stageMarks[s] : 0);
         stage->passed = stage->checkCount > 0;
         for (int c = 0; c < stage->checkCount; c++)
             stage->passed &= stage->checks[c].passed;

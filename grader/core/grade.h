@@ -22,7 +22,9 @@ typedef struct {
     const char *probePath;     /* the kit: one probe for every function */
     int isolated;              /* TRUE: each function runs against the reference's others (the grader) */
     const MarkScheme *scheme;
-    int onlyStage;             /* -1 for all */
+    int onlyStage;             /* -1 for all; the others count for nothing (maximum 0). In the self-check
+                                  the functions that stage calls run too, unreported, so that "fix X
+                                  first" rests on X's own checks */
     double caseSeconds;
     double submissionSeconds;  /* wall time budget for running one submission's code */
 } GradeOptions;
@@ -33,6 +35,7 @@ typedef struct {
     int total, passedCases;
     int passed;
     int skipped;                /* not run: a dependency failed, or the stage was not asked for */
+    int notAsked;               /* not run because only another stage was asked for (--stage): counts for nothing */
     const char *message;        /* for a failed check: input, expected, got, hint */
     const char *hint;           /* the hint alone, when one applied */
 } CheckResult;
@@ -52,6 +55,13 @@ typedef enum {
     STATUS_CRASHED              /* some code crashed */
 } SubmissionStatus;
 
+/* How a function's own checks went, as a whole. */
+typedef enum {
+    FUNCTION_NOT_RUN,           /* its stage was not asked for, nor needed by the one that was */
+    FUNCTION_PASSED,            /* every check passed */
+    FUNCTION_FAILED             /* some check failed */
+} FunctionVerdict;
+
 typedef struct {
     const char *submission;
     uint64_t seed;
@@ -60,6 +70,7 @@ typedef struct {
     Build build;
     Capture output[FUNCTION_COUNT];  /* what the student's code printed, per function */
     RunSummary runs[FUNCTION_COUNT];
+    FunctionVerdict verdicts[FUNCTION_COUNT];
     SubmissionStatus status;
     int onlyStage;                   /* the one stage checked, or -1 */
     double buildSeconds, runSeconds, totalSeconds;

@@ -72,6 +72,9 @@ static void writeTests(const GradeResult *result, Text *out, TestWriter writeTes
     int number = 0;
     for (int s = 0; s < STAGE_COUNT; s++)
         for (int c = 0; c < result->stages[s].checkCount; c++) {
+            /* A check of a stage not asked for (--stage) is neither passed nor failed: not a test here. */
+            if (result->stages[s].checks[c].notAsked)
+                continue;
             textAppend(out, number++ ? ",\n  " : "\n  ");
             writeTest(out, &result->stages[s].checks[c], s, c);
         }
@@ -144,6 +147,6 @@ void writeMarksRecord(const GradeResult *result, Text *out)
     textPrintf(out, "total %.2f %.2f\n", result->score, result->maxScore);
     for (int s = 0; s < STAGE_COUNT; s++)
         for (int c = 0; c < result->stages[s].checkCount; c++)
-            if (!result->stages[s].checks[c].passed)
+            if (!result->stages[s].checks[c].passed && !result->stages[s].checks[c].notAsked)
                 textPrintf(out, "failed %s %s\n", STAGES[s].id, result->stages[s].checks[c].check->name);
 }

@@ -37,7 +37,7 @@ void writeMarksRecord(const GradeResult *result, Text *out);
 /* Writes report.txt, result.json, results.json and marks.txt into dir. Returns 0, or -1 with a message. */
 int writeReportFolder(const GradeResult *result, const char *dir, char *error, size_t errorSize);
 
-/* TRUE when every check of the function passed. */
+/* TRUE when every check of the function passed (FALSE for one that was not run). */
 int functionPassed(const GradeResult *result, FunctionId function);
 
 #endif

@@ -16,16 +16,7 @@ static const char *paint(const TextReportOptions *options, const char *code)
 
 int functionPassed(const GradeResult *result, FunctionId function)
 {
-    const StageResult *stage = &result->stages[STUDENT_FUNCTIONS[function].stage];
-    int any = 0;
-    for (int c = 0; c < stage->checkCount; c++) {
-        if (stage->checks[c].check->function != function)
-            continue;
-        any = 1;
-        if (!stage->checks[c].passed)
-            return 0;
-    }
-    return any;
+    return result->verdicts[function] == FUNCTION_PASSED;
 }
 
 /* Appends the first lines of text, each indented. */
@@ -90,13 +81,13 @@ static void writeFiles(const GradeResult *result, const TextReportOptions *optio
     textAppend(out, "\n");
 }
 
-/* In the self-check, the failed function this one leans on, if any. */
+/* In the self-check, the function this one calls that failed its own checks, if any (one not run never counts). */
 static int failedPrerequisite(const GradeResult *result, FunctionId function)
 {
     FunctionId prerequisites[8];
     int count = functionPrerequisites(function, prerequisites, 8);
     for (int i = 0; i < count; i++)
-        if (!functionPassed(result, prerequisites[i]))
+        if (result->verdicts[prerequisites[i]] == FUNCTION_FAILED)
             return prerequisites[i];
     return -1;
 }
@@ -133,8 +124,9 @@ static void writeOutputs(const GradeResult *result, const TextReportOptions *opt
     if (total == 0)
         return;
     if (!options->showOutput) {
-        textPrintf(out, "Your code printed %zu bytes while it was checked (not shown; --show-output shows "
-                        "the first lines). Printing is harmless: it never changes a mark.\n\n", total);
+        textPrintf(out, "Your code printed %zu bytes while it was checked (not shown; %s shows the first "
+                        "lines). Printing is harmless: it never changes a mark.\n\n",
+                   total, options->selfCheck ? "leaving out --quiet-output" : "--show-output");
         return;
     }
     textAppend(out, "What your code printed while it was checked (escaped; printing never changes a mark)\n");

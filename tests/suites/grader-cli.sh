@@ -92,6 +92,43 @@ expect_status 0 $grade --stage setup $buggy
 printf '%s' "$OUT" | grep -q "Stage 1" && fail "--stage setup's text report shows stage 1"
 ok "--stage runs and reports one stage"
 
+# --stage: the stages not run count for nothing, neither as failed nor in the maximum.
+mkdir -p "$work/stage-only"
+expect_status 0 $grade --stage linalg --format json $correct
+printf '%s' "$OUT" | python3 -c '
+import json, sys
+d = json.load(sys.stdin)
+assert d["score"] == d["max_score"] == 2, (d["score"], d["max_score"])
+assert all(s["max_score"] == 0 for s in d["stages"] if s["id"] != "linalg"), d["stages"]
+' || fail "--stage linalg: the stages not run count in the marks"
+expect_status 0 $grade --stage linalg --format gradescope $correct
+printf '%s' "$OUT" | python3 -c '
+import json, sys
+d = json.load(sys.stdin)
+assert d["tests"] and all(t["tags"] == ["linalg"] and t["status"] == "passed" for t in d["tests"]), d["tests"][:3]
+' || fail "--stage linalg: Gradescope gets failed tests for the stages not run"
+expect_status 0 $grade --stage linalg --report-dir "$work/stage-only" $correct
+grep -q "^failed" "$work/stage-only/marks.txt" && fail "--stage linalg: marks.txt lists checks not run as failed"
+grep -q "^total 2.00 2.00$" "$work/stage-only/marks.txt" || fail "--stage linalg: marks.txt's total is not out of 2"
+ok "--stage: the stages not run are neither failed nor part of the maximum"
+
+# The unedited skeleton (an empty folder): an unset global says so, and each answer shown is shown once.
+mkdir -p "$work/nothing"
+expect_status 0 $grade "$work/nothing"
+expect_output "this ray was not set: rays[] holds NaN before the call"
+expect_output "distFromViewplane was not set"
+printf '%s\n' "$OUT" | python3 -c '
+import re, sys
+for line in sys.stdin:
+    found = re.search(r"expected (.*?) \(or (.*): [^:]*\), got", line)
+    if found:
+        shown = [found.group(1)] + found.group(2).split(", or ")
+        assert len(set(shown)) == len(shown), line
+' || fail "an expected answer is shown twice among the alternatives"
+expect_status 0 $grade --stage raycast "$work/nothing"
+expect_output "expected (-32, 32), got"
+ok "a stub that sets no rays gets the hint that they were not set; alternatives shown once each"
+
 # Mark schemes: stage marks and check weights; errors name the line.
 printf '# a scheme\nlinalg = 4\nraycast = 0\ncheck linalg.dot.ignores-z = 3   # heavier\n' >"$work/scheme.txt"
 $grade --format json --scheme "$work/scheme.txt" $buggy >"$work/schemed.json" || fail "--scheme failed"
