@@ -73,12 +73,16 @@ Vector3f randomUnitVector(Random *random)
     return floatVector(cos(angle), sin(angle), 1);
 }
 
-Vector3f randomSlantedRay(Random *random, double margin)
+Vector3f randomSlantedRay(Random *random, double margin, int caseIndex)
 {
+    /* Each pair of cases flips both signs, so that any four in a row go every way. */
+    static const int SIGNS[4][2] = {{1, 1}, {-1, -1}, {-1, 1}, {1, -1}};
     Vector3f ray;
     do
         ray = randomUnitVector(random);
     while (fabs(ray.x) < margin || fabs(ray.y) < margin);
+    ray.x = SIGNS[caseIndex % 4][0] * fabsf(ray.x);
+    ray.y = SIGNS[caseIndex % 4][1] * fabsf(ray.y);
     return ray;
 }
 

@@ -37,8 +37,13 @@ int randomInt(Random *random, int low, int high); /* inclusive */
 Vector3f randomVector(Random *random);
 /* A unit vector at a random angle, as a float vector with z = 1. */
 Vector3f randomUnitVector(Random *random);
-/* A unit ray not close to either axis (|x|, |y| >= margin). */
-Vector3f randomSlantedRay(Random *random, double margin);
+/*
+ * A unit ray not close to either axis (|x|, |y| >= margin), for case number
+ * caseIndex of a check: the signs of x and y go round all four quadrants with
+ * the case number, so that the few public cases of a check meet every sign
+ * mistake the hidden ones do, and the self-check and the grader agree on it.
+ */
+Vector3f randomSlantedRay(Random *random, double margin, int caseIndex);
 Vector3f floatVector(double x, double y, double z);
 
 /* A random closed map: walls of all four colours round the border and inside, one P. */

@@ -196,7 +196,7 @@ static void addOnLineCheck(Generator *g)
         } while (grid[row][col] >= 1 || (vertical ? grid[row][col - 1] : grid[row - 1][col]) >= 1);
         Vector3f start = vertical ? floatVector(col * WALL_SIZE, (row + uniform(&g->random, 0.2, 0.8)) * WALL_SIZE, 1)
                                   : floatVector((col + uniform(&g->random, 0.2, 0.8)) * WALL_SIZE, row * WALL_SIZE, 1);
-        TestCase *test = castCase(check, i, grid, start, randomSlantedRay(&g->random, 0.05));
+        TestCase *test = castCase(check, i, grid, start, randomSlantedRay(&g->random, 0.05, i));
         describeCast(g->set->arena, test, 0);
         expectHit(g->set->arena, test, ASPECT_HIT);
     }
@@ -237,11 +237,11 @@ void addRaycastChecks(Generator *g)
     Check *check = beginCheck(g, "raycast.random", "raycast finds the nearest wall in random maps", FN_RAYCAST,
                               ASPECT_HIT, 2, NULL, NULL, 50, 12);
     for (int i = 0; i < check->caseCount; i++)
-        randomCastCase(g, check, i, randomSlantedRay(&g->random, 0.01));
+        randomCastCase(g, check, i, randomSlantedRay(&g->random, 0.01, i));
     check = beginCheck(g, "raycast.type", "raycast reports which kind of grid line it hit", FN_RAYCAST,
                        ASPECT_HIT_TYPE, 1, NULL, NULL, 40, 12);
     for (int i = 0; i < check->caseCount; i++)
-        randomCastCase(g, check, i, randomSlantedRay(&g->random, 0.01));
+        randomCastCase(g, check, i, randomSlantedRay(&g->random, 0.01, i));
     addAxisChecks(g);
     addOnLineCheck(g);
     addStartCellCheck(g);

@@ -116,7 +116,7 @@ static void addChecksFor(Generator *g, const StepFunction *f)
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
-        test->input.v1 = randomSlantedRay(&g->random, 0.02);
+        test->input.v1 = randomSlantedRay(&g->random, 0.02, i);
         test->input.v2 = randomOpenPoint(&g->random, test->input.grid, 0.5);
         describeStep(arena, f, test);
         expectStep(arena, f, test);
@@ -147,7 +147,7 @@ static void addChecksFor(Generator *g, const StepFunction *f)
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
-        test->input.v1 = randomSlantedRay(&g->random, 0.05);
+        test->input.v1 = randomSlantedRay(&g->random, 0.05, i);
         Vector3f start = randomOpenPoint(&g->random, test->input.grid, 0.5);
         double line = WALL_SIZE * (double)randomInt(&g->random, 1, 8);
         if (f->vertical)

@@ -32,32 +32,37 @@ static const char HELP[] =
     "\n"
     "It always exits 0 once it has checked, whatever the marks; 2 for a bad argument.\n";
 
+/* One line on stderr for a bad argument, and the exit status of one. */
+static int badArgument(const char *message, const char *detail)
+{
+    fprintf(stderr, "check: %s%s (./check --help lists the options)\n", message, detail);
+    return 2;
+}
+
 int main(int argc, char **argv)
 {
     int stage = -1, json = 0, showOutput = 1;
     for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+        const char *arg = argv[i];
+        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
             fputs(HELP, stdout);
             return 0;
-        } else if (strcmp(argv[i], "--quiet-output") == 0) {
+        }
+        if (strcmp(arg, "--quiet-output") == 0) {
             showOutput = 0;
-        } else if (strcmp(argv[i], "--stage") == 0 && i + 1 < argc) {
-            if ((stage = findStage(argv[++i])) < 0) {
-                fprintf(stderr, "check: --stage takes linalg, setup, rotation, rayinit, steps or raycast, not %s\n%s",
-                        argv[i], USAGE);
-                return 2;
-            }
-        } else if (strcmp(argv[i], "--format") == 0 && i + 1 < argc) {
-            const char *format = argv[++i];
-            if (strcmp(format, "json") != 0 && strcmp(format, "text") != 0) {
-                fprintf(stderr, "check: --format takes text or json, not %s\n%s", format, USAGE);
-                return 2;
-            }
-            json = strcmp(format, "json") == 0;
-        } else {
-            fprintf(stderr, "check: %s '%s'\n%s", i + 1 >= argc && argv[i][0] == '-' ? "a value is missing after"
-                                                                                     : "unknown argument", argv[i], USAGE);
-            return 2;
+            continue;
+        }
+        if (strcmp(arg, "--stage") != 0 && strcmp(arg, "--format") != 0)
+            return badArgument(arg[0] == '-' ? "unknown option " : "unexpected argument ", arg);
+        if (i + 1 >= argc)
+            return badArgument(arg, " needs a value");
+        const char *value = argv[++i];
+        if (strcmp(arg, "--stage") == 0 && (stage = findStage(value)) < 0)
+            return badArgument("--stage takes linalg, setup, rotation, rayinit, steps or raycast, not ", value);
+        if (strcmp(arg, "--format") == 0) {
+            if (strcmp(value, "json") != 0 && strcmp(value, "text") != 0)
+                return badArgument("--format takes text or json, not ", value);
+            json = strcmp(value, "json") == 0;
         }
     }
     char kit[1024], vectors[1200], probe[1200];

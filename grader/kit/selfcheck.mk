@@ -38,11 +38,21 @@ selfcheck/bin/compare: $(COMPARE_OBJECTS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -o $@ $(COMPARE_OBJECTS) -ldl -lm
 
-compare: selfcheck/bin/compare selfcheck/render-probe
+# Built by a quiet make of their own: one line says so (only when something is out of date), then
+# only the compiler's warnings and errors show. V=1 shows every command.
+SELFCHECK_MAKE := $(MAKE) --no-print-directory $(if $(filter 1,$(V)),,-s)
+COMPARE_PROGRAMS := selfcheck/bin/compare selfcheck/render-probe
+CHECK_PROGRAMS := $(SELFCHECK_PROGRAM) selfcheck/probe
+
+compare:
+	+@$(MAKE) --no-print-directory -q $(COMPARE_PROGRAMS) 2>/dev/null || echo "building the comparison..."
+	+@$(SELFCHECK_MAKE) $(COMPARE_PROGRAMS)
 	@selfcheck/bin/compare
 
 # ./check is a copy of the program, so that it finds the kit from where it is.
-check: $(SELFCHECK_PROGRAM) selfcheck/probe
+check:
+	+@$(MAKE) --no-print-directory -q $(CHECK_PROGRAMS) 2>/dev/null || echo "building the self-check..."
+	+@$(SELFCHECK_MAKE) $(CHECK_PROGRAMS)
 	@cp -f $(SELFCHECK_PROGRAM) ./check
 	@./check
 

@@ -51,9 +51,14 @@ kit="$work/unpacked/raycaster-student"
 (cd "$kit" && ./raycaster --png start.png --view both) || fail "the kit's viewer does not render"
 ok "the unpacked kit builds with make and renders"
 
-(cd "$kit" && make -s check >"$work/check-skeleton.txt" 2>&1) || fail "make check failed: $(tail -5 "$work/check-skeleton.txt")"
+(cd "$kit" && make check >"$work/check-skeleton.txt" 2>&1) || fail "make check failed: $(tail -5 "$work/check-skeleton.txt")"
 grep -q "Total .* 0.00 / 10.00" "$work/check-skeleton.txt" || fail "the skeleton does not score 0 in the self-check"
-ok "make check runs the self-check: the unedited skeleton scores 0"
+before=$(sed '/^Ray caster self-check/,$d' "$work/check-skeleton.txt")
+[ "$before" = "building the self-check..." ] ||
+    fail "the first make check printed more than one line before the report: $(printf '%s' "$before" | head -3)"
+(cd "$kit" && make check >"$work/check-again.txt" 2>&1) || fail "a second make check failed"
+head -1 "$work/check-again.txt" | grep -q "^Ray caster self-check" || fail "a second make check built again"
+ok "make check runs the self-check: one line while it builds, then the unedited skeleton scores 0"
 
 cp reference/linalg.c "$kit/"
 cp tests/submissions/buggy-reciprocal-is-projection/linalg.c "$kit/linalg.c"
@@ -75,7 +80,79 @@ ok "the reference's files get 10/10 in ./check --format json, in $seconds s"
 (cd "$kit" && ./check --stage nosuch >/dev/null 2>&1)
 [ $? -eq 2 ] || fail "./check --stage nosuch did not exit 2"
 (cd "$kit" && ./check --help | grep -q -- "--stage") || fail "./check --help"
-ok "./check: --help, and exit 2 for a bad argument"
+# Every bad argument: one line, exit 2, wherever it stands; a flag works as the last argument.
+for args in "--quiet" "--stage" "--format" "--stage linalg --nonsense" "stray" "--format yaml"; do
+    # shellcheck disable=SC2086
+    said=$(cd "$kit" && ./check $args 2>&1 >/dev/null)
+    status=$?
+    [ "$status" -eq 2 ] || fail "./check $args exited $status, wanted 2"
+    [ "$(printf '%s\n' "$said" | wc -l)" -eq 1 ] || fail "./check $args said more than one line: $said"
+done
+(cd "$kit" && ./check --quiet 2>&1 | grep -q "unknown option --quiet") || fail "./check --quiet is not called unknown"
+(cd "$kit" && ./check --stage 2>&1 | grep -q "needs a value") || fail "./check --stage does not say it needs a value"
+(cd "$kit" && ./check --stage linalg --quiet-output >/dev/null) || fail "./check --stage linalg --quiet-output failed"
+ok "./check: --help; a bad argument anywhere gets one line and exit 2; flags work last"
+
+# --stage on a file whose only bug is in that stage: the stages it calls are run, pass, and take no blame.
+for sample in buggy-rays-mirrored buggy-rotation-transpose buggy-steps-no-wall-size buggy-raycast-longer; do
+    stage=$(awk '$2 == "lost" { print $1 }' "tests/submissions/$sample/EXPECT")
+    hint=$(sed -n 's/^hint "\(.*\)"$/\1/p' "tests/submissions/$sample/EXPECT" | head -1)
+    [ -n "$stage" ] && [ -n "$hint" ] || fail "$sample/EXPECT names no lost stage or no hint"
+    cp reference/linalg.c reference/player.c reference/raycaster.c "$kit/"
+    cp "tests/submissions/$sample"/*.c "$kit/"
+    (cd "$kit" && ./check --stage "$stage" >"$work/stage-$stage.txt") || fail "./check --stage $stage failed"
+    grep -q "first (" "$work/stage-$stage.txt" && fail "$sample: ./check --stage $stage blames a stage it did not run: $(grep "first (" "$work/stage-$stage.txt" | head -1)"
+    grep -qF "$hint" "$work/stage-$stage.txt" || fail "$sample: ./check --stage $stage does not give the hint '$hint'"
+done
+ok "./check --stage X: no blame on stages not run; the stage's own hint shows"
+
+# Within stage 1: the projections call the dot product, so a broken one is named.
+cp reference/linalg.c reference/player.c reference/raycaster.c "$kit/"
+cp tests/submissions/buggy-dot-includes-z/linalg.c "$kit/linalg.c"
+(cd "$kit" && ./check --stage linalg >"$work/dot.txt") || fail "./check --stage linalg failed"
+grep -q "fix homogeneousVectorDotProduct first (Stage 1: linear algebra): homogeneousVectorProjection uses it" \
+    "$work/dot.txt" || fail "a projection on a broken dot product does not say to fix the dot product first"
+ok "a projection on a broken dot product says 'fix homogeneousVectorDotProduct first'"
+
+# The self-check's marks and the grader's, on every buggy sample. They must agree, within a tenth of the
+# stage's marks (the public cases are fewer), on every stage the self-check did not mark on a broken
+# function of the student's that it calls ("fix ... first"): README.md says so, and why those differ.
+grep -q "a tenth of that stage's marks" "$kit/README.md" || fail "the kit's README does not say how far its marks may differ"
+class="$work/class"
+mkdir -p "$class"
+for sample in tests/submissions/buggy-*; do
+    cp -R "$sample" "$class/"
+done
+build/grade --batch "$class" --out "$work/class-marks" -j 2 >/dev/null 2>&1 || fail "the batch of buggy samples failed"
+for sample in "$class"/*; do
+    rm -f "$kit/linalg.c" "$kit/player.c" "$kit/raycaster.c"
+    cp skeleton/linalg.c skeleton/player.c skeleton/raycaster.c "$kit/"
+    cp "$sample"/*.c "$kit/" 2>/dev/null
+    (cd "$kit" && ./check --quiet-output >"$work/kit-$(basename "$sample").txt") || fail "./check failed on $sample"
+done
+python3 - "$work" <<'PY' || fail "the self-check and the grader disagree on a buggy sample"
+import csv, glob, os, re, sys
+work = sys.argv[1]
+ids = ["linalg", "setup", "rotation", "rayinit", "steps", "raycast"]
+grader = {row["submission"]: row for row in csv.DictReader(open(os.path.join(work, "class-marks", "marks.csv")))}
+compared = 0
+for path in sorted(glob.glob(os.path.join(work, "kit-*.txt"))):
+    name = os.path.basename(path)[4:-4]
+    stages = re.split(r"^Stage \d: ", open(path).read(), flags=re.M)[1:]
+    assert len(stages) == 6, (name, len(stages))
+    for stage_id, text in zip(ids, stages):
+        score, top = map(float, re.search(r"(\d+\.\d\d) / (\d+\.\d\d)", text.split("\n")[0]).groups())
+        if re.search(r"^ +fix \w+ first \(", text, flags=re.M):
+            continue
+        marked = float(grader[name][stage_id])
+        assert (score >= top) == (marked >= top), f"{name} {stage_id}: the self-check gives {score}, the grader {marked}"
+        assert abs(score - marked) <= top / 10 + 1e-9, f"{name} {stage_id}: the self-check gives {score}, the grader {marked}"
+        compared += 1
+print(f"compared {compared} stages of {len(grader)} samples")
+assert compared > 150, compared
+PY
+ok "the self-check's stage marks are the grader's (within a tenth) on every buggy sample, except where it says 'fix ... first'"
+cp reference/linalg.c reference/player.c reference/raycaster.c reference/renderer.c "$kit/"
 
 (cd "$kit" && make -s compare >"$work/compare.txt" 2>&1) || fail "make compare failed: $(tail -5 "$work/compare.txt")"
 [ "$(grep -c "agrees with the reference everywhere" "$work/compare.txt")" -eq 3 ] ||
