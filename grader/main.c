@@ -310,7 +310,7 @@ int main(int argc, char **argv)
             freeGradeResult(&result);
         }
     }
-    if (status < 0)
+    if (status < 0 || (status == 2 && options.batchDir))
         fprintf(stderr, "grade: %s\n", error);
     freeMarkScheme(&scheme);
     arenaFree(&arena);

@@ -443,11 +443,12 @@ static void writeSummaryText(Batch *batch, Text *out)
         }
     textPrintf(out, "Batch of %d submission%s from ", batch->count, batch->count == 1 ? "" : "s");
     textAppend(out, batch->options->dir);
-    textPrintf(out, " (seed %llu): %d graded", batch->options->seed, graded);
+    /* "marked": every submission with marks, whatever its status (Status below counts each status). */
+    textPrintf(out, " (seed %llu): %d marked", batch->options->seed, graded);
     if (batch->upToDate)
         textPrintf(out, ", %d of them unchanged since the last run and not regraded", batch->upToDate);
     textAppend(out, "\n\n");
-    textPrintf(out, "%-10s %8s %8s %10s\n", "stage", "mean", "of", "full marks");
+    textPrintf(out, "%-10s  %9s  %6s  %15s\n", "stage", "mean mark", "out of", "with full marks");
     for (int s = 0; s < STAGE_COUNT; s++) {
         double sum = 0, stageMax = 0;
         int full = 0;
@@ -459,7 +460,7 @@ static void writeSummaryText(Batch *batch, Text *out)
             stageMax = entry->maxes[s];
             full += entry->scores[s] >= entry->maxes[s] - 1e-9;
         }
-        textPrintf(out, "%-10s %8.2f %8.2f %9.0f%%\n", STAGES[s].id, graded ? sum / graded : 0, stageMax,
+        textPrintf(out, "%-10s  %9.2f  %6.2f  %14.0f%%\n", STAGES[s].id, graded ? sum / graded : 0, stageMax,
                    graded ? 100.0 * full / graded : 0);
     }
     double total = 0;
@@ -473,8 +474,8 @@ static void writeSummaryText(Batch *batch, Text *out)
         for (int k = 0; k < 5; k++)
             statusCount[k] += strcmp(entry->status, statuses[k]) == 0;
     }
-    textPrintf(out, "%-10s %8.2f %8.2f\n", "total", graded ? total / graded : 0, max);
-    textAppend(out, "\nStatus\n");
+    textPrintf(out, "%-10s  %9.2f  %6.2f\n", "total", graded ? total / graded : 0, max);
+    textPrintf(out, "\nStatus of the %d submission%s\n", batch->count, batch->count == 1 ? "" : "s");
     for (int k = 0; k < 5; k++)
         if (statusCount[k])
             textPrintf(out, "  %-14s %d\n", statuses[k], statusCount[k]);
@@ -514,6 +515,11 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     }
     if (findSubmissions(&batch, error, errorSize) != 0)
         return -1;
+    if (batch.count == 0) {
+        formatText(error, errorSize, "%s holds no submissions: a batch grades each folder inside it",
+                   options->dir);
+        return 2;
+    }
     removeStrayPartials(options->outDir);
     uint64_t grading = fingerprintOfGrading(&batch);
     for (int i = 0; i < batch.count; i++) {

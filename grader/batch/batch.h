@@ -15,7 +15,11 @@ typedef struct {
     const char *schemePath;   /* the scheme's file (part of what a submission's marks depend on), or NULL */
 } BatchOptions;
 
-/* Returns 0 when the batch finished (whatever the marks), -1 with a message otherwise. */
+/*
+ * Returns 0 when the batch finished (whatever the marks), 2 with a message when
+ * DIR holds no submission (a usage error, like a DIR that is not a folder), -1
+ * with a message otherwise.
+ */
 int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOptions *grade, char *error,
              size_t errorSize);
 

@@ -71,16 +71,16 @@ int runComparison(const CompareOptions *options, const BuildOptions *buildOption
                    (int)strlen(STUDENT_FILE_NAMES[f]) - 2, STUDENT_FILE_NAMES[f]);
         referenceList[f] = referencePaths[f];
     }
-    int status = runRenderProbe(probe, referenceList, STUDENT_FILE_COUNT, options->keys, mapText, build.workDir,
-                                &referenceRun, error, errorSize);
+    int status = runRenderProbe(probe, referenceList, STUDENT_FILE_COUNT, options->keys, mapText, options->mapPath,
+                                build.workDir, &referenceRun, error, errorSize);
     if (status == 0 && !referenceRun.finished) {
         /* The reference only fails on the request itself: a bad key script or map. */
         fprintf(stderr, "grade: %s\n", referenceRun.failure);
         status = 2;
     }
     if (status == 0)
-        status = runRenderProbe(probe, studentList, studentCount, options->keys, mapText, build.workDir, &studentRun,
-                                error, errorSize);
+        status = runRenderProbe(probe, studentList, studentCount, options->keys, mapText, options->mapPath,
+                                build.workDir, &studentRun, error, errorSize);
     if (status == 0) {
         textPrintf(&summary, "Comparison of %s with the reference (key script \"%s\", %d frames, %s)\n", options->dir,
                    options->keys ? options->keys : "", referenceRun.framesTotal,
@@ -130,8 +130,8 @@ int writeCompareFixtures(const char *folder, const char *programDir, const Build
     for (int s = 0; s < STORED_SCRIPT_COUNT && status == 0; s++) {
         char out[4200];
         formatText(out, sizeof out, "%s/%s", folder, STORED_SCRIPTS[s].name);
-        status = runRenderProbe(probe, list, STUDENT_FILE_COUNT, STORED_SCRIPTS[s].keys, NULL, work, &referenceRun,
-                                error, errorSize);
+        status = runRenderProbe(probe, list, STUDENT_FILE_COUNT, STORED_SCRIPTS[s].keys, NULL, NULL, work,
+                                &referenceRun, error, errorSize);
         if (status == 0 && !referenceRun.finished) {
             formatText(error, errorSize, "the reference did not finish %s: %s", STORED_SCRIPTS[s].name,
                        referenceRun.failure);

@@ -17,14 +17,15 @@
 #define RECORD_SECONDS 5.0
 #define RUN_SECONDS 30.0
 
-static int writeRequest(const char *path, const char *keys, const char *map)
+static int writeRequest(const char *path, const char *keys, const char *map, const char *mapName)
 {
-    size_t keysLength = strlen(keys), mapLength = strlen(map);
-    RenderRequest request = {RENDER_MAGIC, (uint32_t)keysLength, (uint32_t)mapLength};
+    size_t keysLength = strlen(keys), mapLength = strlen(map), nameLength = strlen(mapName);
+    RenderRequest request = {RENDER_MAGIC, (uint32_t)keysLength, (uint32_t)mapLength, (uint32_t)nameLength};
     Text data = {0};
     textAppendBytes(&data, (const char *)&request, sizeof request);
     textAppendBytes(&data, keys, keysLength);
     textAppendBytes(&data, map, mapLength);
+    textAppendBytes(&data, mapName, nameLength);
     int status = writeFileAtomically(path, data.data, data.length);
     textFree(&data);
     return status;
@@ -95,12 +96,14 @@ static void explainEnd(RenderRun *run, Child *child, ReadOutcome outcome)
 }
 
 int runRenderProbe(const char *probePath, const char *const *libraries, int libraryCount, const char *keys,
-                   const char *mapText, const char *workDir, RenderRun *run, char *error, size_t errorSize)
+                   const char *mapText, const char *mapName, const char *workDir, RenderRun *run, char *error,
+                   size_t errorSize)
 {
     memset(run, 0, sizeof *run);
     char request[4200];
     formatText(request, sizeof request, "%s/render-request.bin", workDir);
-    if (writeRequest(request, keys ? keys : "", mapText ? mapText : "") != 0) {
+    const char *name = !mapText ? "" : mapName ? mapName : "the map";
+    if (writeRequest(request, keys ? keys : "", mapText ? mapText : "", name) != 0) {
         formatText(error, errorSize, "cannot write %s: %s", request, strerror(errno));
         return -1;
     }

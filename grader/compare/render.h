@@ -22,7 +22,9 @@
 
 typedef struct {
     uint32_t magic;
-    uint32_t keysLength, mapLength; /* then the key script and the map text (empty: the default map) */
+    uint32_t keysLength, mapLength; /* then the key script and the map text */
+    uint32_t mapNameLength;         /* then the map's name, as its messages give it ("maps/x.txt:3:7: ..."),
+                                       or none for the default map */
 } RenderRequest;
 
 typedef enum {
@@ -58,10 +60,12 @@ typedef struct {
 
 /*
  * Runs the render probe with the libraries, the key script and the map text
- * (NULL or "" for the default map). Fills *run with whatever it got; returns
- * 0, or -1 with a message when the probe could not be started at all.
+ * (NULL for the default map; an empty text is a map, and refused), named
+ * mapName in a refusal (the file's path; NULL for "the map"). Fills *run with whatever it got; returns 0, or -1
+ * with a message when the probe could not be started at all.
  */
 int runRenderProbe(const char *probePath, const char *const *libraries, int libraryCount, const char *keys,
-                   const char *mapText, const char *workDir, RenderRun *run, char *error, size_t errorSize);
+                   const char *mapText, const char *mapName, const char *workDir, RenderRun *run, char *error,
+                   size_t errorSize);
 
 #endif

@@ -93,16 +93,18 @@ int main(int argc, char **argv)
     if (!header)
         fail("the render probe was started wrongly", NULL);
     memcpy(&request, header, sizeof request);
-    if (request.magic != RENDER_MAGIC || request.keysLength > (1u << 20) || request.mapLength > (1u << 20))
+    if (request.magic != RENDER_MAGIC || request.keysLength > (1u << 20) || request.mapLength > (1u << 20) ||
+        request.mapNameLength > 4096)
         fail("the render probe was started wrongly", NULL);
     char *keys = readExactly(request.keysLength), *map = readExactly(request.mapLength);
-    char error[256];
-    if (!keys || !map)
+    char *mapName = readExactly(request.mapNameLength);
+    char error[4400];
+    if (!keys || !map || !mapName)
         fail("the render probe's request is short", NULL);
     long frames = validateKeyScript(keys, error, sizeof error);
     if (frames < 0)
         fail(error, NULL);
-    if (request.mapLength && parseWorldMap(map, request.mapLength, "the map", error, sizeof error) != 0)
+    if (request.mapNameLength && parseWorldMap(map, request.mapLength, mapName, error, sizeof error) != 0)
         fail(error, NULL);
     for (int i = 1; i < argc; i++)
         if (!dlopen(argv[i], RTLD_LAZY | RTLD_GLOBAL)) {

@@ -65,7 +65,8 @@ int main(int argc, char **argv)
         Text summary = {0};
         Comparison comparison;
         if (readStoredRun(stored, &referenceRun, &keys, error, sizeof error) != 0 ||
-            runRenderProbe(probe, libraries, count, keys, NULL, build.workDir, &studentRun, error, sizeof error) != 0 ||
+            runRenderProbe(probe, libraries, count, keys, NULL, NULL, build.workDir, &studentRun, error,
+                           sizeof error) != 0 ||
             writeComparison(&studentRun, &referenceRun, out, &comparison, &summary, error, sizeof error) != 0) {
             fprintf(stderr, "compare: %s\n", error);
             status = 1;

@@ -43,6 +43,38 @@ for needle in ["stage", "mean", "full marks", "linalg", "raycast", "Most common 
 PY
 ok "marks.csv: SPEC's header, a row each, quoted names, the right status; summary.txt: means, pass rates, failures, histogram"
 
+# summary.txt says what its numbers are: each column's heading (two spaces apart, so that two never read as
+# one), the mean mark and the share with full marks of marks.csv's rows, and one count of marked submissions.
+python3 - "$out" <<'PY' || fail "summary.txt's numbers do not say what they are"
+import csv, os, re, sys
+out = sys.argv[1]
+rows = list(csv.DictReader(open(os.path.join(out, "marks.csv"), newline="", encoding="utf-8")))
+lines = open(os.path.join(out, "summary.txt"), encoding="utf-8").read().split("\n")
+head = next(l for l in lines if l.startswith("stage"))
+assert re.split(r"\s{2,}", head.strip()) == ["stage", "mean mark", "out of", "with full marks"], head
+table = {l.split()[0]: l.split() for l in lines[lines.index(head) + 1:] if l.strip()[:5] in
+         ("linal", "setup", "rotat", "rayin", "steps", "rayca", "total")}
+stage_max = {"linalg": 2, "setup": 1, "rotation": 1, "rayinit": 2, "steps": 2, "raycast": 2, "total": 10}
+for stage, top in stage_max.items():
+    marks = [float(r[stage]) for r in rows]
+    mean = sum(marks) / len(marks)
+    assert abs(float(table[stage][1]) - mean) < 0.006, (stage, table[stage], mean)
+    assert float(table[stage][2]) == top, table[stage]
+    if stage != "total":
+        share = 100 * sum(m >= top for m in marks) / len(marks)
+        assert abs(float(table[stage][3].rstrip("%")) - share) < 0.51, (stage, table[stage], share)
+statuses = {}
+for line in lines[lines.index(next(l for l in lines if l.startswith("Status"))) + 1:]:
+    if not line.strip():
+        break
+    name, count = line.split()
+    statuses[name] = int(count)
+marked = int(re.search(r": (\d+) marked", lines[0]).group(1))
+assert marked == sum(c for n, c in statuses.items() if n != "grader-error") == len(rows), (lines[0], statuses)
+assert sum(statuses.values()) == int(re.search(r"Batch of (\d+) submission", lines[0]).group(1)), statuses
+PY
+ok "summary.txt: clear headings, means and full-mark shares of marks.csv, one count of marked submissions"
+
 start=$(date +%s.%N)
 expect_status 0 $grade --batch "$class" --out "$out" -j 2
 expect_output "6 of them unchanged"
@@ -113,3 +145,12 @@ ok "a progress line on a terminal"
 expect_status 2 $grade --batch "$work/no-such-class" --out "$out"
 expect_status 2 $grade --batch "$class"
 ok "bad batch arguments: exit 2"
+
+# A class folder with no submission folder in it: one line that says so, exit 2 (a bad DIR, as a missing one is).
+mkdir -p "$work/empty-class/.hidden"
+echo "a stray file" >"$work/empty-class/notes.txt"
+expect_status 2 $grade --batch "$work/empty-class" --out "$work/out-empty"
+[ "$(printf '%s\n' "$OUT" | wc -l)" -eq 1 ] || fail "an empty batch said more than one line: $OUT"
+expect_output "holds no submissions"
+[ -f "$work/out-empty/marks.csv" ] && fail "an empty batch wrote marks.csv"
+ok "an empty class folder: one line, exit 2, no marks written"

@@ -70,6 +70,15 @@ expect_status 2 $grade --compare tests/submissions/no-such-folder --out "$work/x
 expect_status 2 $grade --keys www tests/submissions/correct-reference-copy
 ok "bad arguments: a usage line or a reason, and exit 2"
 
+# A map the viewer refuses is refused in the same words, naming the file (and the line, where there is one).
+for map in tests/maps/bad-*; do
+    viewer=$(build/reference/raycaster --map "$map" --png "$work/refused.png" 2>&1)
+    expect_status 2 $grade --compare tests/submissions/correct-reference-copy --out "$work/x" --map "$map"
+    [ "$OUT" = "grade: ${viewer#raycaster: }" ] || fail "--map $map: the grader said '$OUT', the viewer '$viewer'"
+    expect_output "grade: $map:"
+done
+ok "--map with a bad map: the viewer's message, FILE:LINE: first"
+
 # The grader's and the kit's reports point to the comparison when something fails.
 expect_status 0 $grade tests/submissions/buggy-raycast-longer
 expect_output "grade --compare"
