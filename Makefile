@@ -6,7 +6,7 @@
 #   make demo       grade the bundled sample submissions into build/demo
 #   make bench      time the renderer, the grader and a batch
 #   make dist       write the student kit to dist/raycaster-student (and a .tar.gz)
-#   make handout    render the handout's figures from the reference
+#   make handout    render the handout's figures from the reference, copy the viewer's --help into it
 #   make clean      remove build/ and dist/
 
 CC ?= cc

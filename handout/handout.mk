@@ -4,7 +4,8 @@
 # defined here starts with HANDOUT_, so that nothing here clashes with the
 # rest of the build.
 #
-#   make handout     render every figure the handout shows into handout/figures/
+#   make handout     render every figure the handout shows into handout/figures/,
+#                    and copy the viewer's --help into the handout's Appendix D
 #
 # The figures are committed. The engine's renderer and PNG encoder are
 # deterministic, so rendering again writes the same bytes: a figure changes
@@ -45,11 +46,36 @@ HANDOUT_NEAR_EAST_WALL := aaaaaaaaaaaaaaaaaaaaaaaaaaaaaawwwwwwwwwwwwwwwwwwwwwwww
 HANDOUT_ARGS_fisheye-corrected := --view both --keys $(HANDOUT_NEAR_EAST_WALL)
 HANDOUT_ARGS_fisheye-raw := --view both --keys $(HANDOUT_NEAR_EAST_WALL)f
 
+# --- Appendix D: the viewer's --help, copied in --------------------------------
+
+# The handout shows the viewer's --help between two marker lines; make handout
+# rewrites what is between them, so the handout's list of options is the
+# viewer's own. tests/suites/docs.sh runs this on a copy and compares.
+HANDOUT_DOCUMENT ?= handout/handout.md
+HANDOUT_HELP_BEGIN := <!-- begin ./raycaster --help: written by make handout, do not edit -->
+HANDOUT_HELP_END := <!-- end ./raycaster --help -->
+
+handout-help: $(HANDOUT_VIEWER)
+	@$(HANDOUT_VIEWER) --help >$(HANDOUT_DOCUMENT).help
+	@awk -v begin='$(HANDOUT_HELP_BEGIN)' -v end='$(HANDOUT_HELP_END)' -v help='$(HANDOUT_DOCUMENT).help' \
+	    'BEGIN { state = 0 } \
+	     $$0 == begin { print; print "```text"; while ((getline line < help) > 0) print line; print "```"; \
+	                    state = 1; next } \
+	     $$0 == end { if (state != 1) exit 3; state = 2 } \
+	     state != 1 { print } \
+	     END { if (state != 2) exit 3 }' $(HANDOUT_DOCUMENT) >$(HANDOUT_DOCUMENT).part || \
+	    { rm -f $(HANDOUT_DOCUMENT).part $(HANDOUT_DOCUMENT).help; \
+	      echo "$(HANDOUT_DOCUMENT): the lines '$(HANDOUT_HELP_BEGIN)' and '$(HANDOUT_HELP_END)' are missing"; exit 1; }
+	@rm -f $(HANDOUT_DOCUMENT).help
+	@mv -f $(HANDOUT_DOCUMENT).part $(HANDOUT_DOCUMENT)
+
+.PHONY: handout-help
+
 HANDOUT_FIGURES := map-start map-turned rays-x50 rays-x50-turned rays-cast scene scene-flat \
                    fisheye-corrected fisheye-raw
 HANDOUT_FIGURE_FILES := $(HANDOUT_FIGURES:%=$(HANDOUT_FIGURE_DIR)/%.png)
 
-handout: $(HANDOUT_FIGURE_FILES)
+handout: $(HANDOUT_FIGURE_FILES) handout-help
 
 # Written beside the final name and renamed into place, so that an interrupted
 # run never leaves half a PNG behind.

@@ -2,7 +2,7 @@
 #
 # 1. The committed figures are exactly what `make handout` renders now (the
 #    renderer and the PNG encoder are deterministic), and the handout shows
-#    every one of them.
+#    every one of them; its Appendix D holds the viewer's --help as it is now.
 # 2. The block runner itself finds a failing block and names its line.
 # 3. Every ```sh block of handout/handout.md (run inside a copy of the student
 #    kit) and handout/instructors.md (run inside a copy of the repository)
@@ -22,7 +22,16 @@ scratch_dir=$(scratch docs)
 
 # --- 1. The figures ---------------------------------------------------------------
 fresh="$scratch_dir/figures"
-if make -s handout HANDOUT_FIGURE_DIR="$fresh" >"$scratch_dir/make-handout.log" 2>&1; then
+# make handout also rewrites the handout's copy of --help: here, a copy of the handout.
+cp handout/handout.md "$scratch_dir/handout.md"
+if make -s handout HANDOUT_FIGURE_DIR="$fresh" HANDOUT_DOCUMENT="$scratch_dir/handout.md" \
+    >"$scratch_dir/make-handout.log" 2>&1; then
+    if cmp -s handout/handout.md "$scratch_dir/handout.md"; then
+        ok "Appendix D's copy of ./raycaster --help is the viewer's own"
+    else
+        note_failure "handout/handout.md's copy of ./raycaster --help is out of date: run make handout and commit it"
+        diff handout/handout.md "$scratch_dir/handout.md" | head -20
+    fi
     for committed in handout/figures/*.png; do
         name=$(basename "$committed")
         if [ ! -f "$fresh/$name" ]; then
@@ -43,7 +52,8 @@ fi
 
 # Rendering twice gives the same bytes.
 again="$scratch_dir/figures-again"
-if make -s handout HANDOUT_FIGURE_DIR="$again" >/dev/null 2>&1 && [ -d "$fresh" ]; then
+if make -s handout HANDOUT_FIGURE_DIR="$again" HANDOUT_DOCUMENT="$scratch_dir/handout.md" >/dev/null 2>&1 &&
+    [ -d "$fresh" ]; then
     for rendered in "$fresh"/*.png; do
         cmp -s "$rendered" "$again/$(basename "$rendered")" ||
             note_failure "rendering $(basename "$rendered") twice gave different bytes"
