@@ -51,12 +51,15 @@ kit="$work/unpacked/raycaster-student"
 (cd "$kit" && ./raycaster --png start.png --view both) || fail "the kit's viewer does not render"
 ok "the unpacked kit builds with make and renders"
 
-(cd "$kit" && make check >"$work/check-skeleton.txt" 2>&1) || fail "make check failed: $(tail -5 "$work/check-skeleton.txt")"
+# As a student runs it: not inside another make (make test), whose settings would reach the kit's.
+(cd "$kit" && env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make check >"$work/check-skeleton.txt" 2>&1) ||
+    fail "make check failed: $(tail -5 "$work/check-skeleton.txt")"
 grep -q "Total .* 0.00 / 10.00" "$work/check-skeleton.txt" || fail "the skeleton does not score 0 in the self-check"
 before=$(sed '/^Ray caster self-check/,$d' "$work/check-skeleton.txt")
 [ "$before" = "building the self-check..." ] ||
     fail "the first make check printed more than one line before the report: $(printf '%s' "$before" | head -3)"
-(cd "$kit" && make check >"$work/check-again.txt" 2>&1) || fail "a second make check failed"
+(cd "$kit" && env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make check >"$work/check-again.txt" 2>&1) ||
+    fail "a second make check failed"
 head -1 "$work/check-again.txt" | grep -q "^Ray caster self-check" || fail "a second make check built again"
 ok "make check runs the self-check: one line while it builds, then the unedited skeleton scores 0"
 
