@@ -10,14 +10,14 @@
 work=$(scratch prerequisites)
 CC=${CC:-cc}
 
-$CC -std=gnu99 -Wall -Wextra -Werror -Igrader/core tests/unit/print_prerequisites.c grader/core/functions.c \
+$CC -std=gnu99 -Wall -Wextra -Werror -Igrader/core -Iskeleton/tools tests/unit/print_prerequisites.c grader/core/functions.c \
     -o "$work/print-prerequisites" || fail "tests/unit/print_prerequisites.c does not build"
 "$work/print-prerequisites" >"$work/table.txt" || fail "print-prerequisites failed"
 
 objects=""
 for file in reference/*.c; do
     object="$work/$(basename "$file" .c).o"
-    $CC -std=gnu99 -O0 -fPIC -ffunction-sections -Iskeleton -Iskeleton/engine -c "$file" -o "$object" ||
+    $CC -std=gnu99 -O0 -fPIC -ffunction-sections -Iskeleton -Iskeleton/engine -Iskeleton/tools -c "$file" -o "$object" ||
         fail "$file does not compile"
     objects="$objects $object"
 done
@@ -45,7 +45,7 @@ Vector3f normalizeHomogeneousVector(Vector3f v)
     return twice(v);
 }
 C
-$CC -std=gnu99 -O0 -fPIC -ffunction-sections -Iskeleton -Iskeleton/engine -c "$work/helper.c" -o "$work/helper.o" ||
+$CC -std=gnu99 -O0 -fPIC -ffunction-sections -Iskeleton -Iskeleton/engine -Iskeleton/tools -c "$work/helper.c" -o "$work/helper.o" ||
     fail "the helper sample does not compile"
 printf 'normalizeHomogeneousVector: homogeneousVectorScale\nhomogeneousVectorScale:\n' >"$work/right.txt"
 printf 'normalizeHomogeneousVector:\nhomogeneousVectorScale:\n' >"$work/wrong.txt"
