@@ -4,6 +4,7 @@
 #   make            build everything (viewers, grader, probes)
 #   make test       run every test
 #   make demo       grade the bundled sample submissions into build/demo
+#   make samples    assemble the sample submissions into build/samples (python3)
 #   make bench      time the renderer, the grader and a batch
 #   make dist       write the student kit to dist/raycaster-student (and a .tar.gz)
 #   make handout    render the handout's figures from the reference
@@ -25,7 +26,7 @@ GRADED_FILES := linalg player raycaster
 VIEWERS := $(BUILD)/reference/raycaster $(BUILD)/skeleton/raycaster
 
 all: $(VIEWERS) grader
-.PHONY: all grader test demo bench dist handout clean
+.PHONY: all grader test demo bench dist handout clean samples
 
 # --- The viewers: one engine, two sets of student files ----------------------
 
@@ -167,17 +168,25 @@ dist: grader
 
 # --- Tests, demo, benchmarks ---------------------------------------------------
 
-test: all
+# The sample submissions keep only what they change in the reference
+# (tests/submissions/README.md); the tests and the demo grade them assembled.
+SAMPLES := $(BUILD)/samples
+samples: $(SAMPLES)/.assembled
+$(SAMPLES)/.assembled: tests/assemble_samples.py tests/check_expectations.py $(wildcard reference/*.c) \
+                       $(shell find tests/submissions 2>/dev/null)
+	$(PYTHON) tests/assemble_samples.py tests/submissions $(SAMPLES)
+
+test: all samples
 	@tests/run-tests $(SUITES)
 
 # The main job on the bundled samples: a class's batch, and the reference's frame.
-demo: all
-	$(BUILD)/grade --batch tests/submissions --out $(BUILD)/demo -j 2
+demo: all samples
+	$(BUILD)/grade --batch $(SAMPLES) --out $(BUILD)/demo -j 2
 	$(BUILD)/reference/raycaster --png $(BUILD)/demo/frame.png --view both
 	@echo "demo: marks in $(BUILD)/demo/marks.csv, reports in $(BUILD)/demo/*/report.txt, the frame in $(BUILD)/demo/frame.png"
 
 # Each benchmark script prints its own medians; see tests/bench/.
-bench: all dist
+bench: all dist samples
 	@for script in tests/bench/*.sh; do sh "$$script" || exit 1; done
 
 # The handout's figures (handout/handout.mk).

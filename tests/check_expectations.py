@@ -25,6 +25,14 @@ EXPECT files, one statement a line; '#' starts a comment (outside quotes):
     status graded                  graded | compile-error | timeout | crashed |
                                    no-files: the batch CSV's status; compared
                                    only when --status is given
+    missing player.c raycaster.c   these student files are left out of the
+                                   assembled sample (repeatable)
+    pad linalg.c 2800000           the assembled file is padded with comment
+                                   lines to at least that many bytes
+
+missing and pad say how tests/assemble_samples.py builds the sample's folder;
+this checker only checks their form (the grader's JSON has nothing to compare
+them with).
 
 Quoted text is "..." with \\" and \\\\ as the only escapes; matching is
 case-sensitive. Exit status: 0 when everything matches (prints "ok NAME"),
@@ -42,6 +50,7 @@ import tempfile
 
 STAGES = ("linalg", "setup", "rotation", "rayinit", "steps", "raycast")
 STATUSES = ("graded", "compile-error", "timeout", "crashed", "no-files")
+STUDENT_FILES = ("linalg.c", "player.c", "raycaster.c", "renderer.c")
 SCORE_TOLERANCE = 1e-6
 
 
@@ -108,7 +117,8 @@ def parse_mark(word, where):
 
 def parse_expect(path, text):
     """Parses an EXPECT file's text; returns a dict; raises ExpectError."""
-    expect = {"marks": {}, "fails": [], "hints": [], "status": None, "described": False}
+    expect = {"marks": {}, "fails": [], "hints": [], "status": None, "described": False, "missing": [],
+              "pad": {}}
     for number, line in enumerate(text.splitlines(), 1):
         where = f"{path}:{number}"
         if line.lstrip().startswith("#") and line.strip() != "#":
@@ -146,14 +156,31 @@ def parse_expect(path, text):
             if expect["status"] is not None:
                 raise ExpectError(f"{where}: 'status' is given twice")
             expect["status"] = args[0][1]
+        elif keyword == "missing":
+            if not args or any(quoted or word not in STUDENT_FILES for quoted, word in args):
+                raise ExpectError(f"{where}: usage: missing FILE... (of {', '.join(STUDENT_FILES)})")
+            for _, word in args:
+                if word in expect["missing"]:
+                    raise ExpectError(f"{where}: '{word}' is already missing")
+                expect["missing"].append(word)
+        elif keyword == "pad":
+            if (len(args) != 2 or args[0][0] or args[1][0] or args[0][1] not in STUDENT_FILES
+                    or not args[1][1].isdigit()):
+                raise ExpectError(f"{where}: usage: pad FILE BYTES (FILE of {', '.join(STUDENT_FILES)})")
+            if args[0][1] in expect["pad"]:
+                raise ExpectError(f"{where}: '{args[0][1]}' is padded twice")
+            expect["pad"][args[0][1]] = int(args[1][1])
         else:
-            raise ExpectError(f"{where}: unknown keyword '{keyword}' (stage ids, fails, hint, status)")
+            raise ExpectError(f"{where}: unknown keyword '{keyword}' (stage ids, fails, hint, status, missing, pad)")
     missing = [stage for stage in STAGES if stage not in expect["marks"]]
     if missing:
         raise ExpectError(f"{path}:{len(text.splitlines()) + 1}: every stage must be listed; missing: "
                           f"{', '.join(missing)}")
     if not expect["described"]:
         raise ExpectError(f"{path}:1: start with a '#' line saying what the submission is")
+    padded_and_missing = [name for name in expect["pad"] if name in expect["missing"]]
+    if padded_and_missing:
+        raise ExpectError(f"{path}: {padded_and_missing[0]} is both missing and padded")
     return expect
 
 
@@ -356,6 +383,20 @@ def self_test():
         ("escaped quotes", make_result({"linalg": 1}, {"linalg": ("dot", 'say "hi" \\ there')}),
          with_line(ALL_FULL, "linalg full", "linalg lost") + 'hint "say \\"hi\\" \\\\ there"\n', 0, "ok "),
         ("status is ignored without --status", buggy, lost_raycast + "status crashed\n", 0, "ok "),
+        ("missing and pad are read and not compared", make_result(),
+         ALL_FULL + "missing player.c raycaster.c\nmissing renderer.c\npad linalg.c 2800000\n", 0, "ok "),
+        ("missing without a file", make_result(), ALL_FULL + "missing\n", 2, ":8: usage: missing FILE"),
+        ("missing a file that is not a student file", make_result(), ALL_FULL + "missing map.c\n", 2,
+         ":8: usage: missing FILE"),
+        ("missing a file twice", make_result(), ALL_FULL + "missing player.c\nmissing player.c\n", 2,
+         ":9: 'player.c' is already missing"),
+        ("pad without a size", make_result(), ALL_FULL + "pad linalg.c\n", 2, ":8: usage: pad FILE BYTES"),
+        ("pad by a size that is not a number", make_result(), ALL_FULL + "pad linalg.c lots\n", 2,
+         ":8: usage: pad FILE BYTES"),
+        ("pad a file twice", make_result(), ALL_FULL + "pad linalg.c 10\npad linalg.c 20\n", 2,
+         ":9: 'linalg.c' is padded twice"),
+        ("pad a missing file", make_result(), ALL_FULL + "missing linalg.c\npad linalg.c 10\n", 2,
+         "linalg.c is both missing and padded"),
         ("missing stage", make_result(), ALL_FULL.replace("rayinit full\n", ""), 2, ": every stage must be listed"),
         ("stage twice", make_result(), ALL_FULL + "setup full\n", 2, ":8: stage 'setup' is listed twice"),
         ("unknown keyword", make_result(), ALL_FULL + "expect full\n", 2, ":8: unknown keyword 'expect'"),

@@ -3,20 +3,22 @@
 # (target: at least 4 a second), and a class of 100 with 10 hostile
 # submissions (target: at most 60 s). Three runs each; the medians.
 cd "$(dirname "$0")/../.." || exit 1
+# The sample submissions, assembled from what each changes in the reference.
+make -s samples >/dev/null || exit 1
 median() { sort -n | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
 work=build/bench-batch
 rm -rf "$work"
 mkdir -p "$work/correct" "$work/class"
-for i in $(seq -w 1 20); do cp -R tests/submissions/correct-reference-copy "$work/correct/student-$i"; done
+for i in $(seq -w 1 20); do cp -R build/samples/correct-reference-copy "$work/correct/student-$i"; done
 i=0
-for hostile in tests/submissions/hostile-*; do
+for hostile in build/samples/hostile-*; do
     [ $i -lt 10 ] || break
     cp -R "$hostile" "$work/class/zz-$(basename "$hostile")"
     i=$((i + 1))
 done
 correct=$((100 - i))
 n=0
-for variant in tests/submissions/correct-*; do
+for variant in build/samples/correct-*; do
     for copy in $(seq 1 $(( (correct + 7) / 8 ))); do
         [ $n -lt $correct ] || break
         cp -R "$variant" "$work/class/$(basename "$variant")-$copy"

@@ -3,12 +3,14 @@
 # to end (five runs), and where it goes; then a hostile submission's time.
 # Target: at most 0.5 s for the correct one, at most 10 s for a hostile one.
 cd "$(dirname "$0")/../.." || exit 1
+# The sample submissions, assembled from what each changes in the reference.
+make -s samples >/dev/null || exit 1
 median() { sort -n | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
 runs=5
 log=build/bench-grader.log
 : >"$log"
 for i in $(seq $runs); do
-    build/grade --timings --format json tests/submissions/correct-reference-copy 2>>"$log" >/dev/null || exit 1
+    build/grade --timings --format json build/samples/correct-reference-copy 2>>"$log" >/dev/null || exit 1
 done
 echo "grading the correct solution, $runs runs (seconds):"
 for part in compile link runs total; do
@@ -16,8 +18,8 @@ for part in compile link runs total; do
     printf '  %-8s median %s\n' "$part" "$value"
 done
 echo "hostile submissions (seconds, one run each):"
-for dir in tests/submissions/hostile-infinite-loop tests/submissions/hostile-ignore-signals \
-           tests/submissions/hostile-output-flood tests/submissions/hostile-memory-hog; do
+for dir in build/samples/hostile-infinite-loop build/samples/hostile-ignore-signals \
+           build/samples/hostile-output-flood build/samples/hostile-memory-hog; do
     start=$(date +%s.%N)
     build/grade --format json "$dir" >/dev/null || exit 1
     end=$(date +%s.%N)

@@ -8,11 +8,12 @@ grade=build/grade
 work=$(scratch batch)
 class="$work/class"
 out="$work/out"
+samples=$(assembled_samples)
 mkdir -p "$class"
-cp -R tests/submissions/correct-reference-copy "$class/Ana María Pérez"
-cp -R tests/submissions/buggy-dot-includes-z "$class/o'Brien, Liam \"Lee\""
-cp -R tests/submissions/hostile-infinite-loop "$class/looper"
-cp -R tests/submissions/bad-syntax-error "$class/typo"
+cp -R "$samples/correct-reference-copy" "$class/Ana María Pérez"
+cp -R "$samples/buggy-dot-includes-z" "$class/o'Brien, Liam \"Lee\""
+cp -R "$samples/hostile-infinite-loop" "$class/looper"
+cp -R "$samples/bad-syntax-error" "$class/typo"
 mkdir -p "$class/nothing-here" "$class/.hidden" "$class/marks.csv"
 cp reference/*.c "$class/marks.csv/"
 echo "not a submission" >"$class/stray-file.txt"
@@ -50,7 +51,7 @@ end=$(date +%s.%N)
 ok "a rerun skips every unchanged submission ($(awk "BEGIN { print $end - $start }") s)"
 
 before=$(cat "$out/looper/fingerprint")
-cp tests/submissions/correct-reference-copy/raycaster.c "$class/looper/raycaster.c"
+cp "$samples/correct-reference-copy/raycaster.c" "$class/looper/raycaster.c"
 expect_status 0 $grade --batch "$class" --out "$out" -j 2
 expect_output "5 of them unchanged"
 [ "$(cat "$out/looper/fingerprint")" != "$before" ] || fail "the changed submission kept its fingerprint"
@@ -63,7 +64,7 @@ ok "--force regrades everything"
 
 # Killed half-way: no half-written file under a final name, no leftovers after the rerun.
 rm -rf "$out"
-for i in 1 2 3 4 5 6; do cp -R tests/submissions/correct-reference-copy "$class/extra-$i"; done
+for i in 1 2 3 4 5 6; do cp -R "$samples/correct-reference-copy" "$class/extra-$i"; done
 $grade --batch "$class" --out "$out" -j 2 >/dev/null 2>&1 &
 pid=$!
 sleep 1.5

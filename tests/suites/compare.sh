@@ -6,8 +6,9 @@
 . tests/suites/lib.sh
 grade=build/grade
 work=$(scratch compare)
+samples=$(assembled_samples)
 
-expect_status 0 $grade --compare tests/submissions/correct-reference-copy --out "$work/self" --keys wwwwwaaaaa
+expect_status 0 $grade --compare "$samples/correct-reference-copy" --out "$work/self" --keys wwwwwaaaaa
 expect_output "640 of 640 agree"
 expect_output "agrees with the reference everywhere"
 python3 - "$work/self" <<'PY' || fail "the self-comparison's files are wrong"
@@ -41,7 +42,7 @@ PY
 ok "the reference compared with itself: 640 rays agree, the pictures decode and match"
 
 check_culprit() {
-    expect_status 0 $grade --compare "tests/submissions/$1" --out "$work/$1" --keys wwwaaa
+    expect_status 0 $grade --compare "$samples/$1" --out "$work/$1" --keys wwwaaa
     expect_output "likely cause: $2"
     ok "$1: the likely cause is $2"
 }
@@ -53,24 +54,24 @@ check_culprit buggy-setup-swapped-matrices "setupRaycaster (stage 2)"
 check_culprit buggy-rotation-transpose "rotatePlayer (stage 3)"
 grep -q ",no$" "$work/buggy-raycast-longer/rays.csv" || fail "rays.csv does not mark the differing rays"
 
-expect_status 0 $grade --compare tests/submissions/hostile-infinite-loop --out "$work/loop"
+expect_status 0 $grade --compare "$samples/hostile-infinite-loop" --out "$work/loop"
 expect_output "did not finish"
 ok "a hanging submission is compared as far as it got"
 
-expect_status 0 $grade --compare tests/submissions/correct-reference-copy --out "$work/map" --map tests/maps/good-custom.txt --keys www
+expect_status 0 $grade --compare "$samples/correct-reference-copy" --out "$work/map" --map tests/maps/good-custom.txt --keys www
 expect_output "agrees with the reference everywhere"
 ok "--map: both play the same custom map"
 
-expect_status 2 $grade --compare tests/submissions/correct-reference-copy
+expect_status 2 $grade --compare "$samples/correct-reference-copy"
 expect_output "needs --out"
-expect_status 2 $grade --compare tests/submissions/correct-reference-copy --out "$work/x" --keys wxyz
+expect_status 2 $grade --compare "$samples/correct-reference-copy" --out "$work/x" --keys wxyz
 expect_output "not a key"
-expect_status 2 $grade --compare tests/submissions/correct-reference-copy --out "$work/x" --map tests/maps/no-such-map.txt
-expect_status 2 $grade --compare tests/submissions/no-such-folder --out "$work/x"
-expect_status 2 $grade --keys www tests/submissions/correct-reference-copy
+expect_status 2 $grade --compare "$samples/correct-reference-copy" --out "$work/x" --map tests/maps/no-such-map.txt
+expect_status 2 $grade --compare "$samples/no-such-folder" --out "$work/x"
+expect_status 2 $grade --keys www "$samples/correct-reference-copy"
 ok "bad arguments: a usage line or a reason, and exit 2"
 
 # The grader's and the kit's reports point to the comparison when something fails.
-expect_status 0 $grade tests/submissions/buggy-raycast-longer
+expect_status 0 $grade "$samples/buggy-raycast-longer"
 expect_output "grade --compare"
 ok "the text report names the comparison"

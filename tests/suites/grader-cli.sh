@@ -3,8 +3,9 @@
 # mark schemes, on the sample submissions.
 . tests/suites/lib.sh
 grade=build/grade
-correct=tests/submissions/correct-reference-copy
-buggy=tests/submissions/buggy-dot-includes-z
+samples=$(assembled_samples)
+correct=$samples/correct-reference-copy
+buggy=$samples/buggy-dot-includes-z
 work=$(scratch grader-cli)
 
 expect_status 0 $grade --help
@@ -21,9 +22,9 @@ expect_status 2 $grade --stage nosuch $correct
 expect_status 2 $grade --seed -4 $correct
 expect_status 2 $grade --nonsense $correct
 expect_status 2 $grade $correct $buggy
-expect_status 2 $grade --batch tests/submissions
+expect_status 2 $grade --batch "$samples"
 expect_output "needs --out"
-expect_status 2 $grade tests/submissions/no-such-folder
+expect_status 2 $grade "$samples/no-such-folder"
 expect_output "no such folder"
 expect_status 2 $grade README.md
 expect_output "not a folder"

@@ -5,6 +5,7 @@
 # reference's files, "fix ... first" for a broken earlier stage.
 . tests/suites/lib.sh
 work=$(cd "$(scratch kit-dist)" && pwd)
+samples=$(assembled_samples)
 make -s dist >"$work/dist.log" 2>&1 || fail "make dist failed: $(tail -5 "$work/dist.log")"
 [ -f dist/raycaster-student.tar.gz ] || fail "no dist/raycaster-student.tar.gz"
 ok "make dist wrote dist/raycaster-student/ and its tarball"
@@ -56,7 +57,7 @@ grep -q "Total .* 0.00 / 10.00" "$work/check-skeleton.txt" || fail "the skeleton
 ok "make check runs the self-check: the unedited skeleton scores 0"
 
 cp reference/linalg.c "$kit/"
-cp tests/submissions/buggy-reciprocal-is-projection/linalg.c "$kit/linalg.c"
+cp "$samples/buggy-reciprocal-is-projection/linalg.c" "$kit/linalg.c"
 cp reference/player.c reference/raycaster.c "$kit/"
 (cd "$kit" && ./check --stage steps >"$work/check-fix.txt") || fail "./check --stage steps failed"
 grep -q "fix homogeneousReciprocalVectorProjection first" "$work/check-fix.txt" ||
@@ -83,7 +84,7 @@ ok "./check: --help, and exit 2 for a bad argument"
 for f in student-scene.png reference-scene.png diff-scene.png student-map.png reference-map.png diff-map.png rays.csv; do
     [ -s "$kit/compare/walk-and-turn/$f" ] || fail "make compare did not write $f"
 done
-cp tests/submissions/buggy-rays-mirrored/raycaster.c "$kit/raycaster.c"
+cp "$samples/buggy-rays-mirrored/raycaster.c" "$kit/raycaster.c"
 (cd "$kit" && make -s compare >"$work/compare-buggy.txt" 2>&1) || fail "make compare on a buggy file failed"
 grep -q "likely cause: initializeRayDirections (stage 4)" "$work/compare-buggy.txt" || fail "the kit's comparison missed the culprit"
 ok "make compare: the reference agrees with the stored runs; mirrored rays are traced to stage 4"

@@ -31,3 +31,12 @@ scratch() {
     mkdir -p "$dir"
     echo "$dir"
 }
+
+# The sample submissions assembled (tests/assemble_samples.py) into build/samples,
+# made fresh when tests/submissions or the reference changed; prints that folder.
+assembled_samples() {
+    samples_log="build/test-logs/make-samples.log"
+    mkdir -p build/test-logs
+    make -s samples >"$samples_log" 2>&1 || fail "make samples failed: $(tail -n 5 "$samples_log")"
+    echo build/samples
+}

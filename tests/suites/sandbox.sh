@@ -10,8 +10,9 @@ rm -f /tmp/raycaster-escaped
 # The grader's work folders go here, so that what it leaves behind (nothing) can be seen.
 export TMPDIR="$PWD/$work/tmp"
 mkdir -p "$TMPDIR"
+samples=$(assembled_samples)
 
-for dir in tests/submissions/hostile-*; do
+for dir in "$samples"/hostile-*; do
     name=$(basename "$dir")
     start=$(date +%s.%N)
     $grade --format json --show-output "$dir" >"$work/$name.json" 2>"$work/$name.err"
@@ -34,7 +35,7 @@ ok "no process is left behind"
 ok "no program was started (the shell that would have written /tmp/raycaster-escaped never ran)"
 
 # The file reader got nothing, and its attempts are shown escaped; the forged JSON never reached the report.
-$grade --show-output tests/submissions/hostile-read-file >"$work/read.txt"
+$grade --show-output "$samples/hostile-read-file" >"$work/read.txt"
 grep -q "LEAKED" "$work/read.txt" && fail "hostile-read-file read a file"
 grep -q "could not open /etc/passwd" "$work/read.txt" || fail "the attempt to open /etc/passwd was not shown"
 ok "opening files is refused (and the student's own messages are shown, escaped)"
@@ -42,7 +43,7 @@ grep -q '"score": 10' "$work/hostile-forged-json.json" && fail "the forged JSON 
 ok "a forged JSON printed by the student never reaches the report"
 
 # The grader survives attempts to kill it, and the output flood is capped.
-$grade --show-output tests/submissions/hostile-output-flood >"$work/flood.txt" || fail "the flood stopped the grader"
+$grade --show-output "$samples/hostile-output-flood" >"$work/flood.txt" || fail "the flood stopped the grader"
 size=$(wc -c <"$work/flood.txt")
 [ "$size" -lt 200000 ] || fail "the report of an output flood is $size bytes"
 ok "an output flood is drained and capped ($size bytes of report)"

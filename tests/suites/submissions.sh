@@ -1,10 +1,12 @@
 #!/bin/sh
 # submissions: every sample submission gets the marks its EXPECT file names.
-# First the checker is tested on crafted JSON/EXPECT pairs (--self-test); then
-# every tests/submissions/*/ folder with an EXPECT file is graded with
-# `build/grade --format json` (two at a time), which must exit 0, and its JSON
-# is checked against the EXPECT by tests/check_expectations.py. Folders are
-# found, not listed, so that new samples (hostile-*, bad-*, ...) are covered.
+# First the checker and the assembler are tested on crafted inputs
+# (--self-test); then the samples are assembled from what each changes in the
+# reference (tests/assemble_samples.py, into build/samples), and every sample
+# folder with an EXPECT file is graded with `build/grade --format json` (two at
+# a time), which must exit 0, and its JSON is checked against the EXPECT by
+# tests/check_expectations.py. Folders are found, not listed, so that new
+# samples (hostile-*, bad-*, ...) are covered.
 . tests/suites/lib.sh
 
 grade=build/grade
@@ -14,14 +16,19 @@ scratchdir=$(scratch submissions)
 
 expect_status 0 python3 "$checker" --self-test
 ok "$checker --self-test: $(printf '%s\n' "$OUT" | tail -n 1)"
+expect_status 0 python3 tests/assemble_samples.py --self-test
+ok "tests/assemble_samples.py --self-test: $(printf '%s\n' "$OUT" | tail -n 1)"
+# The assembler refuses a sample file that is a byte-identical copy of the reference's.
+samples=$(assembled_samples)
 
 # The folders to grade, one a line (names of sample folders hold no newlines).
 list="$scratchdir/folders"
-for expect in tests/submissions/*/EXPECT; do
+for expect in "$samples"/*/EXPECT; do
     [ -f "$expect" ] && dirname "$expect"
 done >"$list"
 count=$(wc -l <"$list" | tr -d ' ')
-[ "$count" -gt 0 ] || fail "no tests/submissions/*/EXPECT files"
+[ "$count" -gt 0 ] || fail "no $samples/*/EXPECT files"
+[ "$count" -eq "$(ls tests/submissions/*/EXPECT | wc -l)" ] || fail "$samples does not hold every sample"
 
 # Grades one folder (the last argument xargs adds) into SCRATCH/NAME.json, its
 # exit status into NAME.status and its stderr into NAME.err; two at a time.
