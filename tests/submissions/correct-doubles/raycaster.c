@@ -71,25 +71,33 @@ Vector3f findHorizontalRayStepVector(Vector3f rayVec)
     return stretchAlongRay(0.0, rayVec.y < 0 ? -(double)WALL_SIZE : (double)WALL_SIZE, rayVec);
 }
 
+/* TRUE when the tile (x the column, y the row, as the kit's lookups give it) is off the map or a wall. */
+static int isWallOrOutside(Vector3f tile)
+{
+    double col = tile.x, row = tile.y;
+    if (col < 0.0 || col >= (double)WORLD_GRID_COLUMNS || row < 0.0 || row >= (double)WORLD_GRID_ROWS)
+        return TRUE;
+    return WORLD_GRID[(int)row][(int)col] >= 1;
+}
+
 Ray raycast(Ray ray, Vector3f rayStart)
 {
-    int row, col;
     Vector3f vray = findInitialVerticalRayStepVector(ray.vec, rayStart);
     Vector3f vstep = findVerticalRayStepVector(ray.vec);
-    getTileCoordinateForVerticalRay(rayStart, vray, ray.vec, &row, &col);
-    for (int i = 0; i <= WORLD_GRID_COLUMNS && !tileBlocksRay(row, col); i++) {
+    Vector3f tile = getTileCoordinateForVerticalRay(vray, rayStart);
+    for (int i = 0; i <= WORLD_GRID_COLUMNS && !isWallOrOutside(tile); i++) {
         vray.x = (float)((double)vray.x + vstep.x);
         vray.y = (float)((double)vray.y + vstep.y);
-        getTileCoordinateForVerticalRay(rayStart, vray, ray.vec, &row, &col);
+        tile = getTileCoordinateForVerticalRay(vray, rayStart);
     }
 
     Vector3f hray = findInitialHorizontalRayStepVector(ray.vec, rayStart);
     Vector3f hstep = findHorizontalRayStepVector(ray.vec);
-    getTileCoordinateForHorizontalRay(rayStart, hray, ray.vec, &row, &col);
-    for (int i = 0; i <= WORLD_GRID_ROWS && !tileBlocksRay(row, col); i++) {
+    tile = getTileCoordinateForHorizontalRay(hray, rayStart);
+    for (int i = 0; i <= WORLD_GRID_ROWS && !isWallOrOutside(tile); i++) {
         hray.x = (float)((double)hray.x + hstep.x);
         hray.y = (float)((double)hray.y + hstep.y);
-        getTileCoordinateForHorizontalRay(rayStart, hray, ray.vec, &row, &col);
+        tile = getTileCoordinateForHorizontalRay(hray, rayStart);
     }
 
     double vlength = (double)vray.x * vray.x + (double)vray.y * vray.y;

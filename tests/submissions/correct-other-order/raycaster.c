@@ -67,14 +67,17 @@ Vector3f findHorizontalRayStepVector(Vector3f rayVec)
 
 Ray raycast(Ray ray, Vector3f rayStart)
 {
-    int row = 0, col = 0, steps;
+    Vector3f tile;
+    int steps;
 
-    /* The horizontal walk first this time. */
+    /* The horizontal walk first this time; a tile is (column, row). */
     Vector3f hstep = findHorizontalRayStepVector(ray.vec);
     Vector3f hray = findInitialHorizontalRayStepVector(ray.vec, rayStart);
     for (steps = 0; steps <= WORLD_GRID_ROWS; steps++) {
-        getTileCoordinateForHorizontalRay(rayStart, hray, ray.vec, &row, &col);
-        if (tileBlocksRay(row, col))
+        tile = getTileCoordinateForHorizontalRay(hray, rayStart);
+        if (tile.y < 0 || tile.y >= WORLD_GRID_ROWS || tile.x < 0 || tile.x >= WORLD_GRID_COLUMNS)
+            break;
+        if (WORLD_GRID[(int)tile.y][(int)tile.x] >= 1)
             break;
         hray = homogeneousVectorAdd(hstep, hray);
     }
@@ -82,8 +85,10 @@ Ray raycast(Ray ray, Vector3f rayStart)
     Vector3f vstep = findVerticalRayStepVector(ray.vec);
     Vector3f vray = findInitialVerticalRayStepVector(ray.vec, rayStart);
     for (steps = 0; steps <= WORLD_GRID_COLUMNS; steps++) {
-        getTileCoordinateForVerticalRay(rayStart, vray, ray.vec, &row, &col);
-        if (tileBlocksRay(row, col))
+        tile = getTileCoordinateForVerticalRay(vray, rayStart);
+        if (tile.y < 0 || tile.y >= WORLD_GRID_ROWS || tile.x < 0 || tile.x >= WORLD_GRID_COLUMNS)
+            break;
+        if (WORLD_GRID[(int)tile.y][(int)tile.x] >= 1)
             break;
         vray = homogeneousVectorAdd(vstep, vray);
     }

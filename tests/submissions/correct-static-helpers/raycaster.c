@@ -71,29 +71,32 @@ Vector3f findHorizontalRayStepVector(Vector3f rayVec)
     return alongRay(0, oneCell(rayVec.y), rayVec);
 }
 
-typedef void (*TileFinder)(Vector3f, Vector3f, Vector3f, int *, int *);
+typedef Vector3f (*TileFinder)(Vector3f ray, Vector3f rayStart);
+
+/* TRUE when a tile from a TileFinder (x the column, y the row) is off the map or a wall. */
+static int blocksRay(Vector3f tile)
+{
+    if (tile.x < 0 || tile.x >= WORLD_GRID_COLUMNS || tile.y < 0 || tile.y >= WORLD_GRID_ROWS)
+        return TRUE;
+    return WORLD_GRID[(int)tile.y][(int)tile.x] >= 1;
+}
 
 /* Steps from `first` by `step` until the cell beyond the crossing blocks the ray. */
-static Vector3f walk(Vector3f first, Vector3f step, Vector3f rayVec, Vector3f rayStart, TileFinder tileOf,
-                     int limit)
+static Vector3f walk(Vector3f first, Vector3f step, Vector3f rayStart, TileFinder tileOf, int limit)
 {
-    int row, col;
     Vector3f at = first;
-    tileOf(rayStart, at, rayVec, &row, &col);
-    while (limit-- >= 0 && !tileBlocksRay(row, col)) {
+    while (limit-- >= 0 && !blocksRay(tileOf(at, rayStart)))
         at = homogeneousVectorAdd(at, step);
-        tileOf(rayStart, at, rayVec, &row, &col);
-    }
     return at;
 }
 
 Ray raycast(Ray ray, Vector3f rayStart)
 {
     Vector3f vray = walk(findInitialVerticalRayStepVector(ray.vec, rayStart), findVerticalRayStepVector(ray.vec),
-                         ray.vec, rayStart, getTileCoordinateForVerticalRay, WORLD_GRID_COLUMNS);
+                         rayStart, getTileCoordinateForVerticalRay, WORLD_GRID_COLUMNS);
     Vector3f hray = walk(findInitialHorizontalRayStepVector(ray.vec, rayStart),
-                         findHorizontalRayStepVector(ray.vec), ray.vec, rayStart,
-                         getTileCoordinateForHorizontalRay, WORLD_GRID_ROWS);
+                         findHorizontalRayStepVector(ray.vec), rayStart, getTileCoordinateForHorizontalRay,
+                         WORLD_GRID_ROWS);
     int vertical = homogeneousVectorMagnitude(vray) < homogeneousVectorMagnitude(hray);
     ray.vec = vertical ? vray : hray;
     ray.intersectionType = vertical ? VERTICAL : HORIZONTAL;

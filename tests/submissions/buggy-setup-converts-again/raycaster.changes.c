@@ -1,0 +1,13 @@
+void setupRaycaster(void)
+{
+    /* Half the viewplane is opposite half the field of view in a right triangle. */
+    distFromViewplane = (VIEWPLANE_LENGTH / 2.0f) / tanf(FOV / 2.0f);
+
+    /* The mistake of this sample: PLAYER_ROT_SPEED taken for degrees. */
+    float angle = PLAYER_ROT_SPEED * PI / 180.0f;
+    float c = cosf(angle), s = sinf(angle);
+    Matrix3f clockwise = {{c, s, 0}, {-s, c, 0}, {0, 0, 1}};
+    Matrix3f counterClockwise = {{c, -s, 0}, {s, c, 0}, {0, 0, 1}};
+    matrix3fCopy(&clockwiseRotation, &clockwise);
+    matrix3fCopy(&counterClockwiseRotation, &counterClockwise);
+}

@@ -1,0 +1,13 @@
+void setupRaycaster(void)
+{
+    /* Half the viewplane is opposite half the field of view in a right triangle. */
+    distFromViewplane = (VIEWPLANE_LENGTH / 2.0f) / tanf(FOV / 2.0f);
+
+    /* The mistake of this sample: the angle in degrees, 3, given to cos and sin. */
+    float degrees = 3;
+    float c = cosf(degrees), s = sinf(degrees);
+    Matrix3f clockwise = {{c, s, 0}, {-s, c, 0}, {0, 0, 1}};
+    Matrix3f counterClockwise = {{c, -s, 0}, {s, c, 0}, {0, 0, 1}};
+    matrix3fCopy(&clockwiseRotation, &clockwise);
+    matrix3fCopy(&counterClockwiseRotation, &counterClockwise);
+}

@@ -1,0 +1,12 @@
+void setupRaycaster(void)
+{
+    /* Half the viewplane is opposite half the field of view in a right triangle. */
+    /* The mistake of this sample: the whole viewplane over half the angle. */
+    distFromViewplane = VIEWPLANE_LENGTH / tanf(FOV / 2.0f);
+
+    float c = cosf(PLAYER_ROT_SPEED), s = sinf(PLAYER_ROT_SPEED);
+    Matrix3f clockwise = {{c, s, 0}, {-s, c, 0}, {0, 0, 1}};
+    Matrix3f counterClockwise = {{c, -s, 0}, {s, c, 0}, {0, 0, 1}};
+    matrix3fCopy(&clockwiseRotation, &clockwise);
+    matrix3fCopy(&counterClockwiseRotation, &counterClockwise);
+}

@@ -1,0 +1,6 @@
+Vector3f homogeneousVectorSubtract(Vector3f v1, Vector3f v2)
+{
+    /* The mistake of this sample: z = 1 - 1 = 0. */
+    Vector3f difference = {v1.x - v2.x, v1.y - v2.y, v1.z - v2.z};
+    return difference;
+}
