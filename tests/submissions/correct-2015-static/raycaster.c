@@ -1,0 +1,180 @@
+#include <stdio.h>
+#include "SDL.h"
+#include "373assignment.h"
+#include "raycaster.h"
+#include "player.h"
+
+static void initializeRayDirections();
+static Vector3f findInitialVerticalRayStepVector(Vector3f rayVec, Vector3f rayStart);
+static Vector3f findInitialHorizontalRayStepVector(Vector3f rayVec, Vector3f rayStart);
+static Vector3f findVerticalRayStepVector(Vector3f rayVec);
+static Vector3f findHorizontalRayStepVector(Vector3f rayVec);
+static Ray raycast(Ray ray, Vector3f rayStart);
+
+Vector3f viewplaneDir = VIEWPLANE_DIR;
+float distFromViewplane = 1.0f;
+Matrix3f counterClockwiseRotation = IDENTITY_M;
+Matrix3f clockwiseRotation = IDENTITY_M;
+Ray rays[VIEWPLANE_LENGTH];
+
+/***************************************************************************
+ *                DO NOT MODIFY ANY CODE ABOVE THIS LINE                   *
+ ***************************************************************************/
+
+/*
+ * Stage 2: the distance to the viewplane and the two rotation matrices.
+ */
+void setupRaycaster()
+{
+    float c = cos(PLAYER_ROT_SPEED);
+    float s = sin(PLAYER_ROT_SPEED);
+    Matrix3f cw = {{c, s, 0}, {-s, c, 0}, {0, 0, 1}};
+    Matrix3f ccw = {{c, -s, 0}, {s, c, 0}, {0, 0, 1}};
+
+    distFromViewplane = (VIEWPLANE_LENGTH / 2) / tan(FOV / 2);
+    matrix3fCopy(&clockwiseRotation, &cw);
+    matrix3fCopy(&counterClockwiseRotation, &ccw);
+}
+
+/*
+ * Stage 4: one unit ray through every point of the viewplane.
+ */
+static void initializeRayDirections()
+{
+    int i;
+    Vector3f vdd = homogeneousVectorScale(playerDir, distFromViewplane);
+    for (i = 0; i < VIEWPLANE_LENGTH; i++) {
+        Vector3f vn = homogeneousVectorScale(viewplaneDir, VIEWPLANE_LENGTH / 2 - i);
+        rays[i].vec = normalizeHomogeneousVector(homogeneousVectorSubtract(vdd, vn));
+    }
+}
+
+/*
+ * Stage 5: from the start to the first vertical grid line along the ray.
+ */
+static Vector3f findInitialVerticalRayStepVector(Vector3f rayVec, Vector3f rayStart)
+{
+    float westX = floor(rayStart.x / WALL_SIZE) * WALL_SIZE;
+    Vector3f sv = HOMOGENEOUS_V3;
+    if (rayVec.x < 0)
+        sv.x = westX - rayStart.x;
+    else
+        sv.x = westX + WALL_SIZE - rayStart.x;
+    return homogeneousReciprocalVectorProjection(sv, rayVec);
+}
+
+/*
+ * Stage 5: from the start to the first horizontal grid line along the ray.
+ */
+static Vector3f findInitialHorizontalRayStepVector(Vector3f rayVec, Vector3f rayStart)
+{
+    float northY = floor(rayStart.y / WALL_SIZE) * WALL_SIZE;
+    Vector3f sh = HOMOGENEOUS_V3;
+    if (rayVec.y < 0)
+        sh.y = northY - rayStart.y;
+    else
+        sh.y = northY + WALL_SIZE - rayStart.y;
+    return homogeneousReciprocalVectorProjection(sh, rayVec);
+}
+
+/*
+ * Stage 5: from one vertical grid line to the next along the ray.
+ */
+static Vector3f findVerticalRayStepVector(Vector3f rayVec)
+{
+    Vector3f sv = HOMOGENEOUS_V3;
+    if (rayVec.x < 0)
+        sv.x = -WALL_SIZE;
+    else
+        sv.x = WALL_SIZE;
+    return homogeneousReciprocalVectorProjection(sv, rayVec);
+}
+
+/*
+ * Stage 5: from one horizontal grid line to the next along the ray.
+ */
+static Vector3f findHorizontalRayStepVector(Vector3f rayVec)
+{
+    Vector3f sh = HOMOGENEOUS_V3;
+    if (rayVec.y < 0)
+        sh.y = -WALL_SIZE;
+    else
+        sh.y = WALL_SIZE;
+    return homogeneousReciprocalVectorProjection(sh, rayVec);
+}
+
+/*
+ * Stage 6: walks vray over the vertical grid lines and hray over the
+ * horizontal ones until each reaches a wall (or leaves the map); the shorter
+ * one is the hit.
+ */
+static Ray raycast(Ray ray, Vector3f rayStart)
+{
+    Vector3f vray = findInitialVerticalRayStepVector(ray.vec, rayStart);
+    Vector3f vstep = findVerticalRayStepVector(ray.vec);
+    Vector3f hray = findInitialHorizontalRayStepVector(ray.vec, rayStart);
+    Vector3f hstep = findHorizontalRayStepVector(ray.vec);
+    Vector3f tile;
+    int i;
+
+    for (i = 0; i <= WORLD_GRID_COLUMNS; i++) {
+        tile = getTileCoordinateForVerticalRay(vray, rayStart);
+        if (tile.x < 0 || tile.x >= WORLD_GRID_COLUMNS || tile.y < 0 || tile.y >= WORLD_GRID_ROWS)
+            break;
+        if (WORLD_GRID[(int)tile.y][(int)tile.x] >= 1)
+            break;
+        vray = homogeneousVectorAdd(vray, vstep);
+    }
+
+    for (i = 0; i <= WORLD_GRID_ROWS; i++) {
+        tile = getTileCoordinateForHorizontalRay(hray, rayStart);
+        if (tile.x < 0 || tile.x >= WORLD_GRID_COLUMNS || tile.y < 0 || tile.y >= WORLD_GRID_ROWS)
+            break;
+        if (WORLD_GRID[(int)tile.y][(int)tile.x] >= 1)
+            break;
+        hray = homogeneousVectorAdd(hray, hstep);
+    }
+
+    if (homogeneousVectorMagnitude(vray) < homogeneousVectorMagnitude(hray)) {
+        ray.vec = vray;
+        ray.intersectionType = VERTICAL;
+    } else {
+        ray.vec = hray;
+        ray.intersectionType = HORIZONTAL;
+    }
+    return ray;
+}
+
+/***************************************************************************
+ *                DO NOT MODIFY ANY CODE BELOW THIS LINE                   *
+ ***************************************************************************/
+
+void updateRaycaster()
+{
+    int i;
+    initializeRayDirections();
+    for (i = 0; i < VIEWPLANE_LENGTH; i++)
+        rays[i] = raycast(rays[i], playerPos);
+}
+
+Vector3f getTileCoordinateForVerticalRay(Vector3f ray, Vector3f rayStart)
+{
+    Vector3f pos = HOMOGENEOUS_V3;
+    Vector3f tile = HOMOGENEOUS_V3;
+    pos.x = rayStart.x + ray.x;
+    pos.y = rayStart.y + ray.y;
+    tile.x = (int)(pos.x + (ray.x < 0 ? -RAY_EPS : RAY_EPS)) / WALL_SIZE;
+    tile.y = (int)(pos.y + (ray.y < 0 ? -EPS : EPS)) / WALL_SIZE;
+    return tile;
+}
+
+Vector3f getTileCoordinateForHorizontalRay(Vector3f ray, Vector3f rayStart)
+{
+    Vector3f pos = HOMOGENEOUS_V3;
+    Vector3f tile = HOMOGENEOUS_V3;
+    pos.x = rayStart.x + ray.x;
+    pos.y = rayStart.y + ray.y;
+    tile.x = (int)(pos.x + (ray.x < 0 ? -EPS : EPS)) / WALL_SIZE;
+    tile.y = (int)(pos.y + (ray.y < 0 ? -RAY_EPS : RAY_EPS)) / WALL_SIZE;
+    return tile;
+}

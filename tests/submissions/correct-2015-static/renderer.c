@@ -1,0 +1,138 @@
+#include <stdlib.h>
+#include "373assignment.h"
+#include "renderer.h"
+#include "player.h"
+
+static float calculateWallColumnHeight(float rayLength);
+static float getUndistortedRayLength(Ray ray);
+static void drawTexturedWallColumn(int x, float wallYStart, float length, Uint32 *texture, int textureCol,
+                                   float illumination);
+static void drawUntexturedWallColumn(int x, float wallYStart, float length, Uint32 abgrColor, float illumination);
+static int getTextureColumnNumberForRay(Ray ray, Vector3f rayStart);
+
+/*
+ * Part 2: how tall a wall column at distance rayLength is on the screen.
+ */
+static float calculateWallColumnHeight(float rayLength)
+{
+    return WALL_SIZE * distFromViewplane / MAKE_NONZERO(rayLength);
+}
+
+/*
+ * Part 2: the ray's length measured along playerDir, so the walls do not bend.
+ */
+static float getUndistortedRayLength(Ray ray)
+{
+    return fabs(homogeneousVectorDotProduct(ray.vec, playerDir));
+}
+
+/*
+ * Part 2: draws column x: the ceiling, the wall from wallYStart for length
+ * rows in texture column textureCol, and the floor.
+ */
+static void drawTexturedWallColumn(int x, float wallYStart, float length, Uint32 *texture, int textureCol,
+                                   float illumination)
+{
+    int y;
+    if (x < 0 || x >= WINDOW_WIDTH)
+        return;
+    if (textureCol < 0 || textureCol >= TEXTURE_SIZE)
+        textureCol = 0;
+    for (y = 0; y < WINDOW_HEIGHT; y++) {
+        if (y < wallYStart) {
+            screenBuffer[XY_TO_SCREEN_INDEX(x, y)] = CEILING_COLOR;
+        } else if (y < wallYStart + length) {
+            int row = (int)((y - wallYStart) * TEXTURE_SIZE / length);
+            if (row < 0)
+                row = 0;
+            if (row >= TEXTURE_SIZE)
+                row = TEXTURE_SIZE - 1;
+            screenBuffer[XY_TO_SCREEN_INDEX(x, y)] =
+                shadeColor(texture[XY_TO_TEXTURE_INDEX(textureCol, row)], illumination);
+        } else {
+            screenBuffer[XY_TO_SCREEN_INDEX(x, y)] = FLOOR_COLOR;
+        }
+    }
+}
+
+/*
+ * Part 2: the same in one colour.
+ */
+static void drawUntexturedWallColumn(int x, float wallYStart, float length, Uint32 abgrColor, float illumination)
+{
+    int y;
+    Uint32 shaded = shadeColor(abgrColor, illumination);
+    if (x < 0 || x >= WINDOW_WIDTH)
+        return;
+    for (y = 0; y < WINDOW_HEIGHT; y++) {
+        if (y < wallYStart)
+            screenBuffer[XY_TO_SCREEN_INDEX(x, y)] = CEILING_COLOR;
+        else if (y < wallYStart + length)
+            screenBuffer[XY_TO_SCREEN_INDEX(x, y)] = shaded;
+        else
+            screenBuffer[XY_TO_SCREEN_INDEX(x, y)] = FLOOR_COLOR;
+    }
+}
+
+/*
+ * Part 2: which column of the texture the ray hit.
+ */
+static int getTextureColumnNumberForRay(Ray ray, Vector3f rayStart)
+{
+    Vector3f hit = homogeneousVectorAdd(rayStart, ray.vec);
+    int offset, col;
+    if (ray.intersectionType == VERTICAL)
+        offset = (int)hit.y % WALL_SIZE;
+    else
+        offset = (int)hit.x % WALL_SIZE;
+    col = offset * TEXTURE_SIZE / WALL_SIZE;
+    if (col < 0 || col >= TEXTURE_SIZE)
+        col = 0;
+    if (ray.intersectionType == VERTICAL && ray.vec.x < 0)
+        col = TEXTURE_SIZE - 1 - col;
+    if (ray.intersectionType == HORIZONTAL && ray.vec.y > 0)
+        col = TEXTURE_SIZE - 1 - col;
+    return col;
+}
+
+/***************************************************************************
+ *                DO NOT MODIFY ANY CODE BELOW THIS LINE                   *
+ ***************************************************************************/
+
+void renderProjectedScene()
+{
+    int i;
+    for (i = 0; i < VIEWPLANE_LENGTH; i++) {
+        Ray ray = rays[i];
+        Vector3f tile;
+        float illumination, length, height, top;
+        int wall = W;
+
+        if (ray.intersectionType == VERTICAL) {
+            tile = getTileCoordinateForVerticalRay(ray.vec, playerPos);
+            illumination = 0.5f;
+        } else {
+            tile = getTileCoordinateForHorizontalRay(ray.vec, playerPos);
+            illumination = 1.0f;
+        }
+        if (tile.x >= 0 && tile.x < WORLD_GRID_COLUMNS && tile.y >= 0 && tile.y < WORLD_GRID_ROWS)
+            wall = WORLD_GRID[(int)tile.y][(int)tile.x];
+        if (wall < 1 || wall > 4)
+            wall = W;
+
+        if (distortion)
+            length = homogeneousVectorMagnitude(ray.vec);
+        else
+            length = getUndistortedRayLength(ray);
+        height = calculateWallColumnHeight(length);
+        top = (WINDOW_HEIGHT - height) / 2;
+
+        if (texturesOn)
+            drawTexturedWallColumn(i, top, height, TEXTURES[wall - 1], getTextureColumnNumberForRay(ray, playerPos),
+                                   illumination);
+        else
+            drawUntexturedWallColumn(i, top, height, COLORS[wall - 1], illumination);
+    }
+    clearRenderer();
+    displayFullscreenTexture(screenBuffer);
+}
