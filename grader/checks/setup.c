@@ -53,6 +53,12 @@ static void addRotationMatrixCheck(Generator *g, const char *id, const char *nam
     oracleRotation(3 * DEGREES * DEGREES, clockwise, m);
     addMistake(&test->expect, matrixAnswer(arena, m),
                "PLAYER_ROT_SPEED is already in radians: it was converted a second time");
+    oracleRotation(0, clockwise, m);
+    addMistake(&test->expect, matrixAnswer(arena, m),
+               clockwise ? "clockwiseRotation was not filled: it is still the identity it starts as, and "
+                           "setupRaycaster must fill it"
+                         : "counterClockwiseRotation was not filled: it is still the identity it starts as, and "
+                           "setupRaycaster must fill it");
 }
 
 void addSetupChecks(Generator *g)
@@ -76,6 +82,10 @@ void addSetupChecks(Generator *g)
                            "divide by tan(FOV / 2), do not multiply",
                            "that is atan: the distance uses tan(FOV / 2)",
                            "that is sin: the distance uses tan(FOV / 2)"};
+    Interval *unset = newIntervals(arena, 1);
+    unset[0] = around(1.0, 1e-6);
+    addMistake(&test->expect, unset, "distFromViewplane was not set: it is still 1, its value when the program "
+                                     "starts, and setupRaycaster must set it");
     for (size_t i = 0; i < sizeof wrong / sizeof wrong[0]; i++) {
         Interval *mistake = newIntervals(arena, 1);
         mistake[0] = around(wrong[i], 1e-4 * fabs(wrong[i]));

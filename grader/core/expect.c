@@ -204,15 +204,6 @@ const char *unsetGlobalHint(Aspect aspect, const double *values, int focus)
     case ASPECT_RAYS_Z:
         return allNaN(values + focus, 1) ? "this ray was not set: rays[] holds NaN before the call, and "
                                            "initializeRayDirections must set rays[n].vec for every n" : NULL;
-    case ASPECT_VIEWPLANE_DISTANCE:
-        return allNaN(values, 1) ? "distFromViewplane was not set: it holds NaN before the call, and "
-                                   "setupRaycaster must set it (or it computed NaN)" : NULL;
-    case ASPECT_CLOCKWISE:
-        return allNaN(values, 9) ? "clockwiseRotation was not filled: it holds NaN before the call, and "
-                                   "setupRaycaster must fill it" : NULL;
-    case ASPECT_COUNTER_CLOCKWISE:
-        return allNaN(values, 9) ? "counterClockwiseRotation was not filled: it holds NaN before the call, and "
-                                   "setupRaycaster must fill it" : NULL;
     default:
         return NULL;
     }

@@ -74,7 +74,7 @@ ok "bad arguments: a usage line or a reason, and exit 2"
 # A map the viewer refuses is refused in the same words, naming the file (and the line, where there is one).
 for map in tests/maps/bad-*; do
     viewer=$(build/reference/raycaster --map "$map" --png "$work/refused.png" 2>&1)
-    expect_status 2 $grade --compare tests/submissions/correct-reference-copy --out "$work/x" --map "$map"
+    expect_status 2 $grade --compare "$samples/correct-reference-copy" --out "$work/x" --map "$map"
     [ "$OUT" = "grade: ${viewer#raycaster: }" ] || fail "--map $map: the grader said '$OUT', the viewer '$viewer'"
     expect_output "grade: $map:"
 done

@@ -99,11 +99,11 @@ ok "./check: --help; a bad argument anywhere gets one line and exit 2; flags wor
 
 # --stage on a file whose only bug is in that stage: the stages it calls are run, pass, and take no blame.
 for sample in buggy-rays-mirrored buggy-rotation-transpose buggy-steps-no-wall-size buggy-raycast-longer; do
-    stage=$(awk '$2 == "lost" { print $1 }' "tests/submissions/$sample/EXPECT")
-    hint=$(sed -n 's/^hint "\(.*\)"$/\1/p' "tests/submissions/$sample/EXPECT" | head -1)
+    stage=$(awk '$2 == "lost" { print $1 }' "$samples/$sample/EXPECT")
+    hint=$(sed -n 's/^hint "\(.*\)"$/\1/p' "$samples/$sample/EXPECT" | head -1)
     [ -n "$stage" ] && [ -n "$hint" ] || fail "$sample/EXPECT names no lost stage or no hint"
     cp reference/linalg.c reference/player.c reference/raycaster.c "$kit/"
-    cp "tests/submissions/$sample"/*.c "$kit/"
+    cp "$samples/$sample"/*.c "$kit/"
     (cd "$kit" && ./check --stage "$stage" >"$work/stage-$stage.txt") || fail "./check --stage $stage failed"
     grep -q "first (" "$work/stage-$stage.txt" && fail "$sample: ./check --stage $stage blames a stage it did not run: $(grep "first (" "$work/stage-$stage.txt" | head -1)"
     grep -qF "$hint" "$work/stage-$stage.txt" || fail "$sample: ./check --stage $stage does not give the hint '$hint'"
@@ -112,7 +112,7 @@ ok "./check --stage X: no blame on stages not run; the stage's own hint shows"
 
 # Within stage 1: the projections call the dot product, so a broken one is named.
 cp reference/linalg.c reference/player.c reference/raycaster.c "$kit/"
-cp tests/submissions/buggy-dot-includes-z/linalg.c "$kit/linalg.c"
+cp "$samples/buggy-dot-includes-z/linalg.c" "$kit/linalg.c"
 (cd "$kit" && ./check --stage linalg >"$work/dot.txt") || fail "./check --stage linalg failed"
 grep -q "fix homogeneousVectorDotProduct first (Stage 1: linear algebra): homogeneousVectorProjection uses it" \
     "$work/dot.txt" || fail "a projection on a broken dot product does not say to fix the dot product first"
@@ -124,7 +124,7 @@ ok "a projection on a broken dot product says 'fix homogeneousVectorDotProduct f
 grep -q "a tenth of that stage's marks" "$kit/README.md" || fail "the kit's README does not say how far its marks may differ"
 class="$work/class"
 mkdir -p "$class"
-for sample in tests/submissions/buggy-*; do
+for sample in "$samples"/buggy-*; do
     cp -R "$sample" "$class/"
 done
 build/grade --batch "$class" --out "$work/class-marks" -j 2 >/dev/null 2>&1 || fail "the batch of buggy samples failed"
