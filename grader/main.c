@@ -229,6 +229,23 @@ static int writeResult(const GradeResult *result, const Options *options)
     return failed ? 1 : 0;
 }
 
+/* Where the time went, on stderr: the build's phases, the runs, and each stage's share of them. */
+static void printTimings(const GradeResult *result)
+{
+    fprintf(stderr, "timings: compile %.3f s, link %.3f s, runs %.3f s, total %.3f s\n",
+            result->build.compilePhaseSeconds, result->build.linkPhaseSeconds, result->runSeconds,
+            result->totalSeconds);
+    fprintf(stderr, "timings by stage (each may take %.1f s):", STAGE_SECONDS);
+    for (int s = 0; s < STAGE_COUNT; s++) {
+        double seconds = 0;
+        for (int f = 0; f < FUNCTION_COUNT; f++)
+            if ((int)STUDENT_FUNCTIONS[f].stage == s)
+                seconds += result->runs[f].seconds;
+        fprintf(stderr, "%s %s %.3f s", s ? "," : "", STAGES[s].id, seconds);
+    }
+    fputs("\n", stderr);
+}
+
 int main(int argc, char **argv)
 {
     Options options;
@@ -297,9 +314,7 @@ int main(int argc, char **argv)
             status = -1;
         } else {
             if (options.timings)
-                fprintf(stderr, "timings: compile %.3f s, link %.3f s, runs %.3f s, total %.3f s\n",
-                        result.build.compilePhaseSeconds, result.build.linkPhaseSeconds, result.runSeconds,
-                        result.totalSeconds);
+                printTimings(&result);
             if (options.reportDir) {
                 status = writeReportFolder(&result, options.reportDir, error, sizeof error);
             } else {

@@ -143,8 +143,8 @@ static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckRes
 
 /* Runs or refuses every case of the checks of one function. */
 static int runFunction(const GradeOptions *options, FunctionId function, const Check **checks, int count,
-                       CaseOutcome *outcomes, GradeResult *result, double deadline, Arena *arena, char *error,
-                       size_t errorSize)
+                       CaseOutcome *outcomes, GradeResult *result, double stageDeadline, Arena *arena,
+                       char *error, size_t errorSize)
 {
     int total = 0;
     for (int c = 0; c < count; c++)
@@ -170,7 +170,8 @@ static int runFunction(const GradeOptions *options, FunctionId function, const C
     run.probePath = probe;
     run.workDir = result->build.workDir;
     run.caseSeconds = options->caseSeconds > 0 ? options->caseSeconds : 0.5;
-    run.deadline = deadline;
+    run.deadline = stageDeadline;
+    run.stageSeconds = options->stageSeconds > 0 ? options->stageSeconds : STAGE_SECONDS;
     run.crashesPerCheck = 5;
     run.timeoutsPerFunction = 2;
     captureInit(&result->output[function], OUTPUT_KEPT);
@@ -272,7 +273,9 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
     if (buildSubmission(dir, &options->build, &result->build, error, errorSize) != 0)
         return -1;
     result->buildSeconds = monotonicSeconds() - start;
-    double deadline = monotonicSeconds() + (options->submissionSeconds > 0 ? options->submissionSeconds : 8);
+    double stageSeconds = options->stageSeconds > 0 ? options->stageSeconds : STAGE_SECONDS;
+    int runningStage = -1;
+    double stageDeadline = 0;
 
     for (int s = 0; s < STAGE_COUNT; s++) {
         StageResult *stage = &result->stages[s];
@@ -294,9 +297,14 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
         if (count == 0)
             continue;
         int wanted = options->onlyStage < 0 || options->onlyStage == (int)stageId;
+        /* A stage's functions are consecutive: its budget starts with its first. */
+        if (wanted && (int)stageId != runningStage) {
+            runningStage = (int)stageId;
+            stageDeadline = monotonicSeconds() + stageSeconds;
+        }
         CaseOutcome *outcomes = arenaAlloc(arena, sizeof(CaseOutcome) * (size_t)(total + 1));
-        if (wanted && runFunction(options, (FunctionId)f, checks, count, outcomes, result, deadline, arena, error,
-                                  errorSize) != 0)
+        if (wanted && runFunction(options, (FunctionId)f, checks, count, outcomes, result, stageDeadline, arena,
+                                  error, errorSize) != 0)
             return -1;
         for (int c = 0, at = 0; c < stage->checkCount; c++) {
             CheckResult *check = &stage->checks[c];

@@ -16,6 +16,13 @@
 #include "runner.h"
 #include "scheme.h"
 
+/*
+ * Each stage has a budget of its own, so that a function that hangs or floods
+ * output costs its own stage's checks only, and the six budgets with the
+ * build stay within 10 s for any submission.
+ */
+#define STAGE_SECONDS 1.3
+
 typedef struct {
     BuildOptions build;
     const char *probeDir;      /* grader: probes named after the functions; NULL with probePath */
@@ -24,7 +31,7 @@ typedef struct {
     const MarkScheme *scheme;
     int onlyStage;             /* -1 for all */
     double caseSeconds;
-    double submissionSeconds;  /* wall time budget for running one submission's code */
+    double stageSeconds;       /* wall time each stage's code may take in all (default STAGE_SECONDS) */
 } GradeOptions;
 
 typedef struct {

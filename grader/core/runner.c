@@ -80,11 +80,27 @@ static int startProbe(Run *run, int firstCase, Child *child, char *error, size_t
     return started;
 }
 
+/* Seconds left of the stage's budget (0 once it is spent). */
+static double stageSecondsLeft(const Run *run)
+{
+    double left = run->options->deadline - monotonicSeconds();
+    return left > 0 ? left : 0;
+}
+
+static const char *stageSpentNote(const Run *run)
+{
+    return arenaPrintf(run->arena, "not run: the stage used up its %.1f s (an earlier case was slow or endless)",
+                       run->options->stageSeconds);
+}
+
 /* Tells what became of a probe that stopped answering. */
 static const char *describeEnd(Run *run, Child *child, ReadOutcome outcome)
 {
     if (outcome == READ_TIMEOUT) {
         killChild(child);
+        if (stageSecondsLeft(run) <= 0)
+            return arenaPrintf(run->arena, "no answer before the stage's %.1f s were up (an endless loop, or "
+                                           "flooding output?)", run->options->stageSeconds);
         return arenaPrintf(run->arena, "no answer within %.1f s of processor time (an endless loop?)",
                            run->options->caseSeconds);
     }
@@ -124,8 +140,10 @@ static int readRecord(Run *run, Child *child, RecordKind kind, int caseIndex, vo
                       double cpuSeconds, ReadOutcome *outcome)
 {
     RecordHeader header;
-    double deadline = monotonicSeconds() + 10 * cpuSeconds;
-    *outcome = readFromChildWithinCpu(child, &header, sizeof header, cpuSeconds, 10 * cpuSeconds, run->output);
+    /* A starved child gets up to ten times its processor time on the clock, but never past the stage's end. */
+    double wallCap = 10 * cpuSeconds < stageSecondsLeft(run) ? 10 * cpuSeconds : stageSecondsLeft(run);
+    double deadline = monotonicSeconds() + wallCap;
+    *outcome = readFromChildWithinCpu(child, &header, sizeof header, cpuSeconds, wallCap, run->output);
     if (*outcome != READ_OK)
         return 0;
     if (header.magic != PROBE_MAGIC || header.kind != (uint32_t)kind || header.length != size ||
@@ -155,6 +173,10 @@ static int readRecord(Run *run, Child *child, RecordKind kind, int caseIndex, vo
 /* Runs one probe from case `first` until it finishes or stops; returns the next case to run, or -1. */
 static int runProbeFrom(Run *run, int first, char *error, size_t errorSize)
 {
+    if (stageSecondsLeft(run) <= 0) {
+        markRest(run, first, -1, CASE_NOT_RUN, stageSpentNote(run));
+        return -1;
+    }
     Child child;
     if (startProbe(run, first, &child, error, errorSize) != 0)
         return -2;
@@ -176,8 +198,8 @@ static int runProbeFrom(Run *run, int first, char *error, size_t errorSize)
     char *payload = malloc(payloadSize);
     int next = -1;
     for (int i = first; i < run->count; i++) {
-        if (monotonicSeconds() > run->options->deadline) {
-            markRest(run, i, -1, CASE_NOT_RUN, "not run: the submission used up its time");
+        if (stageSecondsLeft(run) <= 0) {
+            markRest(run, i, -1, CASE_NOT_RUN, stageSpentNote(run));
             break;
         }
         got = readRecord(run, &child, RECORD_RESULT, i, payload, payloadSize, run->options->caseSeconds, &outcome);

@@ -34,7 +34,9 @@ typedef struct {
     int libraryCount;
     const char *workDir;     /* where request files go */
     double caseSeconds;      /* wall time one case may take (default 0.5 s) */
-    double deadline;         /* absolute time (monotonicSeconds) after which nothing more is run */
+    double deadline;         /* absolute time (monotonicSeconds) when the stage's budget ends: nothing of
+                                this function runs past it, whatever the case limits would allow */
+    double stageSeconds;     /* the length of that budget, for the report's words */
     int crashesPerCheck;     /* restarts allowed within one check after crashes (default 5) */
     int timeoutsPerFunction; /* timed-out checks before the function is given up (default 2) */
 } RunOptions;

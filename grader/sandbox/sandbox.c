@@ -292,6 +292,8 @@ static ReadOutcome readUntil(Child *child, void *buffer, size_t size, double dea
             if (used >= 0 && used < cpuBudget && monotonicSeconds() - start < wallCap) {
                 double left = cpuBudget - used;
                 deadline = monotonicSeconds() + (left > 0.05 ? left : 0.05);
+                if (deadline > start + wallCap)
+                    deadline = start + wallCap;
                 continue;
             }
             return READ_TIMEOUT;
@@ -323,7 +325,9 @@ ReadOutcome readFromChild(Child *child, void *buffer, size_t size, double deadli
 ReadOutcome readFromChildWithinCpu(Child *child, void *buffer, size_t size, double cpuSeconds, double wallCap,
                                    Capture *capture)
 {
-    return readUntil(child, buffer, size, monotonicSeconds() + cpuSeconds, cpuSeconds, wallCap, capture);
+    /* A wall cap shorter than the CPU budget ends the wait first. */
+    double first = cpuSeconds < wallCap ? cpuSeconds : wallCap;
+    return readUntil(child, buffer, size, monotonicSeconds() + (first > 0 ? first : 0), cpuSeconds, wallCap, capture);
 }
 
 static void closeChildPipes(Child *child)
