@@ -68,6 +68,8 @@ typedef struct {
     const char *schemePath;
     int showOutput;
     const char *batchDir, *compareDir, *outDir, *keys, *mapPath, *vectorsPath, *dir, *reportDir, *fixturesPath;
+    const char *seedFile;
+    int seedGiven, revealHidden, publicCases;
     int jobs, force, listChecks, timings;
 } Options;
 
@@ -98,6 +100,33 @@ static int parseFormat(const char *name, Format *format)
     return -1;
 }
 
+/*
+ * Reads the seed from a file of its own (what the platform packages keep
+ * beside their scripts): a whole number, with any spaces, line ends (CRLF
+ * too) and a UTF-8 byte-order mark around it, as editors on any system save
+ * it. Returns 0, or -1 after saying why.
+ */
+static int readSeedFile(const char *path, unsigned long long *seed)
+{
+    char *text = readWholeFile(path, 4096, NULL);
+    if (!text) {
+        fprintf(stderr, "grade: %s: cannot read the seed: %s\n", path, errno ? strerror(errno) : "too long");
+        return -1;
+    }
+    char *start = text;
+    if (strncmp(start, "\xef\xbb\xbf", 3) == 0)
+        start += 3;
+    start += strspn(start, " \t\r\n");
+    size_t length = strlen(start);
+    while (length && strchr(" \t\r\n", start[length - 1]))
+        start[--length] = '\0';
+    int failed = parseWhole(start, seed) != 0;
+    if (failed)
+        fprintf(stderr, "grade: %s: the seed must be a whole number alone, not '%.40s'\n", path, start);
+    free(text);
+    return failed ? -1 : 0;
+}
+
 /* Returns 0 to go on, 1 after --help, or 2 after a usage error. */
 static int parseOptions(int argc, char **argv, Options *options)
 {
@@ -126,6 +155,14 @@ static int parseOptions(int argc, char **argv, Options *options)
             options->listChecks = 1;
             continue;
         }
+        if (strcmp(arg, "--reveal-hidden") == 0) {
+            options->revealHidden = 1;
+            continue;
+        }
+        if (strcmp(arg, "--public-cases") == 0) {
+            options->publicCases = 1;
+            continue;
+        }
         if (arg[0] != '-') {
             if (options->dir)
                 return usage("one submission folder at a time; extra argument ", arg);
@@ -134,7 +171,7 @@ static int parseOptions(int argc, char **argv, Options *options)
         }
         static const char *const valued[] = {"--format", "--stage", "--seed", "--scheme", "--batch", "--out", "-j",
                                              "--compare", "--keys", "--map", "--write-public-vectors",
-                                             "--report-dir", "--write-compare-fixtures"};
+                                             "--report-dir", "--write-compare-fixtures", "--seed-file"};
         int known = 0;
         for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
             known |= strcmp(arg, valued[k]) == 0;
@@ -153,6 +190,10 @@ static int parseOptions(int argc, char **argv, Options *options)
         } else if (strcmp(arg, "--seed") == 0) {
             if (parseWhole(value, &options->seed) != 0)
                 return usage("--seed takes a whole number, not ", value);
+            options->seedGiven++;
+        } else if (strcmp(arg, "--seed-file") == 0) {
+            options->seedFile = value;
+            options->seedGiven++;
         } else if (strcmp(arg, "-j") == 0) {
             if (parseWhole(value, &number) != 0 || number < 1 || number > 64)
                 return usage("-j takes a number of jobs from 1 to 64, not ", value);
@@ -191,6 +232,16 @@ static int parseOptions(int argc, char **argv, Options *options)
         return usage("--out goes with --batch or --compare", NULL);
     if ((options->keys || options->mapPath) && !options->compareDir)
         return usage("--keys and --map go with --compare", NULL);
+    if (options->seedGiven > 1)
+        return usage("give the seed once: --seed N or --seed-file FILE", NULL);
+    if (options->publicCases && options->seedGiven)
+        return usage("--public-cases grades on the kit's public cases, which have their own seed: drop --seed", NULL);
+    if (options->revealHidden && !options->batchDir && options->format != FORMAT_GRADESCOPE &&
+        options->format != FORMAT_PRAIRIELEARN)
+        return usage("--reveal-hidden changes what students see: it goes with --format gradescope or prairielearn, "
+                     "or --batch (text and json always show everything)", NULL);
+    if (options->seedFile && readSeedFile(options->seedFile, &options->seed) != 0)
+        return 2;
     const char *dir = options->dir ? options->dir : options->batchDir ? options->batchDir : options->compareDir;
     if (dir && !isDirectory(dir)) {
         fprintf(stderr, "grade: %s: not a folder (%s)\n", dir, access(dir, F_OK) == 0 ? "a file" : "no such folder");
@@ -221,8 +272,8 @@ static int writeResult(const GradeResult *result, const Options *options)
     switch (options->format) {
     case FORMAT_TEXT: writeTextReport(result, &text, &out); break;
     case FORMAT_JSON: writeJsonReport(result, &out); break;
-    case FORMAT_GRADESCOPE: writeGradescopeReport(result, &out); break;
-    case FORMAT_PRAIRIELEARN: writePrairieLearnReport(result, &out); break;
+    case FORMAT_GRADESCOPE: writeGradescopeReport(result, options->revealHidden, &out); break;
+    case FORMAT_PRAIRIELEARN: writePrairieLearnReport(result, options->revealHidden, &out); break;
     }
     int failed = fwrite(out.data, 1, out.length, stdout) != out.length || fflush(stdout) != 0;
     textFree(&out);
@@ -271,7 +322,11 @@ int main(int argc, char **argv)
     Arena arena = {0};
     CheckSet set;
     initCheckSet(&set, &arena);
-    generateChecks(&set, options.vectorsPath ? PUBLIC_SEED : options.seed, options.vectorsPath != NULL);
+    /* The kit's public cases, for its vectors file or when asked for; else the instructor's hidden ones. */
+    int publicCases = options.vectorsPath != NULL || options.publicCases;
+    if (options.publicCases)
+        options.seed = PUBLIC_SEED;
+    generateChecks(&set, publicCases ? PUBLIC_SEED : options.seed, publicCases);
     if (options.listChecks) {
         listChecks(&set);
         arenaFree(&arena);
@@ -303,7 +358,7 @@ int main(int argc, char **argv)
         status = writePublicVectors(options.vectorsPath, &set, &grade, root, error, sizeof error);
     } else if (options.batchDir) {
         BatchOptions batch = {options.batchDir, options.outDir, options.jobs, options.force, options.seed,
-                              options.schemePath};
+                              options.schemePath, options.revealHidden};
         status = runBatch(&batch, &set, &grade, error, sizeof error);
     } else if (options.compareDir) {
         CompareOptions compare = {options.compareDir, options.outDir, options.keys, options.mapPath, here};
@@ -316,7 +371,7 @@ int main(int argc, char **argv)
             if (options.timings)
                 printTimings(&result);
             if (options.reportDir) {
-                status = writeReportFolder(&result, options.reportDir, error, sizeof error);
+                status = writeReportFolder(&result, options.reportDir, options.revealHidden, error, sizeof error);
             } else {
                 status = writeResult(&result, &options) ? -1 : 0;
                 if (status)

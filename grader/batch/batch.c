@@ -91,6 +91,7 @@ static uint64_t fingerprintOfGrading(const Batch *batch)
     hash = fnv(hash, seed, strlen(seed));
     if (batch->options->schemePath)
         hash = hashFile(hash, batch->options->schemePath);
+    hash = fnv(hash, batch->options->revealHidden ? "reveal" : "hide", batch->options->revealHidden ? 6 : 4);
     for (int i = 0; i < batch->set->count; i++)
         hash = fnv(hash, batch->set->checks[i].id, strlen(batch->set->checks[i].id) + 1);
     return hashFile(hash, "/proc/self/exe");
@@ -191,7 +192,7 @@ static void gradeInWorker(Batch *batch, Entry *entry)
     int status = gradeSubmission(entry->source, batch->set, batch->grade, batch->options->seed, &result, &arena, error,
                                  sizeof error);
     if (status == 0) {
-        status = writeReportFolder(&result, entry->out, error, sizeof error);
+        status = writeReportFolder(&result, entry->out, batch->options->revealHidden, error, sizeof error);
         freeGradeResult(&result);
     }
     if (status != 0)

@@ -13,6 +13,7 @@ typedef struct {
     int force;                /* regrade what is already graded */
     unsigned long long seed;
     const char *schemePath;   /* the scheme's file (part of what a submission's marks depend on), or NULL */
+    int revealHidden;         /* each results.json shows hidden cases' inputs and answers too */
 } BatchOptions;
 
 /* Returns 0 when the batch finished (whatever the marks), -1 with a message otherwise. */

@@ -49,6 +49,7 @@ Check *beginCheck(Generator *generator, const char *id, const char *name, Functi
     check->dependsOn = dependsOn;
     check->hint = hint;
     check->caseCount = generator->publicOnly ? publicCases : cases;
+    check->visibility = generator->publicOnly ? CASES_PUBLIC : CASES_HIDDEN;
     check->cases = arenaAlloc(generator->set->arena, sizeof(TestCase) * (size_t)(check->caseCount + 1));
     /* The public cases come from a seed of their own, so the kit never shows a hidden case. */
     generator->random.state = hashText(id, generator->seed) ^ (generator->publicOnly ? 0x5eedull : 0);

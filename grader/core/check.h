@@ -18,6 +18,15 @@ typedef struct {
     const char *description; /* the input in words: "v1 = (1, 2, 1), v2 = (3, 4, 1)" */
 } TestCase;
 
+/*
+ * Whether a student may see a check's cases: the public vectors' are in the
+ * student kit already; those drawn from the instructor's seed are hidden, so
+ * a student's report gives their check's name, marks and hint, not their
+ * inputs and answers. Hidden is the default (zero): only the code that makes
+ * public cases says so.
+ */
+typedef enum { CASES_HIDDEN, CASES_PUBLIC } CaseVisibility;
+
 typedef struct {
     const char *id;          /* stable and unique: "linalg.dot.ignores-z"; the mark scheme names checks by it */
     const char *name;        /* what it checks, as the report says it */
@@ -28,6 +37,7 @@ typedef struct {
     const char *hint;        /* said when a case fails and no known mistake matches; may be NULL */
     int caseCount;
     TestCase *cases;
+    CaseVisibility visibility;
 } Check;
 
 typedef struct {

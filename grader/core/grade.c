@@ -57,6 +57,26 @@ static const char *describeFailure(const Check *check, const TestCase *test, con
     return message;
 }
 
+/*
+ * A failure as a student may see it when the cases are hidden: how many
+ * failed, why when it was not a wrong answer (a crash, a hang), and the hint;
+ * never the input or an expected value.
+ */
+static const char *describeHiddenFailure(const CaseOutcome *outcome, const char *hint, int failures, int total,
+                                         Arena *arena)
+{
+    Text text = {0};
+    textPrintf(&text, "%d of %d hidden case%s failed (their inputs and answers stay hidden; make check in the "
+                      "student kit runs the public ones)", failures, total, total == 1 ? "" : "s");
+    if (outcome->status != CASE_ANSWERED && outcome->note)
+        textPrintf(&text, "\n%s", outcome->note);
+    if (hint)
+        textPrintf(&text, "\nhint: %s", hint);
+    const char *message = arenaStrdup(arena, text.data);
+    textFree(&text);
+    return message;
+}
+
 /* How one case went: whether it failed, and every known mistake its answer fits. */
 typedef struct {
     int failed;
@@ -134,6 +154,7 @@ static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckRes
         observe(check->aspect, &check->cases[shown].input, &outcome->result, outcome->rays, values);
     result->hint = hint;
     result->message = describeFailure(check, &check->cases[shown], outcome, values, hint, arena);
+    result->studentMessage = describeHiddenFailure(outcome, hint, failures, result->total, arena);
     if (result->total > 1 && fits && fits < failures)
         result->message = arenaPrintf(arena, "%s\n(%d of %d cases failed; the hint fits %d of them)", result->message,
                                       failures, result->total, fits);
@@ -235,6 +256,7 @@ static void applyDependencies(StageResult *stage, Arena *arena)
                 check->passed = 0;
                 check->message = arenaPrintf(arena, "not checked: it needs \"%s\", which failed",
                                              other->check->name);
+                check->studentMessage = check->message;
                 check->hint = NULL;
             }
         }
@@ -315,7 +337,7 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
             } else {
                 check->skipped = 1;
                 check->total = check->check->caseCount;
-                check->message = "not run: only another stage was asked for (--stage)";
+                check->message = check->studentMessage = "not run: only another stage was asked for (--stage)";
             }
             at += check->check->caseCount;
         }

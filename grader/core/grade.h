@@ -41,6 +41,7 @@ typedef struct {
     int passed;
     int skipped;                /* not run: a dependency failed, or the stage was not asked for */
     const char *message;        /* for a failed check: input, expected, got, hint */
+    const char *studentMessage; /* the same without inputs or answers, for a student when the cases are hidden */
     const char *hint;           /* the hint alone, when one applied */
 } CheckResult;
 

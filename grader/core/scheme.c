@@ -49,6 +49,9 @@ int readMarkScheme(const char *path, const CheckSet *set, MarkScheme *scheme, ch
     int number = 0, failed = 0;
     while (!failed && fgets(line, sizeof line, file)) {
         number++;
+        /* An editor's UTF-8 byte-order mark; line ends of any system are trimmed as spaces below. */
+        if (number == 1 && strncmp(line, "\xef\xbb\xbf", 3) == 0)
+            memmove(line, line + 3, strlen(line + 3) + 1);
         char *hash = strchr(line, '#');
         if (hash)
             *hash = '\0';

@@ -276,6 +276,7 @@ int readPublicVectors(const char *path, CheckSet *set, char *error, size_t error
         if (!(id = expectLine(&reader, "check")))
             return refuse(&reader, "expected 'check'");
         Check *check = addCheck(set);
+        check->visibility = CASES_PUBLIC; /* the file is the public vectors */
         check->id = arenaStrdup(set->arena, id);
         if (readCheck(&reader, check) != 0)
             return -1;

@@ -8,7 +8,7 @@
 #include "files.h"
 #include "reports.h"
 
-int writeReportFolder(const GradeResult *result, const char *dir, char *error, size_t errorSize)
+int writeReportFolder(const GradeResult *result, const char *dir, int revealHidden, char *error, size_t errorSize)
 {
     if (makeDirectories(dir) != 0) {
         formatText(error, errorSize, "%s: cannot make the folder: %s", dir, strerror(errno));
@@ -27,7 +27,7 @@ int writeReportFolder(const GradeResult *result, const char *dir, char *error, s
         else if (i == 1)
             writeJsonReport(result, &out);
         else if (i == 2)
-            writeGradescopeReport(result, &out);
+            writeGradescopeReport(result, revealHidden, &out);
         else
             writeMarksRecord(result, &out);
         char path[4200];

@@ -1,6 +1,7 @@
 /*
- * machine.c - the reports programs read: SPEC's JSON, Gradescope's and
- * PrairieLearn's results.json.
+ * machine.c - the reports programs read: SPEC's JSON (the instructor's, with
+ * everything), and Gradescope's and PrairieLearn's results.json (what
+ * students read: hidden cases keep their inputs and answers to themselves).
  */
 #include <string.h>
 #include "json.h"
@@ -9,6 +10,22 @@
 static const char *messageOf(const CheckResult *check)
 {
     return check->passed || !check->message ? "" : check->message;
+}
+
+/* TRUE when a student may read everything about the check's cases. */
+static int showsCases(const CheckResult *check, int revealHidden)
+{
+    return revealHidden || check->check->visibility == CASES_PUBLIC;
+}
+
+/* The message a student reads: everything for public cases, no input or answer for hidden ones. */
+static const char *studentMessageOf(const CheckResult *check, int revealHidden)
+{
+    if (check->passed || !check->message)
+        return "";
+    if (showsCases(check, revealHidden))
+        return check->message;
+    return check->studentMessage ? check->studentMessage : "failed on hidden cases";
 }
 
 void writeJsonReport(const GradeResult *result, Text *out)
@@ -63,36 +80,56 @@ static void summarise(const GradeResult *result, Text *summary)
     textFree(&full);
 }
 
-/* Writes one check as a test of a platform's results.json. */
-typedef void (*TestWriter)(Text *out, const CheckResult *check, int stage, int index);
+/* Writes one check as one or more tests of a platform's results.json; returns how many. */
+typedef int (*TestWriter)(Text *out, const CheckResult *check, int stage, int index, int revealHidden);
 
 /* Writes every check of every stage as a list of tests, comma-separated. */
-static void writeTests(const GradeResult *result, Text *out, TestWriter writeTest)
+static void writeTests(const GradeResult *result, Text *out, TestWriter writeTest, int revealHidden)
 {
     int number = 0;
     for (int s = 0; s < STAGE_COUNT; s++)
         for (int c = 0; c < result->stages[s].checkCount; c++) {
-            textAppend(out, number++ ? ",\n  " : "\n  ");
-            writeTest(out, &result->stages[s].checks[c], s, c);
+            textAppend(out, number ? ",\n  " : "\n  ");
+            number += writeTest(out, &result->stages[s].checks[c], s, c, revealHidden);
         }
 }
 
-static void writeGradescopeTest(Text *out, const CheckResult *check, int stage, int index)
+static void writeGradescopeTestFields(Text *out, const char *name, int stage, int index, double score,
+                                      double maxScore, int passed, const char *output, const char *visibility)
 {
     textAppend(out, "{\"name\": ");
-    jsonString(out, check->check->name);
+    jsonString(out, name);
     textPrintf(out, ", \"number\": \"%d.%d\", \"score\": ", stage + 1, index + 1);
-    jsonNumber(out, check->score);
+    jsonNumber(out, score);
     textAppend(out, ", \"max_score\": ");
-    jsonNumber(out, check->maxScore);
-    textPrintf(out, ", \"status\": \"%s\", \"tags\": [", check->passed ? "passed" : "failed");
+    jsonNumber(out, maxScore);
+    textPrintf(out, ", \"status\": \"%s\", \"tags\": [", passed ? "passed" : "failed");
     jsonString(out, STAGES[stage].id);
     textAppend(out, "], \"output\": ");
-    jsonString(out, messageOf(check));
-    textAppend(out, ", \"visibility\": \"visible\"}");
+    jsonString(out, output);
+    textPrintf(out, ", \"visibility\": \"%s\"}", visibility);
 }
 
-static void writePrairieLearnTest(Text *out, const CheckResult *check, int stage, int index)
+/*
+ * A check is a test every student sees, with the message they may read. When
+ * it failed on hidden cases, a second test worth nothing, hidden from students
+ * (Gradescope shows "hidden" tests to instructors only), holds the whole
+ * message, so that an instructor can answer a question about it.
+ */
+static int writeGradescopeTest(Text *out, const CheckResult *check, int stage, int index, int revealHidden)
+{
+    writeGradescopeTestFields(out, check->check->name, stage, index, check->score, check->maxScore, check->passed,
+                              studentMessageOf(check, revealHidden), "visible");
+    if (check->passed || !check->message || showsCases(check, revealHidden) || check->skipped)
+        return 1;
+    char name[600];
+    formatText(name, sizeof name, "%s (the hidden case, for instructors)", check->check->name);
+    textAppend(out, ",\n  ");
+    writeGradescopeTestFields(out, name, stage, index, 0, 0, 0, check->message, "hidden");
+    return 2;
+}
+
+static int writePrairieLearnTest(Text *out, const CheckResult *check, int stage, int index, int revealHidden)
 {
     (void)index;
     textAppend(out, "{\"name\": ");
@@ -104,11 +141,12 @@ static void writePrairieLearnTest(Text *out, const CheckResult *check, int stage
     textAppend(out, ", \"max_points\": ");
     jsonNumber(out, check->maxScore);
     textAppend(out, ", \"message\": ");
-    jsonString(out, messageOf(check));
+    jsonString(out, studentMessageOf(check, revealHidden));
     textAppend(out, "}");
+    return 1;
 }
 
-void writeGradescopeReport(const GradeResult *result, Text *out)
+void writeGradescopeReport(const GradeResult *result, int revealHidden, Text *out)
 {
     Text summary = {0};
     summarise(result, &summary);
@@ -117,12 +155,12 @@ void writeGradescopeReport(const GradeResult *result, Text *out)
     textAppend(out, ", \"output\": ");
     jsonString(out, summary.data);
     textAppend(out, ", \"visibility\": \"visible\", \"stdout_visibility\": \"hidden\",\n \"tests\": [");
-    writeTests(result, out, writeGradescopeTest);
+    writeTests(result, out, writeGradescopeTest, revealHidden);
     textAppend(out, "]}\n");
     textFree(&summary);
 }
 
-void writePrairieLearnReport(const GradeResult *result, Text *out)
+void writePrairieLearnReport(const GradeResult *result, int revealHidden, Text *out)
 {
     Text summary = {0};
     summarise(result, &summary);
@@ -131,7 +169,7 @@ void writePrairieLearnReport(const GradeResult *result, Text *out)
     textAppend(out, ", \"message\": ");
     jsonString(out, summary.data);
     textAppend(out, ",\n \"tests\": [");
-    writeTests(result, out, writePrairieLearnTest);
+    writeTests(result, out, writePrairieLearnTest, revealHidden);
     textAppend(out, "]}\n");
     textFree(&summary);
 }

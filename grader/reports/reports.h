@@ -25,8 +25,13 @@ typedef struct {
 
 void writeTextReport(const GradeResult *result, const TextReportOptions *options, Text *out);
 void writeJsonReport(const GradeResult *result, Text *out);
-void writeGradescopeReport(const GradeResult *result, Text *out);
-void writePrairieLearnReport(const GradeResult *result, Text *out);
+/*
+ * The platforms' reports are what students read: a check on hidden cases
+ * shows its name, marks, what went wrong (a crash, a hang) and its hint, but
+ * not its inputs or answers, unless revealHidden. Public cases show everything.
+ */
+void writeGradescopeReport(const GradeResult *result, int revealHidden, Text *out);
+void writePrairieLearnReport(const GradeResult *result, int revealHidden, Text *out);
 
 /*
  * The batch's record of one submission, a line a fact:
@@ -34,8 +39,11 @@ void writePrairieLearnReport(const GradeResult *result, Text *out);
  */
 void writeMarksRecord(const GradeResult *result, Text *out);
 
-/* Writes report.txt, result.json, results.json and marks.txt into dir. Returns 0, or -1 with a message. */
-int writeReportFolder(const GradeResult *result, const char *dir, char *error, size_t errorSize);
+/*
+ * Writes report.txt, result.json, results.json (Gradescope's, what students
+ * may see, as above) and marks.txt into dir. Returns 0, or -1 with a message.
+ */
+int writeReportFolder(const GradeResult *result, const char *dir, int revealHidden, char *error, size_t errorSize);
 
 /* TRUE when every check of the function passed. */
 int functionPassed(const GradeResult *result, FunctionId function);
