@@ -10,14 +10,18 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
+#include "archive.h"
 #include "batch.h"
 #include "files.h"
 #include "compare.h"
 #include "generate.h"
+#include "locate.h"
 #include "paths.h"
 #include "reports.h"
 #include "publish.h"
+#include "shard.h"
 
 #define DEFAULT_SEED 373u
 #define PUBLIC_SEED 2015u
@@ -70,6 +74,9 @@ typedef struct {
     const char *batchDir, *compareDir, *outDir, *keys, *mapPath, *vectorsPath, *dir, *reportDir, *fixturesPath;
     const char *seedFile;
     int seedGiven, revealHidden, publicCases;
+    int shardIndex, shardCount;
+    int merging, mergeCount;
+    const char **mergeDirs;
     int jobs, force, listChecks, timings;
 } Options;
 
@@ -130,7 +137,9 @@ static int readSeedFile(const char *path, unsigned long long *seed)
 /* Returns 0 to go on, 1 after --help, or 2 after a usage error. */
 static int parseOptions(int argc, char **argv, Options *options)
 {
+    static const char *noDirs[1];
     memset(options, 0, sizeof *options);
+    options->mergeDirs = argc > 1 ? calloc((size_t)argc, sizeof *options->mergeDirs) : noDirs;
     options->stage = -1;
     options->seed = DEFAULT_SEED;
     for (int i = 1; i < argc; i++) {
@@ -163,6 +172,14 @@ static int parseOptions(int argc, char **argv, Options *options)
             options->publicCases = 1;
             continue;
         }
+        if (strcmp(arg, "--merge") == 0) {
+            options->merging = 1;
+            continue;
+        }
+        if (arg[0] != '-' && options->merging) {
+            options->mergeDirs[options->mergeCount++] = arg;
+            continue;
+        }
         if (arg[0] != '-') {
             if (options->dir)
                 return usage("one submission folder at a time; extra argument ", arg);
@@ -171,7 +188,7 @@ static int parseOptions(int argc, char **argv, Options *options)
         }
         static const char *const valued[] = {"--format", "--stage", "--seed", "--scheme", "--batch", "--out", "-j",
                                              "--compare", "--keys", "--map", "--write-public-vectors",
-                                             "--report-dir", "--write-compare-fixtures", "--seed-file"};
+                                             "--report-dir", "--write-compare-fixtures", "--seed-file", "--shard"};
         int known = 0;
         for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
             known |= strcmp(arg, valued[k]) == 0;
@@ -191,6 +208,9 @@ static int parseOptions(int argc, char **argv, Options *options)
             if (parseWhole(value, &options->seed) != 0)
                 return usage("--seed takes a whole number, not ", value);
             options->seedGiven++;
+        } else if (strcmp(arg, "--shard") == 0) {
+            if (parseShard(value, &options->shardIndex, &options->shardCount) != 0)
+                return usage("--shard takes K/N, slice K of N (1 <= K <= N), not ", value);
         } else if (strcmp(arg, "--seed-file") == 0) {
             options->seedFile = value;
             options->seedGiven++;
@@ -219,17 +239,21 @@ static int parseOptions(int argc, char **argv, Options *options)
         }
     }
     int modes = !!options->batchDir + !!options->compareDir + !!options->dir + options->listChecks +
-                !!options->vectorsPath + !!options->fixturesPath;
+                !!options->vectorsPath + !!options->fixturesPath + options->merging;
     if (modes == 0)
         return usage("which submission? give a folder (DIR), --batch DIR or --compare DIR", NULL);
     if (modes > 1)
-        return usage("give one of DIR, --batch, --compare, --list-checks", NULL);
-    if ((options->batchDir || options->compareDir) && !options->outDir)
-        return usage(options->batchDir ? "--batch" : "--compare", " needs --out OUT");
+        return usage("give one of DIR, --batch, --merge, --compare, --list-checks", NULL);
+    if ((options->batchDir || options->compareDir || options->merging) && !options->outDir)
+        return usage(options->batchDir ? "--batch" : options->merging ? "--merge" : "--compare", " needs --out OUT");
+    if (options->merging && options->mergeCount == 0)
+        return usage("--merge needs the shards' output folders: --merge OUT1 OUT2 ... --out OUT", NULL);
+    if (options->shardCount && !options->batchDir)
+        return usage("--shard goes with --batch", NULL);
     if (options->reportDir && !options->dir)
         return usage("--report-dir goes with a single submission DIR", NULL);
-    if (options->outDir && !options->batchDir && !options->compareDir)
-        return usage("--out goes with --batch or --compare", NULL);
+    if (options->outDir && !options->batchDir && !options->compareDir && !options->merging)
+        return usage("--out goes with --batch, --merge or --compare", NULL);
     if ((options->keys || options->mapPath) && !options->compareDir)
         return usage("--keys and --map go with --compare", NULL);
     if (options->seedGiven > 1)
@@ -242,11 +266,21 @@ static int parseOptions(int argc, char **argv, Options *options)
                      "or --batch (text and json always show everything)", NULL);
     if (options->seedFile && readSeedFile(options->seedFile, &options->seed) != 0)
         return 2;
+    /* A submission or a class may come as an archive; shards' outputs are folders. */
     const char *dir = options->dir ? options->dir : options->batchDir ? options->batchDir : options->compareDir;
-    if (dir && !isDirectory(dir)) {
-        fprintf(stderr, "grade: %s: not a folder (%s)\n", dir, access(dir, F_OK) == 0 ? "a file" : "no such folder");
+    struct stat status;
+    int archive = dir && stat(dir, &status) == 0 && S_ISREG(status.st_mode) && isArchiveName(dir);
+    if (dir && !archive && !isDirectory(dir)) {
+        fprintf(stderr, "grade: %s: not a folder or an archive (.zip, .tar.gz, .tgz, .tar) (%s)\n", dir,
+                access(dir, F_OK) == 0 ? "a file" : "no such file or folder");
         return 2;
     }
+    for (int i = 0; i < options->mergeCount; i++)
+        if (!isDirectory(options->mergeDirs[i])) {
+            fprintf(stderr, "grade: %s: not a folder (--merge takes the shards' output folders)\n",
+                    options->mergeDirs[i]);
+            return 2;
+        }
     return 0;
 }
 
@@ -278,6 +312,28 @@ static int writeResult(const GradeResult *result, const Options *options)
     int failed = fwrite(out.data, 1, out.length, stdout) != out.length || fflush(stdout) != 0;
     textFree(&out);
     return failed ? 1 : 0;
+}
+
+/*
+ * Finds the student's files in what was handed in (locate.h), unpacking an
+ * archive into a scratch folder of its own (which the caller removes).
+ * Returns 0, or -1 with a message when no scratch folder can be made.
+ */
+static int locateInScratch(const char *handedIn, char *scratch, size_t scratchSize, LocatedSubmission *located,
+                           char *error, size_t errorSize)
+{
+    const char *tmp = getenv("TMPDIR");
+    formatText(scratch, scratchSize, "%s/raycaster-submission-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    if (!mkdtemp(scratch)) {
+        formatText(error, errorSize, "cannot make a scratch folder in %s: %s", tmp && *tmp ? tmp : "/tmp",
+                   strerror(errno));
+        scratch[0] = '\0';
+        return -1;
+    }
+    char unpacked[1300];
+    formatText(unpacked, sizeof unpacked, "%s/unpacked", scratch);
+    locateSubmission(handedIn, unpacked, located);
+    return 0;
 }
 
 /* Where the time went, on stderr: the build's phases, the runs, and each stage's share of them. */
@@ -352,22 +408,39 @@ int main(int argc, char **argv)
     grade.onlyStage = options.stage;
 
     int status = 0;
+    char scratch[1200] = "";
     if (options.fixturesPath) {
         status = writeCompareFixtures(options.fixturesPath, here, &grade.build, error, sizeof error);
     } else if (options.vectorsPath) {
         status = writePublicVectors(options.vectorsPath, &set, &grade, root, error, sizeof error);
     } else if (options.batchDir) {
         BatchOptions batch = {options.batchDir, options.outDir, options.jobs, options.force, options.seed,
-                              options.schemePath, options.revealHidden};
+                              options.schemePath, options.revealHidden, options.shardIndex, options.shardCount,
+                              NULL, 0};
         status = runBatch(&batch, &set, &grade, error, sizeof error);
+    } else if (options.merging) {
+        BatchOptions merge = {NULL, options.outDir, 0, 0, 0, NULL, 0, 0, 0, options.mergeDirs, options.mergeCount};
+        status = runBatch(&merge, &set, &grade, error, sizeof error);
     } else if (options.compareDir) {
-        CompareOptions compare = {options.compareDir, options.outDir, options.keys, options.mapPath, here};
-        status = runComparison(&compare, &grade.build, error, sizeof error);
-    } else {
-        GradeResult result;
-        if (gradeSubmission(options.dir, &set, &grade, options.seed, &result, &arena, error, sizeof error) != 0) {
+        LocatedSubmission located;
+        if (locateInScratch(options.compareDir, scratch, sizeof scratch, &located, error, sizeof error) != 0) {
             status = -1;
         } else {
+            if (located.note[0])
+                fprintf(stderr, "grade: %s: %s\n", options.compareDir, located.note);
+            CompareOptions compare = {located.dir, options.outDir, options.keys, options.mapPath, here};
+            status = runComparison(&compare, &grade.build, error, sizeof error);
+        }
+    } else {
+        GradeResult result;
+        LocatedSubmission located;
+        if (locateInScratch(options.dir, scratch, sizeof scratch, &located, error, sizeof error) != 0 ||
+            gradeSubmission(located.dir, &set, &grade, options.seed, &result, &arena, error, sizeof error) != 0) {
+            status = -1;
+        } else {
+            /* The report names the submission as given, and says where in it the files were. */
+            result.submission = options.dir;
+            result.note = located.note[0] ? located.note : NULL;
             if (options.timings)
                 printTimings(&result);
             if (options.reportDir) {
@@ -382,6 +455,8 @@ int main(int argc, char **argv)
     }
     if (status < 0)
         fprintf(stderr, "grade: %s\n", error);
+    if (scratch[0])
+        removeTree(scratch);
     freeMarkScheme(&scheme);
     arenaFree(&arena);
     return status < 0 ? 1 : status;

@@ -24,8 +24,10 @@
 #include <time.h>
 #include <unistd.h>
 #include "batch.h"
+#include "classlayout.h"
 #include "files.h"
 #include "reports.h"
+#include "shard.h"
 #include "text.h"
 
 #define WORKER_SECONDS 240.0 /* a worker is the grader itself; this only guards against a grader bug */
@@ -36,6 +38,8 @@ typedef enum { ENTRY_PENDING, ENTRY_RUNNING, ENTRY_DONE, ENTRY_UP_TO_DATE, ENTRY
 typedef struct {
     char *name;
     char source[4096], out[4096];
+    char studentId[200], studentName[300]; /* from the platform's names or metadata */
+    const char *note;                      /* how its files were found, or NULL */
     char fingerprint[17];
     EntryState state;
     pid_t pid;
@@ -51,6 +55,8 @@ typedef struct {
     const GradeOptions *grade;
     Entry *entries;
     int count;
+    ClassList classList;      /* the whole class, as found */
+    char grading[17];         /* fingerprintOfGrading, for batch.txt */
     int running, finished, upToDate;
     double started;
     int progress;
@@ -97,10 +103,11 @@ static uint64_t fingerprintOfGrading(const Batch *batch)
     return hashFile(hash, "/proc/self/exe");
 }
 
-/* ...and on the student's files. */
+/* ...and on the student's files (and who they are, which their marks.txt records). */
 static void fingerprint(uint64_t grading, Entry *entry)
 {
-    uint64_t hash = grading;
+    uint64_t hash = fnv(grading, entry->studentId, strlen(entry->studentId) + 1);
+    hash = fnv(hash, entry->studentName, strlen(entry->studentName) + 1);
     for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
         char path[4200];
         formatText(path, sizeof path, "%s/%s", entry->source, STUDENT_FILE_NAMES[f]);
@@ -120,39 +127,79 @@ static int compareEntries(const void *a, const void *b)
 /* Our own files at the top of OUT; a submission of the same name reports beside, not over, them. */
 static int isReservedName(const char *name)
 {
-    return strcmp(name, "marks.csv") == 0 || strcmp(name, "summary.txt") == 0;
+    return strcmp(name, "marks.csv") == 0 || strcmp(name, "summary.txt") == 0 || strcmp(name, BATCH_INFO_FILE) == 0;
 }
 
+/* Adds an entry whose reports go in dir/NAME (dir/NAME.submission for a name of ours). */
+static Entry *addEntry(Batch *batch, const char *name, const char *reportsIn)
+{
+    Entry *entry = &batch->entries[batch->count++];
+    memset(entry, 0, sizeof *entry);
+    entry->name = strdup(name);
+    formatText(entry->out, sizeof entry->out, "%s/%s%s", reportsIn, name, isReservedName(name) ? ".submission" : "");
+    return entry;
+}
+
+/*
+ * The class's submissions, its folder or download read as its platform lays
+ * it out (classlayout.h), and of them this shard's slice. Archives are
+ * unpacked into OUT/.unpacked, made afresh each run.
+ */
 static int findSubmissions(Batch *batch, char *error, size_t errorSize)
 {
-    DIR *dir = opendir(batch->options->dir);
-    if (!dir) {
-        formatText(error, errorSize, "%s: cannot read: %s", batch->options->dir, strerror(errno));
+    const BatchOptions *options = batch->options;
+    char scratch[4200];
+    formatText(scratch, sizeof scratch, "%s/.unpacked", options->outDir);
+    if (findClassSubmissions(options->dir, options->outDir, scratch, &batch->classList, error, errorSize) != 0)
+        return -1;
+    const ClassList *list = &batch->classList;
+    batch->entries = calloc((size_t)list->count + 1, sizeof(Entry));
+    for (int i = 0; i < list->count; i++) {
+        const ClassSubmission *found = &list->items[i];
+        if (options->shardCount > 1 && !inShard(found->name, options->shardIndex, options->shardCount))
+            continue;
+        Entry *entry = addEntry(batch, found->name, options->outDir);
+        formatText(entry->source, sizeof entry->source, "%s", found->source);
+        formatText(entry->studentId, sizeof entry->studentId, "%s", found->studentId);
+        formatText(entry->studentName, sizeof entry->studentName, "%s", found->studentName);
+        entry->note = found->note[0] ? found->note : NULL;
+    }
+    printf("%s: %d submission%s (%s)", options->dir, list->count, list->count == 1 ? "" : "s", list->layout);
+    if (options->shardCount > 1)
+        printf("; this is slice %d of %d: %d of them", options->shardIndex, options->shardCount, batch->count);
+    printf("%s\n", list->skippedOutput ? "; the output folder inside it is not a submission" : "");
+    for (int i = 0; i < batch->count; i++)
+        if (batch->entries[i].note)
+            printf("  %s: %s\n", batch->entries[i].name, batch->entries[i].note);
+    fflush(stdout);
+    return 0;
+}
+
+/* The shards' submissions, with their reports where the shards wrote them (shard.h). */
+static int findMergedSubmissions(Batch *batch, BatchOptions *merged, char *error, size_t errorSize)
+{
+    const BatchOptions *options = batch->options;
+    BatchInfo *shards = calloc((size_t)options->mergeCount, sizeof *shards);
+    if (readShards(options->mergeDirs, options->mergeCount, shards, error, errorSize) != 0) {
+        free(shards);
         return -1;
     }
-    int capacity = 64;
-    batch->entries = calloc((size_t)capacity, sizeof(Entry));
-    struct dirent *item;
-    while ((item = readdir(dir)) != NULL) {
-        if (item->d_name[0] == '.')
-            continue;
-        Entry entry;
-        memset(&entry, 0, sizeof entry);
-        formatText(entry.source, sizeof entry.source, "%s/%s", batch->options->dir, item->d_name);
-        struct stat status;
-        if (lstat(entry.source, &status) != 0 || !S_ISDIR(status.st_mode))
-            continue;
-        entry.name = strdup(item->d_name);
-        formatText(entry.out, sizeof entry.out, "%s/%s%s", batch->options->outDir, item->d_name,
-                   isReservedName(item->d_name) ? ".submission" : "");
-        if (batch->count == capacity) {
-            capacity *= 2;
-            batch->entries = realloc(batch->entries, sizeof(Entry) * (size_t)capacity);
-        }
-        batch->entries[batch->count++] = entry;
-    }
-    closedir(dir);
+    batch->entries = calloc((size_t)shards[0].classSize + 1, sizeof(Entry));
+    for (int s = 0; s < options->mergeCount; s++)
+        for (int i = 0; i < shards[s].nameCount; i++)
+            addEntry(batch, shards[s].names[i], options->mergeDirs[s])->state = ENTRY_UP_TO_DATE;
     qsort(batch->entries, (size_t)batch->count, sizeof(Entry), compareEntries);
+    /* The summary names the class and seed the shards graded. */
+    static char classPath[4096];
+    formatText(classPath, sizeof classPath, "%s", shards[0].classPath);
+    *merged = *options;
+    merged->dir = classPath;
+    merged->seed = shards[0].seed;
+    batch->options = merged;
+    formatText(batch->grading, sizeof batch->grading, "%s", shards[0].grading);
+    for (int s = 0; s < options->mergeCount; s++)
+        freeBatchInfo(&shards[s]);
+    free(shards);
     return 0;
 }
 
@@ -192,6 +239,9 @@ static void gradeInWorker(Batch *batch, Entry *entry)
     int status = gradeSubmission(entry->source, batch->set, batch->grade, batch->options->seed, &result, &arena, error,
                                  sizeof error);
     if (status == 0) {
+        result.note = entry->note;
+        result.studentId = entry->studentId;
+        result.studentName = entry->studentName;
         status = writeReportFolder(&result, entry->out, batch->options->revealHidden, error, sizeof error);
         freeGradeResult(&result);
     }
@@ -238,6 +288,11 @@ static void readMarks(Entry *entry)
         double score, max;
         if (sscanf(line, "status %31s", entry->status) == 1)
             continue;
+        /* Identities are read back only where no class listing gave them (a merge). */
+        if (strncmp(line, "student_id ", 11) == 0 && !entry->studentId[0])
+            formatText(entry->studentId, sizeof entry->studentId, "%s", line + 11);
+        else if (strncmp(line, "student_name ", 13) == 0 && !entry->studentName[0])
+            formatText(entry->studentName, sizeof entry->studentName, "%s", line + 13);
         if (sscanf(line, "score %63s %lf %lf", word, &score, &max) == 3 && findStage(word) >= 0) {
             entry->scores[findStage(word)] = score;
             entry->maxes[findStage(word)] = max;
@@ -348,17 +403,24 @@ static int writeMarksTable(Batch *batch, char *error, size_t errorSize)
     textAppend(&csv, "submission");
     for (int s = 0; s < STAGE_COUNT; s++)
         textPrintf(&csv, ",%s", STAGES[s].id);
-    textAppend(&csv, ",total,status\n");
+    /* SPEC fixes the columns up to total; who the student is comes after the status. */
+    textAppend(&csv, ",total,status,student_id,student_name\n");
     for (int i = 0; i < batch->count; i++) {
         Entry *entry = &batch->entries[i];
         csvField(&csv, entry->name);
         if (entry->haveMarks) {
             for (int s = 0; s < STAGE_COUNT; s++)
                 textPrintf(&csv, ",%.2f", entry->scores[s]);
-            textPrintf(&csv, ",%.2f,%s\n", entry->total, entry->status);
+            textPrintf(&csv, ",%.2f,%s,", entry->total, entry->status);
         } else {
-            textAppend(&csv, ",,,,,,,,grader-error\n");
+            for (int s = 0; s <= STAGE_COUNT; s++)
+                textAppend(&csv, ",");
+            textAppend(&csv, ",grader-error,");
         }
+        csvField(&csv, entry->studentId);
+        textAppend(&csv, ",");
+        csvField(&csv, entry->studentName);
+        textAppend(&csv, "\n");
     }
     char path[4200];
     formatText(path, sizeof path, "%s/marks.csv", batch->options->outDir);
@@ -499,6 +561,51 @@ static void writeSummaryText(Batch *batch, Text *out)
     writeHistogram(batch, out, max);
 }
 
+/* Fingerprints each entry, makes its report folder and sees what is up to date; returns 0, or -1. */
+static int prepareEntries(Batch *batch, char *error, size_t errorSize)
+{
+    removeStrayPartials(batch->options->outDir);
+    uint64_t grading = fingerprintOfGrading(batch);
+    snprintf(batch->grading, sizeof batch->grading, "%016llx", (unsigned long long)grading);
+    for (int i = 0; i < batch->count; i++) {
+        Entry *entry = &batch->entries[i];
+        fingerprint(grading, entry);
+        if (makeDirectories(entry->out) != 0) {
+            formatText(error, errorSize, "%s: cannot make the folder: %s", entry->out, strerror(errno));
+            return -1;
+        }
+        removeStrayPartials(entry->out);
+        if (!batch->options->force && isUpToDate(entry)) {
+            entry->state = ENTRY_UP_TO_DATE;
+            batch->upToDate++;
+        }
+    }
+    return 0;
+}
+
+/* Writes OUT/batch.txt: what marks OUT as a batch's, and what --merge checks and joins. */
+static int writeInfo(const Batch *batch, int merged, char *error, size_t errorSize)
+{
+    const BatchOptions *options = batch->options;
+    BatchInfo info;
+    memset(&info, 0, sizeof info);
+    formatText(info.classPath, sizeof info.classPath, "%s", options->dir);
+    info.seed = options->seed;
+    formatText(info.grading, sizeof info.grading, "%s", batch->grading);
+    info.index = options->shardCount > 1 && !merged ? options->shardIndex : 1;
+    info.count = options->shardCount > 1 && !merged ? options->shardCount : 1;
+    info.classSize = merged ? batch->count : batch->classList.count;
+    info.merged = merged;
+    info.names = malloc(sizeof *info.names * (size_t)(batch->count + 1));
+    for (int i = 0; info.names && i < batch->count; i++)
+        info.names[info.nameCount++] = batch->entries[i].name;
+    int failed = !info.names || writeBatchInfo(options->outDir, &info) != 0;
+    if (failed)
+        formatText(error, errorSize, "cannot write %s/%s: %s", options->outDir, BATCH_INFO_FILE, strerror(errno));
+    free(info.names);
+    return failed ? -1 : 0;
+}
+
 int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOptions *grade, char *error,
              size_t errorSize)
 {
@@ -513,24 +620,14 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
         formatText(error, errorSize, "%s: cannot make the folder: %s", options->outDir, strerror(errno));
         return -1;
     }
-    if (findSubmissions(&batch, error, errorSize) != 0)
+    int merging = options->mergeCount > 0;
+    BatchOptions merged;
+    if (merging ? findMergedSubmissions(&batch, &merged, error, errorSize) != 0
+                : findSubmissions(&batch, error, errorSize) != 0 || prepareEntries(&batch, error, errorSize) != 0)
         return -1;
-    removeStrayPartials(options->outDir);
-    uint64_t grading = fingerprintOfGrading(&batch);
-    for (int i = 0; i < batch.count; i++) {
-        Entry *entry = &batch.entries[i];
-        fingerprint(grading, entry);
-        if (makeDirectories(entry->out) != 0) {
-            formatText(error, errorSize, "%s: cannot make the folder: %s", entry->out, strerror(errno));
-            return -1;
-        }
-        removeStrayPartials(entry->out);
-        if (!options->force && isUpToDate(entry)) {
-            entry->state = ENTRY_UP_TO_DATE;
-            batch.upToDate++;
-        }
-    }
-    runWorkers(&batch);
+    options = batch.options; /* a merge's names the class and seed of its shards */
+    if (!merging)
+        runWorkers(&batch);
     int failed = 0;
     for (int i = 0; i < batch.count; i++) {
         readMarks(&batch.entries[i]);
@@ -545,10 +642,16 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
         formatText(error, errorSize, "cannot write %s: %s", path, strerror(errno));
         status = -1;
     }
+    if (status == 0)
+        status = writeInfo(&batch, merging, error, errorSize);
     if (status == 0) {
         fwrite(summary.data, 1, summary.length, stdout);
-        printf("\nWrote %s/marks.csv and %s/summary.txt; a report per submission beside them (%.1f s).\n",
-               options->outDir, options->outDir, now() - batch.started);
+        if (merging)
+            printf("\nJoined %d shards: wrote %s/marks.csv and %s/summary.txt; the reports stay in the shards' "
+                   "folders.\n", options->mergeCount, options->outDir, options->outDir);
+        else
+            printf("\nWrote %s/marks.csv and %s/summary.txt; a report per submission beside them (%.1f s).\n",
+                   options->outDir, options->outDir, now() - batch.started);
     }
     if (status == 0 && failed) {
         formatText(error, errorSize, "%d submission%s could not be graded (see the messages above)", failed,
@@ -559,5 +662,6 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     for (int i = 0; i < batch.count; i++)
         free(batch.entries[i].name);
     free(batch.entries);
+    freeClassList(&batch.classList);
     return status;
 }

@@ -1,5 +1,7 @@
 /*
- * batch.h - grading a whole class: every folder of DIR is one submission.
+ * batch.h - grading a whole class: every submission in DIR (a folder or a
+ * download of one, laid out as the learning systems do: classlayout.h), or
+ * one slice of them (--shard), or joining the slices' outputs (--merge).
  */
 #ifndef GRADER_BATCH_H
 #define GRADER_BATCH_H
@@ -14,6 +16,9 @@ typedef struct {
     unsigned long long seed;
     const char *schemePath;   /* the scheme's file (part of what a submission's marks depend on), or NULL */
     int revealHidden;         /* each results.json shows hidden cases' inputs and answers too */
+    int shardIndex, shardCount; /* grade slice shardIndex (1-based) of shardCount; 0 and 0 for all */
+    const char *const *mergeDirs; /* instead of grading: join these shards' outputs into outDir */
+    int mergeCount;
 } BatchOptions;
 
 /* Returns 0 when the batch finished (whatever the marks), -1 with a message otherwise. */

@@ -70,6 +70,9 @@ typedef struct {
     RunSummary runs[FUNCTION_COUNT];
     SubmissionStatus status;
     int onlyStage;                   /* the one stage checked, or -1 */
+    /* Set by the caller, for the reports: */
+    const char *note;                /* where the files were found when not plainly, or why none was; or NULL */
+    const char *studentId, *studentName; /* who the platform says the student is; NULL or "" if unknown */
     double buildSeconds, runSeconds, totalSeconds;
 } GradeResult;
 

@@ -177,6 +177,11 @@ void writePrairieLearnReport(const GradeResult *result, int revealHidden, Text *
 void writeMarksRecord(const GradeResult *result, Text *out)
 {
     textPrintf(out, "status %s\n", statusName(result->status));
+    /* One line each, so only line breaks need keeping out. */
+    const char *who[2][2] = {{"student_id", result->studentId}, {"student_name", result->studentName}};
+    for (int i = 0; i < 2; i++)
+        if (who[i][1] && who[i][1][0])
+            textPrintf(out, "%s %.*s\n", who[i][0], (int)strcspn(who[i][1], "\r\n"), who[i][1]);
     for (int s = 0; s < STAGE_COUNT; s++)
         textPrintf(out, "score %s %.2f %.2f\n", STAGES[s].id, result->stages[s].score, result->stages[s].maxScore);
     textPrintf(out, "total %.2f %.2f\n", result->score, result->maxScore);

@@ -35,7 +35,8 @@ void writePrairieLearnReport(const GradeResult *result, int revealHidden, Text *
 
 /*
  * The batch's record of one submission, a line a fact:
- *   status graded | score linalg 2 | ... | total 10 | failed linalg NAME OF CHECK
+ *   status graded | student_id ID | student_name NAME | score linalg 2 | ... | total 10 |
+ *   failed linalg NAME OF CHECK
  */
 void writeMarksRecord(const GradeResult *result, Text *out);
 

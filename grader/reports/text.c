@@ -49,6 +49,11 @@ static void appendIndentedLines(Text *out, const char *text, size_t length, cons
 static void writeFiles(const GradeResult *result, const TextReportOptions *options, Text *out)
 {
     textAppend(out, "Files\n");
+    if (result->note && result->note[0]) {
+        textAppend(out, "  ");
+        appendSafeText(out, result->note, strlen(result->note));
+        textAppend(out, "\n");
+    }
     for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
         const FileBuild *file = &result->build.files[f];
         const char *name = STUDENT_FILE_NAMES[f];

@@ -25,14 +25,15 @@ python3 - "$out" <<'PY' || fail "marks.csv is wrong"
 import csv, sys, os
 out = sys.argv[1]
 rows = list(csv.reader(open(os.path.join(out, "marks.csv"), newline="", encoding="utf-8")))
-assert rows[0] == ["submission", "linalg", "setup", "rotation", "rayinit", "steps", "raycast", "total", "status"], rows[0]
+assert rows[0] == ["submission", "linalg", "setup", "rotation", "rayinit", "steps", "raycast", "total", "status",
+                   "student_id", "student_name"], rows[0]
 by = {r[0]: r for r in rows[1:]}
 assert sorted(by) == sorted(["Ana María Pérez", "o'Brien, Liam \"Lee\"", "looper", "typo", "nothing-here", "marks.csv"]), sorted(by)
-assert by["Ana María Pérez"][7:] == ["10.00", "graded"], by["Ana María Pérez"]
+assert by["Ana María Pérez"][7:9] == ["10.00", "graded"], by["Ana María Pérez"]
 assert by["o'Brien, Liam \"Lee\""][8] == "graded" and float(by["o'Brien, Liam \"Lee\""][1]) < 2
 assert by["looper"][8] == "timeout" and by["looper"][6] == "0.00", by["looper"]
 assert by["typo"][8] == "compile-error", by["typo"]
-assert by["nothing-here"][7:] == ["0.00", "no-files"], by["nothing-here"]
+assert by["nothing-here"][7:9] == ["0.00", "no-files"], by["nothing-here"]
 assert by["marks.csv"][7] == "10.00"
 for name, folder in [("Ana María Pérez", "Ana María Pérez"), ("looper", "looper"), ("marks.csv", "marks.csv.submission")]:
     for f in ["report.txt", "result.json", "results.json", "marks.txt", "fingerprint"]:
@@ -54,7 +55,7 @@ cp tests/submissions/correct-reference-copy/raycaster.c "$class/looper/raycaster
 expect_status 0 $grade --batch "$class" --out "$out" -j 2
 expect_output "5 of them unchanged"
 [ "$(cat "$out/looper/fingerprint")" != "$before" ] || fail "the changed submission kept its fingerprint"
-grep -q "^looper,2.00,1.00,1.00,2.00,2.00,2.00,10.00,graded$" "$out/marks.csv" || fail "the changed submission was not regraded"
+grep -q "^looper,2.00,1.00,1.00,2.00,2.00,2.00,10.00,graded,,$" "$out/marks.csv" || fail "the changed submission was not regraded"
 ok "a changed submission is regraded, and only it"
 
 expect_status 0 $grade --batch "$class" --out "$out" -j 2 --force

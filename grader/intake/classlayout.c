@@ -1,0 +1,534 @@
+/*
+ * classlayout.c - reading the layouts of classlayout.h: the class folder's
+ * entries are sorted into submission folders, student archives and flat
+ * files (grouped by student into folders of their own under the scratch
+ * folder), and each gets its identity from its name or the platform's
+ * metadata.
+ */
+#define _GNU_SOURCE
+#include <ctype.h>
+#include <dirent.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include "archive.h"
+#include "classlayout.h"
+#include "files.h"
+#include "functions.h"
+#include "text.h"
+
+#define COPY_LIMIT (8u << 20)    /* a flat file larger than this is left out (the compiler takes 1 MiB) */
+#define METADATA_LIMIT (16u << 20)
+
+/* --- Identities ------------------------------------------------------------ */
+
+/* Gradescope's submission_metadata.yml: for each folder, its submitters' names and SIDs. */
+typedef struct {
+    char folder[256];
+    char ids[200], names[300];
+} Submitters;
+
+typedef struct {
+    Submitters *items;
+    int count;
+} Metadata;
+
+/* A YAML scalar as Gradescope writes them: plain, 'single' ('' for ') or "double" quoted. */
+static void yamlValue(const char *text, char *out, size_t size)
+{
+    while (*text == ' ')
+        text++;
+    size_t length = strcspn(text, "\r\n");
+    while (length && text[length - 1] == ' ')
+        length--;
+    size_t at = 0;
+    if (length >= 2 && (text[0] == '\'' || text[0] == '"') && text[length - 1] == text[0]) {
+        char quote = text[0];
+        for (size_t i = 1; i + 1 < length && at + 1 < size; i++) {
+            if (quote == '\'' && text[i] == '\'' && text[i + 1] == '\'')
+                i++;
+            else if (quote == '"' && text[i] == '\\' && i + 2 < length)
+                i++;
+            out[at++] = text[i];
+        }
+    } else {
+        for (size_t i = 0; i < length && at + 1 < size; i++)
+            out[at++] = text[i];
+    }
+    out[at] = '\0';
+}
+
+static void appendListed(char *list, size_t size, const char *value)
+{
+    if (!value[0])
+        return;
+    size_t used = strlen(list);
+    formatText(list + used, size - used, "%s%s", used ? "; " : "", value);
+}
+
+/* Reads the few keys it needs, line by line: top-level "folder:" keys, and ":name:"/":sid:" under them. */
+static void readGradescopeMetadata(const char *path, Metadata *metadata)
+{
+    memset(metadata, 0, sizeof *metadata);
+    char *text = readWholeFile(path, METADATA_LIMIT, NULL);
+    int capacity = 0;
+    Submitters *current = NULL;
+    for (char *line = text ? strtok(text, "\n") : NULL; line; line = strtok(NULL, "\n")) {
+        if (line[0] != ' ' && line[0] != '-' && line[0] != '#' && strchr(line, ':')) {
+            if (metadata->count == capacity) {
+                capacity = capacity ? capacity * 2 : 64;
+                metadata->items = realloc(metadata->items, sizeof *metadata->items * (size_t)capacity);
+            }
+            current = &metadata->items[metadata->count++];
+            memset(current, 0, sizeof *current);
+            char key[256];
+            formatText(key, sizeof key, "%.*s", (int)(strrchr(line, ':') - line), line);
+            yamlValue(key, current->folder, sizeof current->folder);
+            continue;
+        }
+        char *at, value[300];
+        if (current && (at = strstr(line, ":sid:")) != NULL) {
+            yamlValue(at + 5, value, sizeof value);
+            appendListed(current->ids, sizeof current->ids, value);
+        } else if (current && (at = strstr(line, ":name:")) != NULL) {
+            yamlValue(at + 6, value, sizeof value);
+            appendListed(current->names, sizeof current->names, value);
+        }
+    }
+    free(text);
+}
+
+static const Submitters *findSubmitters(const Metadata *metadata, const char *folder)
+{
+    for (int i = 0; i < metadata->count; i++)
+        if (strcmp(metadata->items[i].folder, folder) == 0)
+            return &metadata->items[i];
+    return NULL;
+}
+
+/* Moodle's "Name_ID_assignsubmission_PLUGIN_..." (a folder, or a flat file's prefix): sets name and id. */
+static int parseMoodleName(const char *text, char *name, size_t nameSize, char *id, size_t idSize, const char **rest)
+{
+    const char *mark = strstr(text, "_assignsubmission_");
+    if (!mark)
+        return 0;
+    const char *split = mark;
+    while (split > text && split[-1] != '_')
+        split--;
+    if (split == text || split == mark)
+        return 0;
+    for (const char *c = split; c < mark; c++)
+        if (!isdigit((unsigned char)*c))
+            return 0;
+    formatText(name, nameSize, "%.*s", (int)(split - 1 - text), text);
+    formatText(id, idSize, "%.*s", (int)(mark - split), split);
+    const char *plugin = mark + strlen("_assignsubmission_");
+    const char *after = strchr(plugin, '_');
+    if (rest)
+        *rest = after ? after + 1 : plugin + strlen(plugin);
+    return 1;
+}
+
+/* Canvas's "name_[LATE_]userid_subid_FILE": sets name, id, the submission's number and FILE. */
+static int parseCanvasName(const char *text, char *name, size_t nameSize, char *id, size_t idSize, long long *number,
+                           const char **rest)
+{
+    const char *underscore = strchr(text, '_');
+    if (!underscore || underscore == text)
+        return 0;
+    const char *at = underscore + 1;
+    if (strncmp(at, "LATE_", 5) == 0)
+        at += 5;
+    const char *digits[2];
+    size_t lengths[2];
+    for (int i = 0; i < 2; i++) {
+        digits[i] = at;
+        while (isdigit((unsigned char)*at))
+            at++;
+        lengths[i] = (size_t)(at - digits[i]);
+        if (!lengths[i] || *at != '_')
+            return 0;
+        at++;
+    }
+    if (!*at)
+        return 0;
+    formatText(name, nameSize, "%.*s", (int)(underscore - text), text);
+    formatText(id, idSize, "%.*s", (int)lengths[0], digits[0]);
+    *number = strtoll(digits[1], NULL, 10);
+    *rest = at;
+    return 1;
+}
+
+/* Which student file a flat file's own name is ("linalg.c", or a later upload "linalg-2.c"); -1 if none. */
+static int matchStudentFile(const char *name, long *upload)
+{
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
+        const char *file = STUDENT_FILE_NAMES[f];
+        size_t base = strlen(file) - 2; /* without ".c" */
+        if (strcmp(name, file) == 0) {
+            *upload = 0;
+            return f;
+        }
+        if (strncmp(name, file, base) == 0 && name[base] == '-' && isdigit((unsigned char)name[base + 1])) {
+            char *end;
+            long n = strtol(name + base + 1, &end, 10);
+            if (strcmp(end, ".c") == 0) {
+                *upload = n;
+                return f;
+            }
+        }
+    }
+    return -1;
+}
+
+/* --- Flat files, grouped by student ------------------------------------------ */
+
+typedef struct {
+    char path[LOCATE_PATH_LIMIT];
+    long upload;              /* 0 for the first, N for "-N" */
+    long long number;         /* Canvas's submission number, for ties */
+    int versions;             /* how many uploads of this file there were */
+} FlatChoice;
+
+typedef struct {
+    char key[400], id[200], name[300];
+    const char *platform;
+    FlatChoice files[STUDENT_FILE_COUNT];
+    char archives[4][LOCATE_PATH_LIMIT];
+    int archiveCount;
+} FlatGroup;
+
+typedef struct {
+    FlatGroup *items;
+    int count, capacity;
+} FlatGroups;
+
+static FlatGroup *groupFor(FlatGroups *groups, const char *key)
+{
+    for (int i = 0; i < groups->count; i++)
+        if (strcmp(groups->items[i].key, key) == 0)
+            return &groups->items[i];
+    if (groups->count == groups->capacity) {
+        groups->capacity = groups->capacity ? groups->capacity * 2 : 64;
+        groups->items = realloc(groups->items, sizeof *groups->items * (size_t)groups->capacity);
+    }
+    FlatGroup *group = &groups->items[groups->count++];
+    memset(group, 0, sizeof *group);
+    formatText(group->key, sizeof group->key, "%s", key);
+    return group;
+}
+
+/* Files a flat file under its student, keeping the latest upload of each student file. Returns TRUE if it was one. */
+static int fileFlat(FlatGroups *groups, const char *dir, const char *entry)
+{
+    char name[300], id[200], key[520];
+    const char *rest, *platform;
+    long long number = 0;
+    if (parseCanvasName(entry, name, sizeof name, id, sizeof id, &number, &rest))
+        platform = "Canvas";
+    else if (parseMoodleName(entry, name, sizeof name, id, sizeof id, &rest) && *rest)
+        platform = "Moodle";
+    else
+        return 0;
+    long upload = 0;
+    int file = matchStudentFile(rest, &upload);
+    if (file < 0 && !isArchiveName(rest))
+        return 0;
+    formatText(key, sizeof key, "%s_%s", name, id);
+    FlatGroup *group = groupFor(groups, key);
+    formatText(group->id, sizeof group->id, "%s", id);
+    formatText(group->name, sizeof group->name, "%s", name);
+    group->platform = platform;
+    if (file < 0) {
+        if (group->archiveCount < 4)
+            formatText(group->archives[group->archiveCount++], LOCATE_PATH_LIMIT, "%s/%s", dir, entry);
+        return 1;
+    }
+    FlatChoice *choice = &group->files[file];
+    choice->versions++;
+    if (choice->versions == 1 || upload > choice->upload || (upload == choice->upload && number > choice->number)) {
+        formatText(choice->path, sizeof choice->path, "%s/%s", dir, entry);
+        choice->upload = upload;
+        choice->number = number;
+    }
+    return 1;
+}
+
+static int copyFile(const char *from, const char *to)
+{
+    size_t length = 0;
+    char *data = readWholeFile(from, COPY_LIMIT, &length);
+    int failed = !data || writeFileAtomically(to, data, length) != 0;
+    free(data);
+    return failed ? -1 : 0;
+}
+
+/* --- The list ------------------------------------------------------------------ */
+
+typedef struct {
+    ClassList *list;
+    int capacity;
+    const char *scratch;
+    int nested;               /* scratch folders used for students' archives */
+    int folders, moodle, gradescope, archives, flatStudents;
+    const char *flatPlatform;
+} Finder;
+
+static ClassSubmission *addSubmission(Finder *finder, const char *name)
+{
+    ClassList *list = finder->list;
+    if (list->count == finder->capacity) {
+        finder->capacity = finder->capacity ? finder->capacity * 2 : 64;
+        list->items = realloc(list->items, sizeof *list->items * (size_t)finder->capacity);
+    }
+    ClassSubmission *item = &list->items[list->count++];
+    memset(item, 0, sizeof *item);
+    item->name = strdup(name);
+    return item;
+}
+
+/* Finds the student's files in what they handed in, with an archive unpacked into a scratch folder of its own. */
+static void locateInto(Finder *finder, ClassSubmission *item, const char *handedIn, const char *notePrefix)
+{
+    char scratch[LOCATE_PATH_LIMIT];
+    formatText(scratch, sizeof scratch, "%s/students/%d", finder->scratch, ++finder->nested);
+    LocatedSubmission located;
+    locateSubmission(handedIn, scratch, &located);
+    formatText(item->source, sizeof item->source, "%s", located.dir);
+    if (notePrefix[0] && located.note[0])
+        formatText(item->note, sizeof item->note, "%s; %s", notePrefix, located.note);
+    else
+        formatText(item->note, sizeof item->note, "%s", notePrefix[0] ? notePrefix : located.note);
+}
+
+/* TRUE for the batch's output folder: the one it writes to, or any folder holding a batch's mark. */
+static int isOutputFolder(const char *path, const struct stat *status, const struct stat *out)
+{
+    if (out && status->st_dev == out->st_dev && status->st_ino == out->st_ino)
+        return 1;
+    char marker[LOCATE_PATH_LIMIT + 32], start[sizeof BATCH_INFO_MARK] = "";
+    formatText(marker, sizeof marker, "%s/%s", path, BATCH_INFO_FILE);
+    FILE *file = fopen(marker, "rb");
+    size_t got = file ? fread(start, 1, sizeof start - 1, file) : 0;
+    if (file)
+        fclose(file);
+    return got == sizeof start - 1 && memcmp(start, BATCH_INFO_MARK, got) == 0;
+}
+
+static void addFolder(Finder *finder, const char *root, const char *entry, const Metadata *metadata)
+{
+    char path[LOCATE_PATH_LIMIT];
+    formatText(path, sizeof path, "%s/%s", root, entry);
+    ClassSubmission *item = addSubmission(finder, entry);
+    const Submitters *submitters = findSubmitters(metadata, entry);
+    if (submitters) {
+        formatText(item->studentId, sizeof item->studentId, "%s", submitters->ids);
+        formatText(item->studentName, sizeof item->studentName, "%s", submitters->names);
+        finder->gradescope++;
+    } else if (parseMoodleName(entry, item->studentName, sizeof item->studentName, item->studentId,
+                               sizeof item->studentId, NULL)) {
+        finder->moodle++;
+    } else {
+        finder->folders++;
+    }
+    locateInto(finder, item, path, "");
+}
+
+static void addArchive(Finder *finder, const char *root, const char *entry)
+{
+    char path[LOCATE_PATH_LIMIT], name[512];
+    formatText(path, sizeof path, "%s/%s", root, entry);
+    formatText(name, sizeof name, "%s", entry);
+    char *dot = strstr(name, ".tar.gz");
+    if (!dot)
+        dot = strrchr(name, '.');
+    if (dot && dot != name)
+        *dot = '\0';
+    finder->archives++;
+    locateInto(finder, addSubmission(finder, name), path, "");
+}
+
+/* Makes a folder for each flat-file student, holding the latest upload of each file under its own name. */
+static int addFlatGroups(Finder *finder, FlatGroups *groups, char *error, size_t errorSize)
+{
+    for (int g = 0; g < groups->count; g++) {
+        FlatGroup *group = &groups->items[g];
+        char folder[LOCATE_PATH_LIMIT], to[LOCATE_PATH_LIMIT + 300];
+        formatText(folder, sizeof folder, "%s/flat/%d", finder->scratch, g + 1);
+        if (makeDirectories(folder) != 0) {
+            formatText(error, errorSize, "cannot make %s: %s", folder, strerror(errno));
+            return -1;
+        }
+        Text note = {0};
+        for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
+            FlatChoice *choice = &group->files[f];
+            if (!choice->versions)
+                continue;
+            formatText(to, sizeof to, "%s/%s", folder, STUDENT_FILE_NAMES[f]);
+            const char *base = strrchr(choice->path, '/') + 1;
+            if (copyFile(choice->path, to) != 0)
+                textPrintf(&note, "%s%s was left out (unreadable, or larger than %u MiB)", note.length ? "; " : "",
+                           base, COPY_LIMIT >> 20);
+            else if (choice->versions > 1)
+                textPrintf(&note, "%s%s is %s, the latest of %d uploads", note.length ? "; " : "",
+                           STUDENT_FILE_NAMES[f], base, choice->versions);
+        }
+        for (int a = 0; a < group->archiveCount; a++) {
+            const char *base = strrchr(group->archives[a], '/') + 1;
+            formatText(to, sizeof to, "%s/%s", folder, base);
+            copyFile(group->archives[a], to);
+        }
+        ClassSubmission *item = addSubmission(finder, group->key);
+        formatText(item->studentId, sizeof item->studentId, "%s", group->id);
+        formatText(item->studentName, sizeof item->studentName, "%s", group->name);
+        locateInto(finder, item, folder, note.data ? note.data : "");
+        textFree(&note);
+        finder->flatStudents++;
+        finder->flatPlatform = group->platform;
+    }
+    return 0;
+}
+
+/* A folder that only wraps the class (an export's top folder) is looked into. */
+static void lookIntoWrappers(char *root, size_t size)
+{
+    for (int depth = 0; depth < 4; depth++) {
+        DIR *dir = opendir(root);
+        struct dirent *item;
+        char only[512] = "";
+        int entries = 0;
+        while (dir && (item = readdir(dir)) != NULL)
+            if (!isIgnoredName(item->d_name)) {
+                entries++;
+                formatText(only, sizeof only, "%s", item->d_name);
+            }
+        if (dir)
+            closedir(dir);
+        char path[LOCATE_PATH_LIMIT];
+        struct stat status;
+        if (entries != 1 || formatText(path, sizeof path, "%s/%s", root, only) < 0 || lstat(path, &status) != 0 ||
+            !S_ISDIR(status.st_mode) || holdsStudentFiles(path))
+            return;
+        formatText(root, size, "%s", path);
+    }
+}
+
+static int byName(const void *a, const void *b)
+{
+    return strcmp(((const ClassSubmission *)a)->name, ((const ClassSubmission *)b)->name);
+}
+
+/* Two submissions of one name (a folder and an archive, say) would share a report folder: the later are renamed. */
+static void makeNamesUnique(ClassList *list)
+{
+    int run = 1, renamed = 0;
+    for (int i = 1; i < list->count; i++) {
+        if (strcmp(list->items[i].name, list->items[i - run].name) != 0) {
+            run = 1;
+            continue;
+        }
+        const char *first = list->items[i - run].name;
+        char name[600];
+        run++;
+        formatText(name, sizeof name, "%s (%d)", first, run);
+        free(list->items[i].name);
+        list->items[i].name = strdup(name);
+        renamed = 1;
+    }
+    if (renamed)
+        qsort(list->items, (size_t)list->count, sizeof *list->items, byName);
+}
+
+static void describeLayout(const Finder *finder, ClassList *list)
+{
+    Text words = {0};
+    struct {
+        int count;
+        const char *what;
+    } parts[] = {{finder->gradescope, "Gradescope's export: %d submission folders"},
+                 {finder->moodle, "Moodle's folders: %d"},
+                 {finder->folders, "a folder each: %d"},
+                 {finder->archives, "an archive each: %d"}};
+    for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++)
+        if (parts[i].count) {
+            textAppend(&words, words.length ? "; " : "");
+            textPrintf(&words, parts[i].what, parts[i].count);
+        }
+    if (finder->flatStudents)
+        textPrintf(&words, "%s%s's flat files: %d students", words.length ? "; " : "", finder->flatPlatform,
+                   finder->flatStudents);
+    formatText(list->layout, sizeof list->layout, "%s", words.data ? words.data : "no submissions");
+    textFree(&words);
+}
+
+int findClassSubmissions(const char *classPath, const char *outDir, const char *scratch, ClassList *list,
+                         char *error, size_t errorSize)
+{
+    memset(list, 0, sizeof *list);
+    Finder finder;
+    memset(&finder, 0, sizeof finder);
+    finder.list = list;
+    finder.scratch = scratch;
+    if (removeTree(scratch) != 0 || makeDirectories(scratch) != 0) {
+        formatText(error, errorSize, "cannot make a fresh %s: %s", scratch, strerror(errno));
+        return -1;
+    }
+    char root[LOCATE_PATH_LIMIT];
+    struct stat status;
+    if (stat(classPath, &status) == 0 && S_ISREG(status.st_mode)) {
+        char reason[700];
+        formatText(root, sizeof root, "%s/class", scratch);
+        if (unpackArchive(classPath, root, &CLASS_ARCHIVE_LIMITS, reason, sizeof reason) != 0) {
+            formatText(error, errorSize, "%s was not unpacked: %s", classPath, reason);
+            return -1;
+        }
+        lookIntoWrappers(root, sizeof root);
+    } else {
+        formatText(root, sizeof root, "%s", classPath);
+    }
+    DIR *dir = opendir(root);
+    if (!dir) {
+        formatText(error, errorSize, "%s: cannot read: %s", root, strerror(errno));
+        return -1;
+    }
+    struct stat out;
+    int haveOut = outDir && stat(outDir, &out) == 0;
+    Metadata metadata;
+    char metadataPath[LOCATE_PATH_LIMIT + 32];
+    formatText(metadataPath, sizeof metadataPath, "%s/submission_metadata.yml", root);
+    readGradescopeMetadata(metadataPath, &metadata);
+    FlatGroups groups = {0};
+    struct dirent *item;
+    while ((item = readdir(dir)) != NULL) {
+        char path[LOCATE_PATH_LIMIT];
+        if (isIgnoredName(item->d_name) || formatText(path, sizeof path, "%s/%s", root, item->d_name) < 0 ||
+            lstat(path, &status) != 0)
+            continue;
+        if (S_ISDIR(status.st_mode)) {
+            if (isOutputFolder(path, &status, haveOut ? &out : NULL))
+                list->skippedOutput++;
+            else
+                addFolder(&finder, root, item->d_name, &metadata);
+        } else if (S_ISREG(status.st_mode) && !fileFlat(&groups, root, item->d_name) && isArchiveName(item->d_name)) {
+            addArchive(&finder, root, item->d_name);
+        }
+    }
+    closedir(dir);
+    int result = addFlatGroups(&finder, &groups, error, errorSize);
+    free(groups.items);
+    free(metadata.items);
+    qsort(list->items, (size_t)list->count, sizeof *list->items, byName);
+    makeNamesUnique(list);
+    describeLayout(&finder, list);
+    return result;
+}
+
+void freeClassList(ClassList *list)
+{
+    for (int i = 0; i < list->count; i++)
+        free(list->items[i].name);
+    free(list->items);
+    memset(list, 0, sizeof *list);
+}

@@ -1,0 +1,190 @@
+/*
+ * locate.c - the search of locate.h: the top first, then folders down to
+ * SEARCH_DEPTH, then a single archive at the top (and the same search inside
+ * it).
+ */
+#define _GNU_SOURCE
+#include <dirent.h>
+#include <errno.h>
+#include <ftw.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include "archive.h"
+#include "functions.h"
+#include "locate.h"
+#include "text.h"
+
+#define SEARCH_DEPTH 3
+#define LISTED 4 /* folders or archives named in a note */
+
+int isIgnoredName(const char *name)
+{
+    return name[0] == '.' || strcmp(name, "__MACOSX") == 0;
+}
+
+int holdsStudentFiles(const char *dir)
+{
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
+        char path[LOCATE_PATH_LIMIT + 32];
+        struct stat status;
+        formatText(path, sizeof path, "%s/%s", dir, STUDENT_FILE_NAMES[f]);
+        if (lstat(path, &status) == 0)
+            return 1;
+    }
+    return 0;
+}
+
+static int removeOne(const char *path, const struct stat *status, int kind, struct FTW *where)
+{
+    (void)status;
+    (void)where;
+    return (kind == FTW_DP ? rmdir(path) : unlink(path)) == 0 || errno == ENOENT ? 0 : -1;
+}
+
+int removeTree(const char *path)
+{
+    struct stat status;
+    if (lstat(path, &status) != 0)
+        return errno == ENOENT ? 0 : -1;
+    return nftw(path, removeOne, 32, FTW_DEPTH | FTW_PHYS);
+}
+
+typedef struct {
+    const char *top;         /* the folder searched, whose name the note leaves out */
+    char found[LISTED][LOCATE_PATH_LIMIT];
+    int count;
+} Search;
+
+/* Records every folder below dir (to `depth` more levels) that holds student files; not below those. */
+static void searchFolders(Search *search, const char *dir, int depth)
+{
+    DIR *folder = depth > 0 ? opendir(dir) : NULL;
+    struct dirent *item;
+    while (folder && (item = readdir(folder)) != NULL) {
+        if (isIgnoredName(item->d_name))
+            continue;
+        char path[LOCATE_PATH_LIMIT];
+        struct stat status;
+        if (formatText(path, sizeof path, "%s/%s", dir, item->d_name) < 0 || lstat(path, &status) != 0 ||
+            !S_ISDIR(status.st_mode))
+            continue;
+        if (holdsStudentFiles(path)) {
+            if (search->count < LISTED)
+                formatText(search->found[search->count], LOCATE_PATH_LIMIT, "%s", path);
+            search->count++;
+        } else {
+            searchFolders(search, path, depth - 1);
+        }
+    }
+    if (folder)
+        closedir(folder);
+}
+
+/* The part of path below top, for notes: "raycaster/src". */
+static const char *below(const char *path, const char *top)
+{
+    size_t length = strlen(top);
+    return strncmp(path, top, length) == 0 && path[length] == '/' ? path + length + 1 : path;
+}
+
+/* Looks in dir and below; `where` words the place in notes ("in the submission", "inside a.zip"). */
+static void searchFrom(const char *dir, const char *where, LocatedSubmission *located, int *found)
+{
+    *found = 1;
+    formatText(located->dir, sizeof located->dir, "%s", dir);
+    if (holdsStudentFiles(dir))
+        return;
+    Search search = {dir, {{0}}, 0};
+    searchFolders(&search, dir, SEARCH_DEPTH);
+    if (search.count == 1) {
+        formatText(located->dir, sizeof located->dir, "%s", search.found[0]);
+        formatText(located->note, sizeof located->note, "graded the files in %s/ %s (not at its top)",
+                   below(search.found[0], dir), where);
+        return;
+    }
+    if (search.count > 1) {
+        Text names = {0};
+        for (int i = 0; i < search.count && i < LISTED; i++)
+            textPrintf(&names, "%s%s/", i ? ", " : "", below(search.found[i], dir));
+        formatText(located->note, sizeof located->note, "no student files at the top %s, and %d folders hold some "
+                   "(%s%s): none was graded, as it is not clear which is meant", where, search.count, names.data,
+                   search.count > LISTED ? ", ..." : "");
+        textFree(&names);
+        return;
+    }
+    *found = 0;
+}
+
+/* The archives at the top of dir (up to LISTED of their names), and how many there are. */
+static int findArchives(const char *dir, char names[LISTED][256])
+{
+    DIR *folder = opendir(dir);
+    struct dirent *item;
+    int count = 0;
+    while (folder && (item = readdir(folder)) != NULL) {
+        char path[LOCATE_PATH_LIMIT];
+        struct stat status;
+        if (isIgnoredName(item->d_name) || !isArchiveName(item->d_name) ||
+            formatText(path, sizeof path, "%s/%s", dir, item->d_name) < 0 || lstat(path, &status) != 0 ||
+            !S_ISREG(status.st_mode))
+            continue;
+        if (count < LISTED)
+            formatText(names[count], 256, "%s", item->d_name);
+        count++;
+    }
+    if (folder)
+        closedir(folder);
+    return count;
+}
+
+/* Unpacks the archive and searches it; the note says what came of it. */
+static void searchArchive(const char *archive, const char *shownName, const char *scratch,
+                          LocatedSubmission *located)
+{
+    char reason[700], where[400];
+    formatText(located->dir, sizeof located->dir, "%s", scratch);
+    if (unpackArchive(archive, scratch, &SUBMISSION_ARCHIVE_LIMITS, reason, sizeof reason) != 0) {
+        /* Nothing of a refused archive is graded, not even what came out before the refusal. */
+        removeTree(scratch);
+        mkdir(scratch, 0755);
+        formatText(located->note, sizeof located->note, "%s was not opened: %s", shownName, reason);
+        return;
+    }
+    formatText(where, sizeof where, "inside %s", shownName);
+    int found;
+    searchFrom(scratch, where, located, &found);
+    if (found && !located->note[0])
+        formatText(located->note, sizeof located->note, "graded the files inside %s", shownName);
+    else if (!found)
+        formatText(located->note, sizeof located->note, "%s holds none of linalg.c, player.c, raycaster.c, "
+                   "renderer.c", shownName);
+}
+
+void locateSubmission(const char *submission, const char *scratch, LocatedSubmission *located)
+{
+    memset(located, 0, sizeof *located);
+    struct stat status;
+    if (stat(submission, &status) == 0 && S_ISREG(status.st_mode)) {
+        const char *slash = strrchr(submission, '/');
+        searchArchive(submission, slash ? slash + 1 : submission, scratch, located);
+        return;
+    }
+    int found;
+    searchFrom(submission, "of the submission", located, &found);
+    if (found)
+        return;
+    formatText(located->dir, sizeof located->dir, "%s", submission);
+    char names[LISTED][256];
+    int archives = findArchives(submission, names);
+    if (archives == 1) {
+        char path[LOCATE_PATH_LIMIT];
+        formatText(path, sizeof path, "%s/%s", submission, names[0]);
+        searchArchive(path, names[0], scratch, located);
+    } else if (archives > 1) {
+        formatText(located->note, sizeof located->note, "no student files, but %d archives (%s, %s%s): none was "
+                   "opened, as it is not clear which is meant", archives, names[0], names[1],
+                   archives > 2 ? ", ..." : "");
+    }
+}

@@ -1,0 +1,37 @@
+/*
+ * locate.h - finding a student's files in what they handed in: at the top
+ * of their folder (the usual case), in a folder inside it (a zipped folder,
+ * as Gradescope and learning systems unpack one), or inside an archive they
+ * uploaded. Wherever they are found, the report says so; where none can be
+ * taken, it says why, so that a 0 never comes without a word.
+ */
+#ifndef GRADER_LOCATE_H
+#define GRADER_LOCATE_H
+
+#include <stddef.h>
+
+#define LOCATE_PATH_LIMIT 4096
+
+typedef struct {
+    char dir[LOCATE_PATH_LIMIT];  /* the folder to grade */
+    char note[1200];              /* "" when the files were at the top; else where they were, or why none */
+} LocatedSubmission;
+
+/*
+ * Finds the student's files in submission (a folder, or an archive file).
+ * An archive is unpacked into scratch, which is made for it (the caller
+ * removes it). Never fails: what could not be done is in the note, and dir
+ * is then the submission itself (so that its files count as missing).
+ */
+void locateSubmission(const char *submission, const char *scratch, LocatedSubmission *located);
+
+/* TRUE when dir holds any of the four student files at its top. */
+int holdsStudentFiles(const char *dir);
+
+/* TRUE for names a search passes over: hidden ones and macOS's __MACOSX. */
+int isIgnoredName(const char *name);
+
+/* Removes a scratch folder and everything in it, never following links. Returns 0, or -1. */
+int removeTree(const char *path);
+
+#endif
