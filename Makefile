@@ -6,6 +6,8 @@
 #   make demo       grade the bundled sample submissions into build/demo
 #   make bench      time the renderer, the grader and a batch
 #   make dist       write the student kit to dist/raycaster-student (and a .tar.gz)
+#   make gradescope SEED=N [SCHEME=FILE]     the autograder zip, dist/gradescope-autograder.zip
+#   make prairielearn SEED=N [SCHEME=FILE]   the external grader, dist/prairielearn/raycaster-grader/
 #   make handout    render the handout's figures from the reference
 #   make clean      remove build/ and dist/
 
@@ -24,7 +26,7 @@ GRADED_FILES := linalg player raycaster
 VIEWERS := $(BUILD)/reference/raycaster $(BUILD)/skeleton/raycaster
 
 all: $(VIEWERS) grader
-.PHONY: all grader test demo bench dist handout clean
+.PHONY: all grader test demo bench dist handout clean gradescope prairielearn
 
 # --- The viewers: one engine, two sets of student files ----------------------
 
@@ -162,6 +164,20 @@ dist: grader
 	$(BUILD)/grade --write-compare-fixtures $(DIST)/selfcheck/compare
 	tar -czf dist/raycaster-student.tar.gz -C dist raycaster-student
 	@echo "wrote $(DIST)/ and dist/raycaster-student.tar.gz"
+
+# --- The platform packages (grader/platforms/package.sh says what is in each) -----
+
+PACKAGE_DIR ?= dist
+ZIPFOLDER := $(BUILD)/grader/tools/zipfolder
+$(ZIPFOLDER): grader/platforms/zipfolder.c $(addprefix $(BUILD)/grader/,intake/crc32.o core/files.o core/text.o)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(GRADER_INCLUDES) -o $@ $^
+
+gradescope: grader $(ZIPFOLDER)
+	@sh grader/platforms/package.sh gradescope "$(PACKAGE_DIR)" "$(SEED)" "$(SCHEME)"
+
+prairielearn: grader
+	@sh grader/platforms/package.sh prairielearn "$(PACKAGE_DIR)" "$(SEED)" "$(SCHEME)"
 
 # --- Tests, demo, benchmarks ---------------------------------------------------
 

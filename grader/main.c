@@ -260,10 +260,10 @@ static int parseOptions(int argc, char **argv, Options *options)
         return usage("give the seed once: --seed N or --seed-file FILE", NULL);
     if (options->publicCases && options->seedGiven)
         return usage("--public-cases grades on the kit's public cases, which have their own seed: drop --seed", NULL);
-    if (options->revealHidden && !options->batchDir && options->format != FORMAT_GRADESCOPE &&
+    if (options->revealHidden && !options->batchDir && !options->reportDir && options->format != FORMAT_GRADESCOPE &&
         options->format != FORMAT_PRAIRIELEARN)
         return usage("--reveal-hidden changes what students see: it goes with --format gradescope or prairielearn, "
-                     "or --batch (text and json always show everything)", NULL);
+                     "--report-dir or --batch (text and json always show everything)", NULL);
     if (options->seedFile && readSeedFile(options->seedFile, &options->seed) != 0)
         return 2;
     /* A submission or a class may come as an archive; shards' outputs are folders. */

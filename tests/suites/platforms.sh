@@ -1,0 +1,172 @@
+#!/bin/sh
+# platforms: the Gradescope and PrairieLearn packages, installed and run the
+# way their platforms do, with every path under a scratch folder
+# (AUTOGRADER_ROOT and GRADE_ROOT stand for /autograder and /grade):
+# - make gradescope refuses to pack without a seed, and packs one that the
+#   grader accepts; the zip has setup.sh and an executable run_autograder at
+#   its root, SEED and SCHEME beside them, the sources under raycaster/;
+# - Gradescope: setup.sh builds the grader from the zip's sources;
+#   run_autograder, copied up to the root as Gradescope does, grades sample
+#   submissions (plain files, a zip, a folder one down, a hostile one) with a
+#   SEED saved on Windows (a byte-order mark, CRLF, spaces) and the packed
+#   scheme, and writes a results.json valid under Gradescope's specification,
+#   with the same marks as build/grade, hidden cases' inputs only in tests
+#   hidden from students; a bad or missing SEED writes no results.json;
+# - PrairieLearn: run.sh builds the grader on first use and writes a valid
+#   results.json for /grade/student; a grader that cannot be built gives
+#   "gradable": false, never a mark.
+. tests/suites/lib.sh
+
+work=$(scratch platforms)
+validator=tests/platform_results.py
+[ -x build/grade ] || fail "no build/grade; run make first"
+expect_status 0 python3 "$validator" --self-test
+ok "$validator --self-test: $(printf '%s\n' "$OUT" | tail -n 1)"
+
+# A scheme saved on Windows: a byte-order mark and CRLF line ends.
+printf '\357\273\277# this year\r\nraycast = 3\r\ncheck raycast.type = 2\r\n' >"$work/scheme.txt"
+
+expect_status 2 make -s gradescope PACKAGE_DIR="$work/dist"
+expect_output "give your secret seed"
+expect_status 2 make -s gradescope PACKAGE_DIR="$work/dist" SEED=12x
+expect_output "the seed or the scheme is refused"
+[ -e "$work/dist/gradescope-autograder.zip" ] && fail "a refused seed still wrote a package"
+ok "make gradescope without a seed, or with a bad one, packs nothing and says why"
+
+expect_status 0 make -s gradescope PACKAGE_DIR="$work/dist" SEED=48213 SCHEME="$work/scheme.txt"
+zip="$work/dist/gradescope-autograder.zip"
+gs="$work/gradescope"
+mkdir -p "$gs/source" "$gs/results"
+# Unpacks as unzip does, with each file's Unix permissions, and checks the layout on the way.
+python3 - "$zip" "$gs/source" <<'PY' || fail "the zip's layout is wrong"
+import os, stat, sys, zipfile
+archive, into = sys.argv[1:]
+z = zipfile.ZipFile(archive)
+assert z.testzip() is None
+names = z.namelist()
+for required in ["setup.sh", "run_autograder", "SEED", "SCHEME", "raycaster/Makefile", "raycaster/grader/main.c",
+                 "raycaster/skeleton/linalg.h", "raycaster/reference/raycaster.c"]:
+    assert required in names, (required, names[:10])
+assert all(n in ("setup.sh", "run_autograder", "SEED", "SCHEME") or n.startswith("raycaster/") for n in names), names
+assert not any(n.startswith(("/", "raycaster/build/")) or ".." in n.split("/") for n in names)
+for info in z.infolist():
+    mode = info.external_attr >> 16
+    if info.filename in ("setup.sh", "run_autograder"):
+        assert info.create_system == 3 and stat.S_ISREG(mode) and mode & 0o111 == 0o111, (info.filename, oct(mode))
+    z.extract(info, into)
+    if mode:
+        os.chmod(os.path.join(into, info.filename), mode & 0o777)
+assert open(os.path.join(into, "SEED")).read() == "48213\n"
+PY
+ok "the zip: setup.sh and an executable run_autograder at its root, SEED and SCHEME beside them, the sources in raycaster/"
+
+printf '\357\273\277 48213 \r\n' >"$gs/source/SEED"
+expect_status 0 sh "$gs/source/setup.sh"
+[ -x "$gs/source/raycaster/build/grade" ] || fail "setup.sh did not build the grader"
+ok "setup.sh builds the grader from the zip's sources"
+cp "$gs/source/run_autograder" "$gs/run_autograder"
+
+# The marks the repository's grader gives, to compare with.
+expected() {
+    build/grade --format json --seed 48213 --scheme "$work/scheme.txt" "$1" | python3 -c 'import json, sys; print(json.load(sys.stdin)["score"])'
+}
+
+# run_one NAME: grades $gs/submission as Gradescope would, and checks results.json.
+run_one() {
+    rm -f "$gs/results/results.json"
+    expect_status 0 env AUTOGRADER_ROOT="$gs" "$gs/run_autograder"
+    expect_status 0 python3 "$validator" gradescope "$gs/results/results.json" --max-score 11
+    cp "$gs/results/results.json" "$work/$1.results.json"
+}
+
+for sample in correct-reference-copy buggy-raycast-longer buggy-dot-includes-z hostile-setup-loops; do
+    rm -rf "$gs/submission" && mkdir -p "$gs/submission" && cp tests/submissions/$sample/*.c "$gs/submission/"
+    run_one "$sample"
+    python3 - "$work/$sample.results.json" "$(expected tests/submissions/$sample)" <<'PY' || fail "$sample's results.json is wrong"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert abs(d["score"] - float(sys.argv[2])) < 1e-9, (d["score"], sys.argv[2])
+assert abs(sum(t["score"] for t in d["tests"]) - d["score"]) < 1e-6
+seen = [t for t in d["tests"] if t["visibility"] != "hidden"]
+hidden = [t for t in d["tests"] if t["visibility"] == "hidden"]
+for t in seen:
+    for word in ("input:", "expected", ", got"):
+        assert word not in t["output"], (t["name"], t["output"])
+failed = [t for t in seen if t["status"] == "failed" and not t["output"].startswith("not checked")]
+assert all("hidden case" in t["output"] for t in failed), [t["output"] for t in failed]
+assert len(hidden) == len(failed), (len(hidden), len(failed))
+assert all(t["max_score"] == 0 and "input:" in t["output"] for t in hidden), hidden[:1]
+PY
+done
+ok "run_autograder, copied to the root, grades plain files with a Windows-saved SEED and the scheme: valid results.json, the grader's marks, hidden inputs only in hidden tests"
+
+# What Gradescope makes of a zipped folder, and of a zip it did not unpack.
+rm -rf "$gs/submission" && mkdir -p "$gs/submission/raycaster"
+cp tests/submissions/buggy-dot-includes-z/*.c "$gs/submission/raycaster/"
+run_one folder-down
+python3 - "$work/folder-down.results.json" "$(expected tests/submissions/buggy-dot-includes-z)" <<'PY' || fail "a folder one down was not graded"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert abs(d["score"] - float(sys.argv[2])) < 1e-9, d["score"]
+assert "graded the files in raycaster/" in d["output"], d["output"]
+PY
+rm -rf "$gs/submission" && mkdir -p "$gs/submission"
+python3 - "$gs/submission/submission.zip" <<'PY'
+import sys, zipfile
+with zipfile.ZipFile(sys.argv[1], "w", zipfile.ZIP_DEFLATED) as z:
+    for name in ("linalg.c", "player.c", "raycaster.c"):
+        z.write("tests/submissions/correct-reference-copy/" + name, "my project/" + name)
+PY
+run_one zipped
+python3 - "$work/zipped.results.json" "$(expected tests/submissions/correct-reference-copy)" <<'PY' || fail "a zip was not graded"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert abs(d["score"] - float(sys.argv[2])) < 1e-9, d["score"]
+assert "inside submission.zip" in d["output"], d["output"]
+PY
+ok "a submission one folder down, or only a submission.zip, is graded from there, and the report says so"
+
+printf 'forty-two\r\n' >"$gs/source/SEED"
+rm -f "$gs/results/results.json"
+expect_status 1 env AUTOGRADER_ROOT="$gs" "$gs/run_autograder"
+expect_output "the seed must be a whole number"
+[ -e "$gs/results/results.json" ] && fail "a bad SEED left a results.json"
+rm "$gs/source/SEED"
+expect_status 1 env AUTOGRADER_ROOT="$gs" "$gs/run_autograder"
+expect_output "no SEED file"
+[ -e "$gs/results/results.json" ] && fail "a missing SEED left a results.json"
+ok "a bad or missing SEED: run_autograder fails, saying why, and writes no results.json"
+
+# PrairieLearn: the folder goes into serverFilesCourse; the job's files are under /grade.
+expect_status 0 make -s prairielearn PACKAGE_DIR="$work/dist" SEED=48213 SCHEME="$work/scheme.txt"
+pl="$work/prairielearn"
+mkdir -p "$pl/serverFilesCourse" "$pl/student" "$pl/data" "$pl/results" "$pl/tests"
+cp -Rp "$work/dist/prairielearn/raycaster-grader" "$pl/serverFilesCourse/"
+[ -x "$pl/serverFilesCourse/raycaster-grader/run.sh" ] || fail "run.sh is not executable"
+python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$pl/serverFilesCourse/raycaster-grader/externalGradingOptions.json" ||
+    fail "externalGradingOptions.json is not JSON"
+printf '{"params": {}, "correct_answers": {}, "submitted_answers": {}, "format_errors": {}}\n' >"$pl/data/data.json"
+cp tests/submissions/buggy-raycast-longer/*.c "$pl/student/"
+expect_status 0 env GRADE_ROOT="$pl" "$pl/serverFilesCourse/raycaster-grader/run.sh"
+expect_status 0 python3 "$validator" prairielearn "$pl/results/results.json" --max-score 11
+python3 - "$pl/results/results.json" "$(expected tests/submissions/buggy-raycast-longer)" <<'PY' || fail "PrairieLearn's results.json is wrong"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["gradable"] is True and abs(d["score"] - float(sys.argv[2]) / 11) < 1e-9, (d["score"], sys.argv[2])
+for t in d["tests"]:
+    assert "input:" not in t["message"] and "expected" not in t["message"], t["message"]
+assert any(t["points"] < t["max_points"] and "hidden case" in t["message"] for t in d["tests"])
+PY
+ok "PrairieLearn: run.sh builds the grader on first use, grades /grade/student: a valid results.json, hidden inputs kept back"
+
+# A grading image where the grader cannot be built: not gradable, and no mark.
+rm -rf "$pl/serverFilesCourse/raycaster-grader"
+cp -Rp "$work/dist/prairielearn/raycaster-grader" "$pl/serverFilesCourse/"
+mkdir -p "$work/no-make"
+printf '#!/bin/sh\nexit 1\n' >"$work/no-make/make"
+chmod +x "$work/no-make/make"
+expect_status 0 env PATH="$PWD/$work/no-make:$PATH" GRADE_ROOT="$pl" "$pl/serverFilesCourse/raycaster-grader/run.sh"
+expect_status 0 python3 "$validator" prairielearn "$pl/results/results.json"
+python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); assert d["gradable"] is False and "score" not in d, d' \
+    "$pl/results/results.json" || fail "an unbuildable grader did not give gradable: false"
+ok "PrairieLearn: a grader that cannot be built gives gradable: false, never a mark"
