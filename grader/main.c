@@ -1,8 +1,9 @@
 /*
  * main.c - build/grade, the instructor's grader.
  *
- *   grade [--format F] [--stage ID] [--seed N] [--scheme FILE] [--show-output] DIR
- *   grade --batch DIR --out OUT [-j N] [--force] [--seed N] [--scheme FILE]
+ *   grade [--format F] [--stage ID] [--seed N | --seed-file FILE] [--scheme FILE] [--show-output] DIR
+ *   grade --batch DIR --out OUT [-j N] [--force] [--shard K/N] [--seed N] [--scheme FILE]
+ *   grade --merge OUT1 OUT2 ... --out OUT
  *   grade --compare DIR --out OUT [--keys KEYS] [--map FILE]
  *   grade --list-checks | --write-public-vectors FILE | --help
  */
@@ -28,7 +29,8 @@
 
 #define USAGE "usage: grade [--format text|json|gradescope|prairielearn] [--stage ID] [--seed N]\n" \
               "             [--scheme FILE] [--show-output] DIR\n" \
-              "       grade --batch DIR --out OUT [-j N] [--force] [--seed N] [--scheme FILE]\n" \
+              "       grade --batch DIR --out OUT [-j N] [--force] [--shard K/N] [--seed N] [--scheme FILE]\n" \
+              "       grade --merge OUT1 OUT2 ... --out OUT\n" \
               "       grade --compare DIR --out OUT [--keys KEYS] [--map FILE]\n" \
               "       grade --list-checks | --help\n"
 
@@ -36,29 +38,41 @@ static const char HELP[] =
     "grade - marks ray caster submissions, stage by stage.\n\n" USAGE
     "\n"
     "DIR holds a student's linalg.c, player.c and raycaster.c (any of them; a missing\n"
-    "file counts as the unedited skeleton's). Each file is compiled on its own in a\n"
-    "sandbox; each stage is checked against the reference's versions of everything\n"
-    "else, so a bug costs marks in its own stage only. Hidden cases are made from the\n"
-    "seed: the same submission and seed always give the same marks.\n"
+    "file counts as the unedited skeleton's), at its top, in a folder inside it, or in\n"
+    "an archive in it; DIR may be an archive (.zip, .tar.gz, .tgz, .tar) itself. Each\n"
+    "file is compiled on its own in a sandbox; each stage is checked against the\n"
+    "reference's versions of everything else, in a time budget of its own, so a bug\n"
+    "costs marks in its own stage only. Hidden cases are made from the seed: the same\n"
+    "submission and seed always give the same marks.\n"
     "\n"
     "Options:\n"
     "  --format F       text (default: a report to act on), json (one object, as the\n"
-    "                   kit's SPEC says), gradescope or prairielearn (their results.json)\n"
+    "                   kit's SPEC says), gradescope or prairielearn (their results.json,\n"
+    "                   which students read: hidden cases' inputs and answers left out)\n"
     "  --stage ID       check one stage only: linalg setup rotation rayinit steps raycast\n"
     "  --seed N         the seed of the hidden cases (default 373); use your own\n"
+    "  --seed-file FILE the seed, from a file of its own (spaces, CRLF, a BOM are fine)\n"
     "  --scheme FILE    stage marks and check weights (see --list-checks; the default\n"
     "                   is linalg 2, setup 1, rotation 1, rayinit 2, steps 2, raycast 2)\n"
+    "  --reveal-hidden  let the platforms' formats show the hidden cases to students too\n"
+    "  --public-cases   grade on the student kit's public cases instead of hidden ones\n"
     "  --show-output    show (escaped) what the student's code printed\n"
     "  --report-dir OUT write report.txt, result.json (this JSON), results.json (Gradescope's)\n"
     "                   and marks.txt into OUT instead of printing (what a batch does)\n"
-    "  --batch DIR      grade every folder in DIR into --out OUT: marks.csv, summary.txt,\n"
-    "                   and per submission report.txt, result.json, results.json;\n"
-    "                   a rerun skips what is graded and unchanged (--force regrades)\n"
+    "  --batch DIR      grade every submission in DIR (a folder, or a .zip or .tar.gz of a\n"
+    "                   class as Moodle, Gradescope or Canvas export it) into --out OUT:\n"
+    "                   marks.csv (with the student ids), summary.txt, and per submission\n"
+    "                   report.txt, result.json, results.json; a rerun skips what is\n"
+    "                   graded and unchanged (--force regrades)\n"
     "  -j N             submissions graded at once in a batch (default: the cores)\n"
+    "  --shard K/N      grade only the K-th of N slices of the batch (by name)\n"
+    "  --merge OUT...   join the shards' output folders into --out OUT's marks.csv and\n"
+    "                   summary.txt, as one batch would have written them\n"
     "  --compare DIR    render the student's build and the reference with the same key\n"
     "                   script, write both frames, a diff and rays.csv into --out OUT\n"
     "  --list-checks    every check's id, stage and weight, for mark schemes\n"
-    "  --timings        also print where the time went (compile, link, runs) on stderr\n"
+    "  --timings        also print where the time went (compile, link, runs, each stage)\n"
+    "                   on stderr\n"
     "\n"
     "Exit status: 0 when grading finished (whatever the marks), 2 for a usage error,\n"
     "1 when the grader itself failed.\n";
