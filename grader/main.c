@@ -285,8 +285,10 @@ static int parseOptions(int argc, char **argv, Options *options)
     struct stat status;
     int archive = dir && stat(dir, &status) == 0 && S_ISREG(status.st_mode) && isArchiveName(dir);
     if (dir && !archive && !isDirectory(dir)) {
-        fprintf(stderr, "grade: %s: not a folder or an archive (.zip, .tar.gz, .tgz, .tar) (%s)\n", dir,
-                access(dir, F_OK) == 0 ? "a file" : "no such file or folder");
+        if (access(dir, F_OK) != 0)
+            fprintf(stderr, "grade: %s: no such folder (or archive)\n", dir);
+        else
+            fprintf(stderr, "grade: %s: a file, not a folder or an archive (.zip, .tar.gz, .tgz, .tar)\n", dir);
         return 2;
     }
     for (int i = 0; i < options->mergeCount; i++)
@@ -350,19 +352,19 @@ static int locateInScratch(const char *handedIn, char *scratch, size_t scratchSi
     return 0;
 }
 
-/* Where the time went, on stderr: the build's phases, the runs, and each stage's share of them. */
-static void printTimings(const GradeResult *result)
+/* Where the time went, on stderr: the build's phases, the runs, and each stage's share of its budget. */
+static void printTimings(const GradeResult *result, const CheckSet *set)
 {
     fprintf(stderr, "timings: compile %.3f s, link %.3f s, runs %.3f s, total %.3f s\n",
             result->build.compilePhaseSeconds, result->build.linkPhaseSeconds, result->runSeconds,
             result->totalSeconds);
-    fprintf(stderr, "timings by stage (each may take %.1f s):", STAGE_SECONDS);
+    fprintf(stderr, "timings by stage (seconds used of the budget):");
     for (int s = 0; s < STAGE_COUNT; s++) {
         double seconds = 0;
         for (int f = 0; f < FUNCTION_COUNT; f++)
             if ((int)STUDENT_FUNCTIONS[f].stage == s)
                 seconds += result->runs[f].seconds;
-        fprintf(stderr, "%s %s %.3f s", s ? "," : "", STAGES[s].id, seconds);
+        fprintf(stderr, "%s %s %.3f of %.1f", s ? "," : "", STAGES[s].id, seconds, stageBudget(set, (StageId)s));
     }
     fputs("\n", stderr);
 }
@@ -456,7 +458,7 @@ int main(int argc, char **argv)
             result.submission = options.dir;
             result.note = located.note[0] ? located.note : NULL;
             if (options.timings)
-                printTimings(&result);
+                printTimings(&result, &set);
             if (options.reportDir) {
                 status = writeReportFolder(&result, options.reportDir, options.revealHidden, error, sizeof error);
             } else {
@@ -471,6 +473,8 @@ int main(int argc, char **argv)
         fprintf(stderr, "grade: %s\n", error);
     if (scratch[0])
         removeTree(scratch);
+    if (argc > 1)
+        free(options.mergeDirs);
     freeMarkScheme(&scheme);
     arenaFree(&arena);
     return status < 0 ? 1 : status;

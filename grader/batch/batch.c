@@ -57,6 +57,7 @@ typedef struct {
     int count;
     ClassList classList;      /* the whole class, as found */
     char grading[17];         /* fingerprintOfGrading, for batch.txt */
+    char mergedClass[4096];   /* a merge: the class its shards graded */
     int running, finished, upToDate;
     double started;
     int progress;
@@ -103,11 +104,12 @@ static uint64_t fingerprintOfGrading(const Batch *batch)
     return hashFile(hash, "/proc/self/exe");
 }
 
-/* ...and on the student's files (and who they are, which their marks.txt records). */
+/* ...and on the student's files (and who they are and where the files were found, which the reports say). */
 static void fingerprint(uint64_t grading, Entry *entry)
 {
     uint64_t hash = fnv(grading, entry->studentId, strlen(entry->studentId) + 1);
     hash = fnv(hash, entry->studentName, strlen(entry->studentName) + 1);
+    hash = entry->note ? fnv(hash, entry->note, strlen(entry->note)) : hash;
     for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
         char path[4200];
         formatText(path, sizeof path, "%s/%s", entry->source, STUDENT_FILE_NAMES[f]);
@@ -190,10 +192,9 @@ static int findMergedSubmissions(Batch *batch, BatchOptions *merged, char *error
             addEntry(batch, shards[s].names[i], options->mergeDirs[s])->state = ENTRY_UP_TO_DATE;
     qsort(batch->entries, (size_t)batch->count, sizeof(Entry), compareEntries);
     /* The summary names the class and seed the shards graded. */
-    static char classPath[4096];
-    formatText(classPath, sizeof classPath, "%s", shards[0].classPath);
+    formatText(batch->mergedClass, sizeof batch->mergedClass, "%s", shards[0].classPath);
     *merged = *options;
-    merged->dir = classPath;
+    merged->dir = batch->mergedClass;
     merged->seed = shards[0].seed;
     batch->options = merged;
     formatText(batch->grading, sizeof batch->grading, "%s", shards[0].grading);

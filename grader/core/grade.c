@@ -162,10 +162,28 @@ static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckRes
         result->message = arenaPrintf(arena, "%s\n(%d of %d cases failed)", result->message, failures, result->total);
 }
 
+/* TRUE when the set has checks of the function. */
+static int hasChecks(const CheckSet *set, int function)
+{
+    for (int c = 0; c < set->count; c++)
+        if ((int)set->checks[c].function == function)
+            return 1;
+    return 0;
+}
+
+double stageBudget(const CheckSet *set, StageId stage)
+{
+    double seconds = STAGE_BASE_SECONDS;
+    for (int f = 0; f < FUNCTION_COUNT; f++)
+        if (STUDENT_FUNCTIONS[f].stage == stage && hasChecks(set, f))
+            seconds += FUNCTION_SECONDS;
+    return seconds;
+}
+
 /* Runs or refuses every case of the checks of one function. */
 static int runFunction(const GradeOptions *options, FunctionId function, const Check **checks, int count,
-                       CaseOutcome *outcomes, GradeResult *result, double stageDeadline, Arena *arena,
-                       char *error, size_t errorSize)
+                       CaseOutcome *outcomes, GradeResult *result, double deadline, double stageSeconds,
+                       Arena *arena, char *error, size_t errorSize)
 {
     int total = 0;
     for (int c = 0; c < count; c++)
@@ -191,8 +209,8 @@ static int runFunction(const GradeOptions *options, FunctionId function, const C
     run.probePath = probe;
     run.workDir = result->build.workDir;
     run.caseSeconds = options->caseSeconds > 0 ? options->caseSeconds : 0.5;
-    run.deadline = stageDeadline;
-    run.stageSeconds = options->stageSeconds > 0 ? options->stageSeconds : STAGE_SECONDS;
+    run.deadline = deadline;
+    run.stageSeconds = stageSeconds;
     run.crashesPerCheck = 5;
     run.timeoutsPerFunction = 2;
     captureInit(&result->output[function], OUTPUT_KEPT);
@@ -295,7 +313,6 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
     if (buildSubmission(dir, &options->build, &result->build, error, errorSize) != 0)
         return -1;
     result->buildSeconds = monotonicSeconds() - start;
-    double stageSeconds = options->stageSeconds > 0 ? options->stageSeconds : STAGE_SECONDS;
     int runningStage = -1;
     double stageDeadline = 0;
 
@@ -322,11 +339,15 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
         /* A stage's functions are consecutive: its budget starts with its first. */
         if (wanted && (int)stageId != runningStage) {
             runningStage = (int)stageId;
-            stageDeadline = monotonicSeconds() + stageSeconds;
+            stageDeadline = monotonicSeconds() + stageBudget(set, stageId);
         }
+        int later = 0;
+        for (int g = f + 1; g < FUNCTION_COUNT && STUDENT_FUNCTIONS[g].stage == stageId; g++)
+            later += hasChecks(set, g);
         CaseOutcome *outcomes = arenaAlloc(arena, sizeof(CaseOutcome) * (size_t)(total + 1));
-        if (wanted && runFunction(options, (FunctionId)f, checks, count, outcomes, result, stageDeadline, arena,
-                                  error, errorSize) != 0)
+        if (wanted && runFunction(options, (FunctionId)f, checks, count, outcomes, result,
+                                  stageDeadline - later * FUNCTION_SECONDS, stageBudget(set, stageId), arena, error,
+                                  errorSize) != 0)
             return -1;
         for (int c = 0, at = 0; c < stage->checkCount; c++) {
             CheckResult *check = &stage->checks[c];

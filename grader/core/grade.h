@@ -17,11 +17,16 @@
 #include "scheme.h"
 
 /*
- * Each stage has a budget of its own, so that a function that hangs or floods
- * output costs its own stage's checks only, and the six budgets with the
- * build stay within 10 s for any submission.
+ * Each stage has a time budget of its own, so that a function that hangs or
+ * floods output costs its own stage's checks only: STAGE_BASE_SECONDS and
+ * FUNCTION_SECONDS for each of its functions (linalg's seven get 2.0 s,
+ * setup 0.8 s; 6.6 s for the six, which with the build stays within 10 s for
+ * any submission). While a function runs, FUNCTION_SECONDS are kept back for
+ * each of the stage's functions still to run, so that one function's hang
+ * costs its own checks and not its neighbours'.
  */
-#define STAGE_SECONDS 1.3
+#define STAGE_BASE_SECONDS 0.6
+#define FUNCTION_SECONDS 0.2
 
 typedef struct {
     BuildOptions build;
@@ -31,7 +36,6 @@ typedef struct {
     const MarkScheme *scheme;
     int onlyStage;             /* -1 for all */
     double caseSeconds;
-    double stageSeconds;       /* wall time each stage's code may take in all (default STAGE_SECONDS) */
 } GradeOptions;
 
 typedef struct {
@@ -75,6 +79,9 @@ typedef struct {
     const char *studentId, *studentName; /* who the platform says the student is; NULL or "" if unknown */
     double buildSeconds, runSeconds, totalSeconds;
 } GradeResult;
+
+/* The wall time a stage's code may take in all, with the checks of the set. */
+double stageBudget(const CheckSet *set, StageId stage);
 
 /* Grades the submission in dir. Returns 0, or -1 with a message when the grader itself failed. */
 int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *options, uint64_t seed,

@@ -89,8 +89,8 @@ static double stageSecondsLeft(const Run *run)
 
 static const char *stageSpentNote(const Run *run)
 {
-    return arenaPrintf(run->arena, "not run: the stage used up its %.1f s (an earlier case was slow or endless)",
-                       run->options->stageSeconds);
+    return arenaPrintf(run->arena, "not run: the function used up its time in the stage's %.1f s (an earlier case "
+                                   "was slow or endless)", run->options->stageSeconds);
 }
 
 /* Tells what became of a probe that stopped answering. */
@@ -99,8 +99,8 @@ static const char *describeEnd(Run *run, Child *child, ReadOutcome outcome)
     if (outcome == READ_TIMEOUT) {
         killChild(child);
         if (stageSecondsLeft(run) <= 0)
-            return arenaPrintf(run->arena, "no answer before the stage's %.1f s were up (an endless loop, or "
-                                           "flooding output?)", run->options->stageSeconds);
+            return arenaPrintf(run->arena, "no answer before its time in the stage's %.1f s was up (an endless "
+                                           "loop, or flooding output?)", run->options->stageSeconds);
         return arenaPrintf(run->arena, "no answer within %.1f s of processor time (an endless loop?)",
                            run->options->caseSeconds);
     }

@@ -34,8 +34,8 @@ typedef struct {
     int libraryCount;
     const char *workDir;     /* where request files go */
     double caseSeconds;      /* wall time one case may take (default 0.5 s) */
-    double deadline;         /* absolute time (monotonicSeconds) when the stage's budget ends: nothing of
-                                this function runs past it, whatever the case limits would allow */
+    double deadline;         /* absolute time (monotonicSeconds) when this function's time in its stage's
+                                budget ends: nothing runs past it, whatever the case limits would allow */
     double stageSeconds;     /* the length of that budget, for the report's words */
     int crashesPerCheck;     /* restarts allowed within one check after crashes (default 5) */
     int timeoutsPerFunction; /* timed-out checks before the function is given up (default 2) */

@@ -8,7 +8,8 @@ buggy=tests/submissions/buggy-dot-includes-z
 work=$(scratch grader-cli)
 
 expect_status 0 $grade --help
-for option in --format --stage --seed --scheme --show-output --batch --compare --list-checks --report-dir; do
+for option in --format --stage --seed --seed-file --scheme --show-output --batch --shard --merge --compare \
+              --list-checks --report-dir --reveal-hidden --public-cases; do
     expect_output "$option"
 done
 ok "--help documents every option"
