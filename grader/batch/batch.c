@@ -181,6 +181,13 @@ static int findSubmissions(Batch *batch, char *error, size_t errorSize)
 static int findMergedSubmissions(Batch *batch, BatchOptions *merged, char *error, size_t errorSize)
 {
     const BatchOptions *options = batch->options;
+    struct stat out, shard;
+    for (int s = 0; s < options->mergeCount && stat(options->outDir, &out) == 0; s++)
+        if (stat(options->mergeDirs[s], &shard) == 0 && shard.st_dev == out.st_dev && shard.st_ino == out.st_ino) {
+            formatText(error, errorSize, "--out %s is one of the shards' folders: give the merge a folder of its own",
+                       options->outDir);
+            return -1;
+        }
     BatchInfo *shards = calloc((size_t)options->mergeCount, sizeof *shards);
     if (readShards(options->mergeDirs, options->mergeCount, shards, error, errorSize) != 0) {
         free(shards);

@@ -58,7 +58,9 @@ expect_status 1 $grade --merge "$work/merged" --out "$work/merged-2"
 expect_output "itself a merge"
 expect_status 1 $grade --merge "$class" --out "$work/merged-2"
 expect_output "not a batch's output folder"
-ok "--merge refuses a missing slice, a slice twice, another seed, a merge, and a folder that is no batch's"
+expect_status 1 $grade --merge "$work/shard-1" "$work/shard-2" "$work/shard-3" --out "$work/shard-1"
+expect_output "is one of the shards' folders"
+ok "--merge refuses a missing slice, a slice twice, another seed, a merge, a folder that is no batch's, and --out a shard's"
 
 for bad in 0/3 4/3 3 a/b 1/0 "1/3x"; do
     expect_status 2 $grade --batch "$class" --out "$work/bad" --shard "$bad"
