@@ -7,6 +7,8 @@
 #   make samples    assemble the sample submissions into build/samples (python3)
 #   make bench      time the renderer, the grader and a batch
 #   make dist       write the student kit to dist/raycaster-student (and a .tar.gz)
+#   make gradescope SEED=N [SCHEME=FILE]     the autograder zip, dist/gradescope-autograder.zip
+#   make prairielearn SEED=N [SCHEME=FILE]   the external grader, dist/prairielearn/raycaster-grader/
 #   make handout    render the handout's figures from the reference, copy the viewer's --help into it
 #   make clean      remove build/ and dist/
 
@@ -26,7 +28,7 @@ GRADED_FILES := linalg player raycaster
 VIEWERS := $(BUILD)/reference/raycaster $(BUILD)/skeleton/raycaster
 
 all: $(VIEWERS) grader
-.PHONY: all grader test demo bench dist handout clean samples
+.PHONY: all grader test demo bench dist handout clean samples gradescope prairielearn
 
 # --- The viewers: one engine, two sets of student files ----------------------
 
@@ -47,13 +49,14 @@ $(BUILD)/%/raycaster: $(ENGINE_OBJECTS) $(STUDENT_FILES:%=$(BUILD)/\%/%.o)
 
 # --- The grader ---------------------------------------------------------------
 
-GRADER_INCLUDES := $(addprefix -Igrader/,core probe sandbox build oracle checks reports batch kit compare) $(KIT_INCLUDES)
+GRADER_INCLUDES := $(addprefix -Igrader/,core probe sandbox build oracle checks reports batch kit compare intake) \
+                   $(KIT_INCLUDES)
 # Shared by the grader and the student kit's self-check.
 COMMON_SOURCES := $(wildcard grader/core/*.c grader/sandbox/*.c grader/reports/*.c) \
                   grader/build/compile.c grader/build/objectfile.c grader/kit/vectors.c skeleton/tools/linkage.c
-# The grader's alone: the oracle, the generators, batches, comparisons.
+# The grader's alone: the oracle, the generators, batches, reading class downloads, comparisons.
 GRADER_SOURCES := $(COMMON_SOURCES) $(wildcard grader/oracle/*.c grader/checks/*.c grader/batch/*.c \
-                  grader/compare/*.c) grader/kit/publish.c grader/main.c
+                  grader/intake/*.c grader/compare/*.c) grader/kit/publish.c grader/main.c
 GRADER_OBJECTS := $(patsubst skeleton/tools/%.c,$(BUILD)/tools/%.o,$(GRADER_SOURCES:grader/%.c=$(BUILD)/grader/%.o))
 
 $(BUILD)/grader/%.o: grader/%.c
@@ -166,6 +169,20 @@ dist: grader
 	$(BUILD)/grade --write-compare-fixtures $(DIST)/selfcheck/compare
 	tar -czf dist/raycaster-student.tar.gz -C dist raycaster-student
 	@echo "wrote $(DIST)/ and dist/raycaster-student.tar.gz"
+
+# --- The platform packages (grader/platforms/package.sh says what is in each) -----
+
+PACKAGE_DIR ?= dist
+ZIPFOLDER := $(BUILD)/grader/tools/zipfolder
+$(ZIPFOLDER): grader/platforms/zipfolder.c $(addprefix $(BUILD)/grader/,intake/crc32.o core/files.o core/text.o)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(GRADER_INCLUDES) -o $@ $^
+
+gradescope: grader $(ZIPFOLDER)
+	@sh grader/platforms/package.sh gradescope "$(PACKAGE_DIR)" "$(SEED)" "$(SCHEME)"
+
+prairielearn: grader
+	@sh grader/platforms/package.sh prairielearn "$(PACKAGE_DIR)" "$(SEED)" "$(SCHEME)"
 
 # --- Tests, demo, benchmarks ---------------------------------------------------
 

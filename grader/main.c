@@ -1,8 +1,9 @@
 /*
  * main.c - build/grade, the instructor's grader.
  *
- *   grade [--format F] [--stage ID] [--seed N] [--scheme FILE] [--show-output] DIR
- *   grade --batch DIR --out OUT [-j N] [--force] [--seed N] [--scheme FILE]
+ *   grade [--format F] [--stage ID] [--seed N | --seed-file FILE] [--scheme FILE] [--show-output] DIR
+ *   grade --batch DIR --out OUT [-j N] [--force] [--shard K/N] [--seed N] [--scheme FILE]
+ *   grade --merge OUT1 OUT2 ... --out OUT
  *   grade --compare DIR --out OUT [--keys KEYS] [--map FILE]
  *   grade --list-checks | --write-public-vectors FILE | --help
  */
@@ -10,21 +11,26 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
+#include "archive.h"
 #include "batch.h"
 #include "files.h"
 #include "compare.h"
 #include "generate.h"
+#include "locate.h"
 #include "paths.h"
 #include "reports.h"
 #include "publish.h"
+#include "shard.h"
 
 #define DEFAULT_SEED 373u
 #define PUBLIC_SEED 2015u
 
 #define USAGE "usage: grade [--format text|json|gradescope|prairielearn] [--stage ID] [--seed N]\n" \
               "             [--scheme FILE] [--show-output] DIR\n" \
-              "       grade --batch DIR --out OUT [-j N] [--force] [--seed N] [--scheme FILE]\n" \
+              "       grade --batch DIR --out OUT [-j N] [--force] [--shard K/N] [--seed N] [--scheme FILE]\n" \
+              "       grade --merge OUT1 OUT2 ... --out OUT\n" \
               "       grade --compare DIR --out OUT [--keys KEYS] [--map FILE]\n" \
               "       grade --list-checks | --help\n"
 
@@ -32,29 +38,41 @@ static const char HELP[] =
     "grade - marks ray caster submissions, stage by stage.\n\n" USAGE
     "\n"
     "DIR holds a student's linalg.c, player.c and raycaster.c (any of them; a missing\n"
-    "file counts as the unedited skeleton's). Each file is compiled on its own in a\n"
-    "sandbox; each stage is checked against the reference's versions of everything\n"
-    "else, so a bug costs marks in its own stage only. Hidden cases are made from the\n"
-    "seed: the same submission and seed always give the same marks.\n"
+    "file counts as the unedited skeleton's), at its top, in a folder inside it, or in\n"
+    "an archive in it; DIR may be an archive (.zip, .tar.gz, .tgz, .tar) itself. Each\n"
+    "file is compiled on its own in a sandbox; each stage is checked against the\n"
+    "reference's versions of everything else, in a time budget of its own, so a bug\n"
+    "costs marks in its own stage only. Hidden cases are made from the seed: the same\n"
+    "submission and seed always give the same marks.\n"
     "\n"
     "Options:\n"
     "  --format F       text (default: a report to act on), json (one object, as the\n"
-    "                   kit's SPEC says), gradescope or prairielearn (their results.json)\n"
+    "                   kit's SPEC says), gradescope or prairielearn (their results.json,\n"
+    "                   which students read: hidden cases' inputs and answers left out)\n"
     "  --stage ID       check one stage only: linalg setup rotation rayinit steps raycast\n"
     "  --seed N         the seed of the hidden cases (default 373); use your own\n"
+    "  --seed-file FILE the seed, from a file of its own (spaces, CRLF, a BOM are fine)\n"
     "  --scheme FILE    stage marks and check weights (see --list-checks; the default\n"
     "                   is linalg 2, setup 1, rotation 1, rayinit 2, steps 2, raycast 2)\n"
+    "  --reveal-hidden  let the platforms' formats show the hidden cases to students too\n"
+    "  --public-cases   grade on the student kit's public cases instead of hidden ones\n"
     "  --show-output    show (escaped) what the student's code printed\n"
     "  --report-dir OUT write report.txt, result.json (this JSON), results.json (Gradescope's)\n"
     "                   and marks.txt into OUT instead of printing (what a batch does)\n"
-    "  --batch DIR      grade every folder in DIR into --out OUT: marks.csv, summary.txt,\n"
-    "                   and per submission report.txt, result.json, results.json;\n"
-    "                   a rerun skips what is graded and unchanged (--force regrades)\n"
+    "  --batch DIR      grade every submission in DIR (a folder, or a .zip or .tar.gz of a\n"
+    "                   class as Moodle, Gradescope or Canvas export it) into --out OUT:\n"
+    "                   marks.csv (with the student ids), summary.txt, and per submission\n"
+    "                   report.txt, result.json, results.json; a rerun skips what is\n"
+    "                   graded and unchanged (--force regrades)\n"
     "  -j N             submissions graded at once in a batch (default: the cores)\n"
+    "  --shard K/N      grade only the K-th of N slices of the batch (by name)\n"
+    "  --merge OUT...   join the shards' output folders into --out OUT's marks.csv and\n"
+    "                   summary.txt, as one batch would have written them\n"
     "  --compare DIR    render the student's build and the reference with the same key\n"
     "                   script, write both frames, a diff and rays.csv into --out OUT\n"
     "  --list-checks    every check's id, stage and weight, for mark schemes\n"
-    "  --timings        also print where the time went (compile, link, runs) on stderr\n"
+    "  --timings        also print where the time went (compile, link, runs, each stage)\n"
+    "                   on stderr\n"
     "\n"
     "Exit status: 0 when grading finished (whatever the marks), 2 for a usage error,\n"
     "1 when the grader itself failed.\n";
@@ -68,6 +86,11 @@ typedef struct {
     const char *schemePath;
     int showOutput;
     const char *batchDir, *compareDir, *outDir, *keys, *mapPath, *vectorsPath, *dir, *reportDir, *fixturesPath;
+    const char *seedFile;
+    int seedGiven, revealHidden, publicCases;
+    int shardIndex, shardCount;
+    int merging, mergeCount;
+    const char **mergeDirs;
     int jobs, force, listChecks, timings;
 } Options;
 
@@ -98,10 +121,39 @@ static int parseFormat(const char *name, Format *format)
     return -1;
 }
 
+/*
+ * Reads the seed from a file of its own (what the platform packages keep
+ * beside their scripts): a whole number, with any spaces, line ends (CRLF
+ * too) and a UTF-8 byte-order mark around it, as editors on any system save
+ * it. Returns 0, or -1 after saying why.
+ */
+static int readSeedFile(const char *path, unsigned long long *seed)
+{
+    char *text = readWholeFile(path, 4096, NULL);
+    if (!text) {
+        fprintf(stderr, "grade: %s: cannot read the seed: %s\n", path, errno ? strerror(errno) : "too long");
+        return -1;
+    }
+    char *start = text;
+    if (strncmp(start, "\xef\xbb\xbf", 3) == 0)
+        start += 3;
+    start += strspn(start, " \t\r\n");
+    size_t length = strlen(start);
+    while (length && strchr(" \t\r\n", start[length - 1]))
+        start[--length] = '\0';
+    int failed = parseWhole(start, seed) != 0;
+    if (failed)
+        fprintf(stderr, "grade: %s: the seed must be a whole number alone, not '%.40s'\n", path, start);
+    free(text);
+    return failed ? -1 : 0;
+}
+
 /* Returns 0 to go on, 1 after --help, or 2 after a usage error. */
 static int parseOptions(int argc, char **argv, Options *options)
 {
+    static const char *noDirs[1];
     memset(options, 0, sizeof *options);
+    options->mergeDirs = argc > 1 ? calloc((size_t)argc, sizeof *options->mergeDirs) : noDirs;
     options->stage = -1;
     options->seed = DEFAULT_SEED;
     for (int i = 1; i < argc; i++) {
@@ -126,6 +178,22 @@ static int parseOptions(int argc, char **argv, Options *options)
             options->listChecks = 1;
             continue;
         }
+        if (strcmp(arg, "--reveal-hidden") == 0) {
+            options->revealHidden = 1;
+            continue;
+        }
+        if (strcmp(arg, "--public-cases") == 0) {
+            options->publicCases = 1;
+            continue;
+        }
+        if (strcmp(arg, "--merge") == 0) {
+            options->merging = 1;
+            continue;
+        }
+        if (arg[0] != '-' && options->merging) {
+            options->mergeDirs[options->mergeCount++] = arg;
+            continue;
+        }
         if (arg[0] != '-') {
             if (options->dir)
                 return usage("one submission folder at a time; extra argument ", arg);
@@ -134,7 +202,7 @@ static int parseOptions(int argc, char **argv, Options *options)
         }
         static const char *const valued[] = {"--format", "--stage", "--seed", "--scheme", "--batch", "--out", "-j",
                                              "--compare", "--keys", "--map", "--write-public-vectors",
-                                             "--report-dir", "--write-compare-fixtures"};
+                                             "--report-dir", "--write-compare-fixtures", "--seed-file", "--shard"};
         int known = 0;
         for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
             known |= strcmp(arg, valued[k]) == 0;
@@ -153,6 +221,13 @@ static int parseOptions(int argc, char **argv, Options *options)
         } else if (strcmp(arg, "--seed") == 0) {
             if (parseWhole(value, &options->seed) != 0)
                 return usage("--seed takes a whole number, not ", value);
+            options->seedGiven++;
+        } else if (strcmp(arg, "--shard") == 0) {
+            if (parseShard(value, &options->shardIndex, &options->shardCount) != 0)
+                return usage("--shard takes K/N, slice K of N (1 <= K <= N), not ", value);
+        } else if (strcmp(arg, "--seed-file") == 0) {
+            options->seedFile = value;
+            options->seedGiven++;
         } else if (strcmp(arg, "-j") == 0) {
             if (parseWhole(value, &number) != 0 || number < 1 || number > 64)
                 return usage("-j takes a number of jobs from 1 to 64, not ", value);
@@ -178,24 +253,50 @@ static int parseOptions(int argc, char **argv, Options *options)
         }
     }
     int modes = !!options->batchDir + !!options->compareDir + !!options->dir + options->listChecks +
-                !!options->vectorsPath + !!options->fixturesPath;
+                !!options->vectorsPath + !!options->fixturesPath + options->merging;
     if (modes == 0)
         return usage("which submission? give a folder (DIR), --batch DIR or --compare DIR", NULL);
     if (modes > 1)
-        return usage("give one of DIR, --batch, --compare, --list-checks", NULL);
-    if ((options->batchDir || options->compareDir) && !options->outDir)
-        return usage(options->batchDir ? "--batch" : "--compare", " needs --out OUT");
+        return usage("give one of DIR, --batch, --merge, --compare, --list-checks", NULL);
+    if ((options->batchDir || options->compareDir || options->merging) && !options->outDir)
+        return usage(options->batchDir ? "--batch" : options->merging ? "--merge" : "--compare", " needs --out OUT");
+    if (options->merging && options->mergeCount == 0)
+        return usage("--merge needs the shards' output folders: --merge OUT1 OUT2 ... --out OUT", NULL);
+    if (options->shardCount && !options->batchDir)
+        return usage("--shard goes with --batch", NULL);
     if (options->reportDir && !options->dir)
         return usage("--report-dir goes with a single submission DIR", NULL);
-    if (options->outDir && !options->batchDir && !options->compareDir)
-        return usage("--out goes with --batch or --compare", NULL);
+    if (options->outDir && !options->batchDir && !options->compareDir && !options->merging)
+        return usage("--out goes with --batch, --merge or --compare", NULL);
     if ((options->keys || options->mapPath) && !options->compareDir)
         return usage("--keys and --map go with --compare", NULL);
+    if (options->seedGiven > 1)
+        return usage("give the seed once: --seed N or --seed-file FILE", NULL);
+    if (options->publicCases && options->seedGiven)
+        return usage("--public-cases grades on the kit's public cases, which have their own seed: drop --seed", NULL);
+    if (options->revealHidden && !options->batchDir && !options->reportDir && options->format != FORMAT_GRADESCOPE &&
+        options->format != FORMAT_PRAIRIELEARN)
+        return usage("--reveal-hidden changes what students see: it goes with --format gradescope or prairielearn, "
+                     "--report-dir or --batch (text and json always show everything)", NULL);
+    if (options->seedFile && readSeedFile(options->seedFile, &options->seed) != 0)
+        return 2;
+    /* A submission or a class may come as an archive; shards' outputs are folders. */
     const char *dir = options->dir ? options->dir : options->batchDir ? options->batchDir : options->compareDir;
-    if (dir && !isDirectory(dir)) {
-        fprintf(stderr, "grade: %s: not a folder (%s)\n", dir, access(dir, F_OK) == 0 ? "a file" : "no such folder");
+    struct stat status;
+    int archive = dir && stat(dir, &status) == 0 && S_ISREG(status.st_mode) && isArchiveName(dir);
+    if (dir && !archive && !isDirectory(dir)) {
+        if (access(dir, F_OK) != 0)
+            fprintf(stderr, "grade: %s: no such folder (or archive)\n", dir);
+        else
+            fprintf(stderr, "grade: %s: a file, not a folder or an archive (.zip, .tar.gz, .tgz, .tar)\n", dir);
         return 2;
     }
+    for (int i = 0; i < options->mergeCount; i++)
+        if (!isDirectory(options->mergeDirs[i])) {
+            fprintf(stderr, "grade: %s: not a folder (--merge takes the shards' output folders)\n",
+                    options->mergeDirs[i]);
+            return 2;
+        }
     return 0;
 }
 
@@ -221,12 +322,51 @@ static int writeResult(const GradeResult *result, const Options *options)
     switch (options->format) {
     case FORMAT_TEXT: writeTextReport(result, &text, &out); break;
     case FORMAT_JSON: writeJsonReport(result, &out); break;
-    case FORMAT_GRADESCOPE: writeGradescopeReport(result, &out); break;
-    case FORMAT_PRAIRIELEARN: writePrairieLearnReport(result, &out); break;
+    case FORMAT_GRADESCOPE: writeGradescopeReport(result, options->revealHidden, &out); break;
+    case FORMAT_PRAIRIELEARN: writePrairieLearnReport(result, options->revealHidden, &out); break;
     }
     int failed = fwrite(out.data, 1, out.length, stdout) != out.length || fflush(stdout) != 0;
     textFree(&out);
     return failed ? 1 : 0;
+}
+
+/*
+ * Finds the student's files in what was handed in (locate.h), unpacking an
+ * archive into a scratch folder of its own (which the caller removes).
+ * Returns 0, or -1 with a message when no scratch folder can be made.
+ */
+static int locateInScratch(const char *handedIn, char *scratch, size_t scratchSize, LocatedSubmission *located,
+                           char *error, size_t errorSize)
+{
+    const char *tmp = getenv("TMPDIR");
+    formatText(scratch, scratchSize, "%s/raycaster-submission-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    if (!mkdtemp(scratch)) {
+        formatText(error, errorSize, "cannot make a scratch folder in %s: %s", tmp && *tmp ? tmp : "/tmp",
+                   strerror(errno));
+        scratch[0] = '\0';
+        return -1;
+    }
+    char unpacked[1300];
+    formatText(unpacked, sizeof unpacked, "%s/unpacked", scratch);
+    locateSubmission(handedIn, unpacked, located);
+    return 0;
+}
+
+/* Where the time went, on stderr: the build's phases, the runs, and each stage's share of its budget. */
+static void printTimings(const GradeResult *result, const CheckSet *set)
+{
+    fprintf(stderr, "timings: compile %.3f s, link %.3f s, runs %.3f s, total %.3f s\n",
+            result->build.compilePhaseSeconds, result->build.linkPhaseSeconds, result->runSeconds,
+            result->totalSeconds);
+    fprintf(stderr, "timings by stage (seconds used of the budget):");
+    for (int s = 0; s < STAGE_COUNT; s++) {
+        double seconds = 0;
+        for (int f = 0; f < FUNCTION_COUNT; f++)
+            if ((int)STUDENT_FUNCTIONS[f].stage == s)
+                seconds += result->runs[f].seconds;
+        fprintf(stderr, "%s %s %.3f of %.1f", s ? "," : "", STAGES[s].id, seconds, stageBudget(set, (StageId)s));
+    }
+    fputs("\n", stderr);
 }
 
 int main(int argc, char **argv)
@@ -253,7 +393,11 @@ int main(int argc, char **argv)
     Arena arena = {0};
     CheckSet set;
     initCheckSet(&set, &arena);
-    generateChecks(&set, options.vectorsPath ? PUBLIC_SEED : options.seed, options.vectorsPath != NULL);
+    /* The kit's public cases, for its vectors file or when asked for; else the instructor's hidden ones. */
+    int publicCases = options.vectorsPath != NULL || options.publicCases;
+    if (options.publicCases)
+        options.seed = PUBLIC_SEED;
+    generateChecks(&set, publicCases ? PUBLIC_SEED : options.seed, publicCases);
     if (options.listChecks) {
         listChecks(&set);
         arenaFree(&arena);
@@ -278,28 +422,43 @@ int main(int argc, char **argv)
     grade.onlyStage = options.stage;
 
     int status = 0;
+    char scratch[1200] = "";
     if (options.fixturesPath) {
         status = writeCompareFixtures(options.fixturesPath, here, &grade.build, error, sizeof error);
     } else if (options.vectorsPath) {
         status = writePublicVectors(options.vectorsPath, &set, &grade, root, error, sizeof error);
     } else if (options.batchDir) {
         BatchOptions batch = {options.batchDir, options.outDir, options.jobs, options.force, options.seed,
-                              options.schemePath};
+                              options.schemePath, options.revealHidden, options.shardIndex, options.shardCount,
+                              NULL, 0};
         status = runBatch(&batch, &set, &grade, error, sizeof error);
+    } else if (options.merging) {
+        BatchOptions merge = {NULL, options.outDir, 0, 0, 0, NULL, 0, 0, 0, options.mergeDirs, options.mergeCount};
+        status = runBatch(&merge, &set, &grade, error, sizeof error);
     } else if (options.compareDir) {
-        CompareOptions compare = {options.compareDir, options.outDir, options.keys, options.mapPath, here};
-        status = runComparison(&compare, &grade.build, error, sizeof error);
-    } else {
-        GradeResult result;
-        if (gradeSubmission(options.dir, &set, &grade, options.seed, &result, &arena, error, sizeof error) != 0) {
+        LocatedSubmission located;
+        if (locateInScratch(options.compareDir, scratch, sizeof scratch, &located, error, sizeof error) != 0) {
             status = -1;
         } else {
+            if (located.note[0])
+                fprintf(stderr, "grade: %s: %s\n", options.compareDir, located.note);
+            CompareOptions compare = {located.dir, options.outDir, options.keys, options.mapPath, here};
+            status = runComparison(&compare, &grade.build, error, sizeof error);
+        }
+    } else {
+        GradeResult result;
+        LocatedSubmission located;
+        if (locateInScratch(options.dir, scratch, sizeof scratch, &located, error, sizeof error) != 0 ||
+            gradeSubmission(located.dir, &set, &grade, options.seed, &result, &arena, error, sizeof error) != 0) {
+            status = -1;
+        } else {
+            /* The report names the submission as given, and says where in it the files were. */
+            result.submission = options.dir;
+            result.note = located.note[0] ? located.note : NULL;
             if (options.timings)
-                fprintf(stderr, "timings: compile %.3f s, link %.3f s, runs %.3f s, total %.3f s\n",
-                        result.build.compilePhaseSeconds, result.build.linkPhaseSeconds, result.runSeconds,
-                        result.totalSeconds);
+                printTimings(&result, &set);
             if (options.reportDir) {
-                status = writeReportFolder(&result, options.reportDir, error, sizeof error);
+                status = writeReportFolder(&result, options.reportDir, options.revealHidden, error, sizeof error);
             } else {
                 status = writeResult(&result, &options) ? -1 : 0;
                 if (status)
@@ -310,6 +469,10 @@ int main(int argc, char **argv)
     }
     if (status < 0 || (status == 2 && options.batchDir))
         fprintf(stderr, "grade: %s\n", error);
+    if (scratch[0])
+        removeTree(scratch);
+    if (argc > 1)
+        free(options.mergeDirs);
     freeMarkScheme(&scheme);
     arenaFree(&arena);
     return status < 0 ? 1 : status;

@@ -67,6 +67,26 @@ static const char *describeFailure(const Check *check, const TestCase *test, con
     return message;
 }
 
+/*
+ * A failure as a student may see it when the cases are hidden: how many
+ * failed, why when it was not a wrong answer (a crash, a hang), and the hint;
+ * never the input or an expected value.
+ */
+static const char *describeHiddenFailure(const CaseOutcome *outcome, const char *hint, int failures, int total,
+                                         Arena *arena)
+{
+    Text text = {0};
+    textPrintf(&text, "%d of %d hidden case%s failed (their inputs and answers stay hidden; make check in the "
+                      "student kit runs the public ones)", failures, total, total == 1 ? "" : "s");
+    if (outcome->status != CASE_ANSWERED && outcome->note)
+        textPrintf(&text, "\n%s", outcome->note);
+    if (hint)
+        textPrintf(&text, "\nhint: %s", hint);
+    const char *message = arenaStrdup(arena, text.data);
+    textFree(&text);
+    return message;
+}
+
 /* How one case went: whether it failed, and every known mistake its answer fits. */
 typedef struct {
     int failed;
@@ -150,6 +170,7 @@ static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckRes
         hint = check->hint;
     result->hint = hint;
     result->message = describeFailure(check, &check->cases[shown], outcome, values, hint, arena);
+    result->studentMessage = describeHiddenFailure(outcome, hint, failures, result->total, arena);
     if (result->total > 1 && fits && fits < failures)
         result->message = arenaPrintf(arena, "%s\n(%d of %d cases failed; the hint fits %d of them)", result->message,
                                       failures, result->total, fits);
@@ -157,10 +178,28 @@ static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckRes
         result->message = arenaPrintf(arena, "%s\n(%d of %d cases failed)", result->message, failures, result->total);
 }
 
+/* TRUE when the set has checks of the function. */
+static int hasChecks(const CheckSet *set, int function)
+{
+    for (int c = 0; c < set->count; c++)
+        if ((int)set->checks[c].function == function)
+            return 1;
+    return 0;
+}
+
+double stageBudget(const CheckSet *set, StageId stage)
+{
+    double seconds = STAGE_BASE_SECONDS;
+    for (int f = 0; f < FUNCTION_COUNT; f++)
+        if (STUDENT_FUNCTIONS[f].stage == stage && hasChecks(set, f))
+            seconds += FUNCTION_SECONDS;
+    return seconds;
+}
+
 /* Runs or refuses every case of the checks of one function. */
 static int runFunction(const GradeOptions *options, FunctionId function, const Check **checks, int count,
-                       CaseOutcome *outcomes, GradeResult *result, double deadline, Arena *arena, char *error,
-                       size_t errorSize)
+                       CaseOutcome *outcomes, GradeResult *result, double deadline, double stageSeconds,
+                       Arena *arena, char *error, size_t errorSize)
 {
     int total = 0;
     for (int c = 0; c < count; c++)
@@ -187,6 +226,7 @@ static int runFunction(const GradeOptions *options, FunctionId function, const C
     run.workDir = result->build.workDir;
     run.caseSeconds = options->caseSeconds > 0 ? options->caseSeconds : 0.5;
     run.deadline = deadline;
+    run.stageSeconds = stageSeconds;
     run.crashesPerCheck = 5;
     run.timeoutsPerFunction = 2;
     captureInit(&result->output[function], OUTPUT_KEPT);
@@ -250,6 +290,7 @@ static void applyDependencies(StageResult *stage, Arena *arena)
                 check->passed = 0;
                 check->message = arenaPrintf(arena, "not checked: it needs \"%s\", which failed",
                                              other->check->name);
+                check->studentMessage = check->message;
                 check->hint = NULL;
             }
         }
@@ -307,7 +348,7 @@ static void markNotAsked(CheckResult *check)
     check->check = definition;
     check->skipped = check->notAsked = 1;
     check->total = definition->caseCount;
-    check->message = "not run: only another stage was asked for (--stage)";
+    check->message = check->studentMessage = "not run: only another stage was asked for (--stage)";
 }
 
 /* Takes the judged checks of the function's stage; returns whether every check of the function passed. */
@@ -334,7 +375,8 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
     if (buildSubmission(dir, &options->build, &result->build, error, errorSize) != 0)
         return -1;
     result->buildSeconds = monotonicSeconds() - start;
-    double deadline = monotonicSeconds() + (options->submissionSeconds > 0 ? options->submissionSeconds : 8);
+    int runningStage = -1;
+    double stageDeadline = 0;
 
     for (int s = 0; s < STAGE_COUNT; s++) {
         StageResult *stage = &result->stages[s];
@@ -345,7 +387,8 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
     }
     const Check **checks = arenaAlloc(arena, sizeof(Check *) * (size_t)(set->count + 1));
     for (int f = 0; f < FUNCTION_COUNT; f++) {
-        StageResult *stage = &result->stages[STUDENT_FUNCTIONS[f].stage];
+        StageId stageId = STUDENT_FUNCTIONS[f].stage;
+        StageResult *stage = &result->stages[stageId];
         int count = 0, total = 0;
         for (int c = 0; c < stage->checkCount; c++)
             if ((int)stage->checks[c].check->function == f) {
@@ -355,8 +398,17 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
         if (count == 0)
             continue;
         int needed = functionNeeded(options, (FunctionId)f);
+        /* A stage's functions are consecutive: its budget starts with its first. */
+        if (needed && (int)stageId != runningStage) {
+            runningStage = (int)stageId;
+            stageDeadline = monotonicSeconds() + stageBudget(set, stageId);
+        }
+        int later = 0;
+        for (int g = f + 1; g < FUNCTION_COUNT && STUDENT_FUNCTIONS[g].stage == stageId; g++)
+            later += hasChecks(set, g);
         CaseOutcome *outcomes = arenaAlloc(arena, sizeof(CaseOutcome) * (size_t)(total + 1));
-        if (needed && runFunction(options, (FunctionId)f, checks, count, outcomes, result, deadline, arena, error,
+        if (needed && runFunction(options, (FunctionId)f, checks, count, outcomes, result,
+                                  stageDeadline - later * FUNCTION_SECONDS, stageBudget(set, stageId), arena, error,
                                   errorSize) != 0)
             return -1;
         for (int c = 0, at = 0; c < stage->checkCount; c++) {

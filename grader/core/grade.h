@@ -16,6 +16,18 @@
 #include "runner.h"
 #include "scheme.h"
 
+/*
+ * Each stage has a time budget of its own, so that a function that hangs or
+ * floods output costs its own stage's checks only: STAGE_BASE_SECONDS and
+ * FUNCTION_SECONDS for each of its functions (linalg's seven get 2.0 s,
+ * setup 0.8 s; 6.6 s for the six, which with the build stays within 10 s for
+ * any submission). While a function runs, FUNCTION_SECONDS are kept back for
+ * each of the stage's functions still to run, so that one function's hang
+ * costs its own checks and not its neighbours'.
+ */
+#define STAGE_BASE_SECONDS 0.6
+#define FUNCTION_SECONDS 0.2
+
 typedef struct {
     BuildOptions build;
     const char *probeDir;      /* grader: probes named after the functions; NULL with probePath */
@@ -26,7 +38,6 @@ typedef struct {
                                   the functions that stage calls run too, unreported, so that "fix X
                                   first" rests on X's own checks */
     double caseSeconds;
-    double submissionSeconds;  /* wall time budget for running one submission's code */
 } GradeOptions;
 
 typedef struct {
@@ -37,6 +48,7 @@ typedef struct {
     int skipped;                /* not run: a dependency failed, or the stage was not asked for */
     int notAsked;               /* not run because only another stage was asked for (--stage): counts for nothing */
     const char *message;        /* for a failed check: input, expected, got, hint */
+    const char *studentMessage; /* the same without inputs or answers, for a student when the cases are hidden */
     const char *hint;           /* the hint alone, when one applied */
 } CheckResult;
 
@@ -73,8 +85,14 @@ typedef struct {
     FunctionVerdict verdicts[FUNCTION_COUNT];
     SubmissionStatus status;
     int onlyStage;                   /* the one stage checked, or -1 */
+    /* Set by the caller, for the reports: */
+    const char *note;                /* where the files were found when not plainly, or why none was; or NULL */
+    const char *studentId, *studentName; /* who the platform says the student is; NULL or "" if unknown */
     double buildSeconds, runSeconds, totalSeconds;
 } GradeResult;
+
+/* The wall time a stage's code may take in all, with the checks of the set. */
+double stageBudget(const CheckSet *set, StageId stage);
 
 /* Grades the submission in dir. Returns 0, or -1 with a message when the grader itself failed. */
 int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *options, uint64_t seed,
