@@ -145,7 +145,8 @@ static Entry *addEntry(Batch *batch, const char *name, const char *reportsIn)
 /*
  * The class's submissions, its folder or download read as its platform lays
  * it out (classlayout.h), and of them this shard's slice. Archives are
- * unpacked into OUT/.unpacked, made afresh each run.
+ * unpacked into OUT/.unpacked, made afresh each run. Returns 0, 2 when there is
+ * no submission at all (a bad DIR, as for a usage error), or -1 with a message.
  */
 static int findSubmissions(Batch *batch, char *error, size_t errorSize)
 {
@@ -155,6 +156,10 @@ static int findSubmissions(Batch *batch, char *error, size_t errorSize)
     if (findClassSubmissions(options->dir, options->outDir, scratch, &batch->classList, error, errorSize) != 0)
         return -1;
     const ClassList *list = &batch->classList;
+    if (list->count == 0) {
+        formatText(error, errorSize, "%s holds no submissions: a batch grades each folder inside it", options->dir);
+        return 2;
+    }
     batch->entries = calloc((size_t)list->count + 1, sizeof(Entry));
     for (int i = 0; i < list->count; i++) {
         const ClassSubmission *found = &list->items[i];
@@ -631,14 +636,10 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     }
     int merging = options->mergeCount > 0;
     BatchOptions merged;
-    if (merging ? findMergedSubmissions(&batch, &merged, error, errorSize) != 0
-                : findSubmissions(&batch, error, errorSize) != 0 || prepareEntries(&batch, error, errorSize) != 0)
-        return -1;
-    if (!merging && batch.classList.count == 0) {
-        formatText(error, errorSize, "%s holds no submissions: a batch grades each folder inside it",
-                   options->dir);
-        return 2;
-    }
+    int found = merging ? findMergedSubmissions(&batch, &merged, error, errorSize)
+                        : findSubmissions(&batch, error, errorSize);
+    if (found != 0 || (!merging && prepareEntries(&batch, error, errorSize) != 0))
+        return found > 0 ? found : -1;
     options = batch.options; /* a merge's names the class and seed of its shards */
     if (!merging)
         runWorkers(&batch);

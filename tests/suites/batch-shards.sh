@@ -7,6 +7,8 @@
 # do not fit together (one missing, one twice, another seed), and --shard and
 # --merge refuse bad arguments with exit 2.
 . tests/suites/lib.sh
+# The samples, assembled from tests/submissions (what each changes in the reference) into build/samples.
+assembled_samples >/dev/null
 
 grade=build/grade
 work=$(scratch batch-shards)
@@ -15,10 +17,10 @@ class="$work/class"
 mkdir -p "$class"
 for sample in correct-reference-copy correct-dda buggy-dot-includes-z buggy-rays-mirrored buggy-raycast-longer \
               bad-syntax-error hostile-exit bad-empty buggy-setup-degrees correct-angles; do
-    cp -R "tests/submissions/$sample" "$class/$sample"
+    cp -R "build/samples/$sample" "$class/$sample"
 done
 mkdir -p "$class/Ana Pérez_31_assignsubmission_file_"
-cp tests/submissions/buggy-subtract-reversed/*.c "$class/Ana Pérez_31_assignsubmission_file_/"
+cp build/samples/buggy-subtract-reversed/*.c "$class/Ana Pérez_31_assignsubmission_file_/"
 
 expect_status 0 $grade --batch "$class" --out "$work/whole" -j 2
 for k in 1 2 3; do
@@ -65,7 +67,7 @@ ok "--merge refuses a missing slice, a slice twice, another seed, a merge, a fol
 for bad in 0/3 4/3 3 a/b 1/0 "1/3x"; do
     expect_status 2 $grade --batch "$class" --out "$work/bad" --shard "$bad"
 done
-expect_status 2 $grade --shard 1/2 tests/submissions/correct-reference-copy
+expect_status 2 $grade --shard 1/2 build/samples/correct-reference-copy
 expect_status 2 $grade --merge --out "$work/bad"
 expect_status 2 $grade --merge "$work/shard-1"
 ok "bad --shard and --merge arguments: exit 2"

@@ -18,6 +18,8 @@
 #   that climbs out stops the batch with exit 1 and the reason;
 # - build/grade takes a single submission as an archive too.
 . tests/suites/lib.sh
+# The samples, assembled from tests/submissions (what each changes in the reference) into build/samples.
+assembled_samples >/dev/null
 
 grade=build/grade
 work=$(scratch class-downloads)
@@ -27,7 +29,7 @@ python3 - "$work" <<'PY' || fail "could not make the test archives"
 import io, os, sys, tarfile, zipfile
 work = sys.argv[1]
 def files(sample):
-    return {f: open(f"tests/submissions/{sample}/{f}", "rb").read() for f in ("linalg.c", "player.c", "raycaster.c")}
+    return {f: open(f"build/samples/{sample}/{f}", "rb").read() for f in ("linalg.c", "player.c", "raycaster.c")}
 good, buggy = files("correct-reference-copy"), files("buggy-dot-includes-z")
 def zipped(entries):
     buffer = io.BytesIO()
@@ -150,8 +152,8 @@ ok "a .tar.gz of plain folders (looked into past the folder that wraps them, lon
 # The output folder inside the class.
 class="$work/class"
 mkdir -p "$class"
-cp -R tests/submissions/correct-reference-copy "$class/one"
-cp -R tests/submissions/buggy-dot-includes-z "$class/two"
+cp -R build/samples/correct-reference-copy "$class/one"
+cp -R build/samples/buggy-dot-includes-z "$class/two"
 expect_status 0 $grade --batch "$class" --out "$class/out" -j 2
 expect_output "the output folder inside it is not a submission"
 expect_status 0 $grade --batch "$class" --out "$class/out" -j 2
@@ -167,7 +169,7 @@ python3 - "$hostile" <<'PY' || fail "could not make the hostile archives"
 import io, os, struct, sys, tarfile, warnings, zipfile
 warnings.simplefilter("ignore")
 root = sys.argv[1]
-good = {f: open(f"tests/submissions/correct-reference-copy/{f}", "rb").read() for f in ("linalg.c", "player.c", "raycaster.c")}
+good = {f: open(f"build/samples/correct-reference-copy/{f}", "rb").read() for f in ("linalg.c", "player.c", "raycaster.c")}
 def student(name):
     os.makedirs(f"{root}/{name}", exist_ok=True)
     return f"{root}/{name}/upload"

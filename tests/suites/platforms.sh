@@ -16,6 +16,8 @@
 #   results.json for /grade/student; a grader that cannot be built gives
 #   "gradable": false, never a mark.
 . tests/suites/lib.sh
+# The samples, assembled from tests/submissions (what each changes in the reference) into build/samples.
+assembled_samples >/dev/null
 
 work=$(scratch platforms)
 validator=tests/platform_results.py
@@ -80,9 +82,9 @@ run_one() {
 }
 
 for sample in correct-reference-copy buggy-raycast-longer buggy-dot-includes-z hostile-setup-loops; do
-    rm -rf "$gs/submission" && mkdir -p "$gs/submission" && cp tests/submissions/$sample/*.c "$gs/submission/"
+    rm -rf "$gs/submission" && mkdir -p "$gs/submission" && cp build/samples/$sample/*.c "$gs/submission/"
     run_one "$sample"
-    python3 - "$work/$sample.results.json" "$(expected tests/submissions/$sample)" <<'PY' || fail "$sample's results.json is wrong"
+    python3 - "$work/$sample.results.json" "$(expected build/samples/$sample)" <<'PY' || fail "$sample's results.json is wrong"
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert abs(d["score"] - float(sys.argv[2])) < 1e-9, (d["score"], sys.argv[2])
@@ -102,9 +104,9 @@ ok "run_autograder, copied to the root, grades plain files with a Windows-saved 
 
 # What Gradescope makes of a zipped folder, and of a zip it did not unpack.
 rm -rf "$gs/submission" && mkdir -p "$gs/submission/raycaster"
-cp tests/submissions/buggy-dot-includes-z/*.c "$gs/submission/raycaster/"
+cp build/samples/buggy-dot-includes-z/*.c "$gs/submission/raycaster/"
 run_one folder-down
-python3 - "$work/folder-down.results.json" "$(expected tests/submissions/buggy-dot-includes-z)" <<'PY' || fail "a folder one down was not graded"
+python3 - "$work/folder-down.results.json" "$(expected build/samples/buggy-dot-includes-z)" <<'PY' || fail "a folder one down was not graded"
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert abs(d["score"] - float(sys.argv[2])) < 1e-9, d["score"]
@@ -115,10 +117,10 @@ python3 - "$gs/submission/submission.zip" <<'PY'
 import sys, zipfile
 with zipfile.ZipFile(sys.argv[1], "w", zipfile.ZIP_DEFLATED) as z:
     for name in ("linalg.c", "player.c", "raycaster.c"):
-        z.write("tests/submissions/correct-reference-copy/" + name, "my project/" + name)
+        z.write("build/samples/correct-reference-copy/" + name, "my project/" + name)
 PY
 run_one zipped
-python3 - "$work/zipped.results.json" "$(expected tests/submissions/correct-reference-copy)" <<'PY' || fail "a zip was not graded"
+python3 - "$work/zipped.results.json" "$(expected build/samples/correct-reference-copy)" <<'PY' || fail "a zip was not graded"
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert abs(d["score"] - float(sys.argv[2])) < 1e-9, d["score"]
@@ -146,10 +148,10 @@ cp -Rp "$work/dist/prairielearn/raycaster-grader" "$pl/serverFilesCourse/"
 python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$pl/serverFilesCourse/raycaster-grader/externalGradingOptions.json" ||
     fail "externalGradingOptions.json is not JSON"
 printf '{"params": {}, "correct_answers": {}, "submitted_answers": {}, "format_errors": {}}\n' >"$pl/data/data.json"
-cp tests/submissions/buggy-raycast-longer/*.c "$pl/student/"
+cp build/samples/buggy-raycast-longer/*.c "$pl/student/"
 expect_status 0 env GRADE_ROOT="$pl" "$pl/serverFilesCourse/raycaster-grader/run.sh"
 expect_status 0 python3 "$validator" prairielearn "$pl/results/results.json" --max-score 11
-python3 - "$pl/results/results.json" "$(expected tests/submissions/buggy-raycast-longer)" <<'PY' || fail "PrairieLearn's results.json is wrong"
+python3 - "$pl/results/results.json" "$(expected build/samples/buggy-raycast-longer)" <<'PY' || fail "PrairieLearn's results.json is wrong"
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["gradable"] is True and abs(d["score"] - float(sys.argv[2]) / 11) < 1e-9, (d["score"], sys.argv[2])

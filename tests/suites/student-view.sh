@@ -8,13 +8,15 @@
 # the kit's public cases (--public-cases); the instructors' text and JSON
 # reports always keep everything.
 . tests/suites/lib.sh
+# The samples, assembled from tests/submissions (what each changes in the reference) into build/samples.
+assembled_samples >/dev/null
 
 grade=build/grade
 work=$(scratch student-view)
 [ -x "$grade" ] || fail "no $grade; run make first"
 
 for sample in buggy-raycast-longer buggy-rays-mirrored buggy-setup-degrees; do
-    dir=tests/submissions/$sample
+    dir=build/samples/$sample
     $grade --format json "$dir" >"$work/$sample.json" || fail "--format json failed on $sample"
     $grade --format text "$dir" >"$work/$sample.txt" || fail "--format text failed on $sample"
     $grade --format gradescope "$dir" >"$work/$sample.gs.json" || fail "--format gradescope failed on $sample"
@@ -61,7 +63,7 @@ assert gs["score"] == gs_reveal["score"] == spec["score"] and pl["score"] == pl_
 PY
 done
 # A hang's words change with the machine's load, so this one is checked on its own.
-$grade --format gradescope tests/submissions/hostile-setup-loops >"$work/loops.gs.json" || fail "--format gradescope failed"
+$grade --format gradescope build/samples/hostile-setup-loops >"$work/loops.gs.json" || fail "--format gradescope failed"
 python3 - "$work/loops.gs.json" <<'PY' || fail "students are not told their code hung, or see its inputs"
 import json, sys
 d = json.load(open(sys.argv[1]))
@@ -70,7 +72,7 @@ assert any("no answer" in o for o in seen) and not any("input:" in o for o in se
 PY
 ok "Gradescope and PrairieLearn: hidden checks show name, marks, what went wrong and the hint, no input or answer; the whole message in tests hidden from students; --reveal-hidden shows all; text and JSON keep all"
 
-$grade --format gradescope --public-cases tests/submissions/buggy-raycast-longer >"$work/public.gs.json" ||
+$grade --format gradescope --public-cases build/samples/buggy-raycast-longer >"$work/public.gs.json" ||
     fail "--public-cases failed"
 python3 - "$work/public.gs.json" <<'PY' || fail "checks on public cases do not show everything"
 import json, sys
@@ -83,7 +85,7 @@ ok "checks on the kit's public cases (--public-cases) show their inputs and answ
 
 class="$work/class"
 mkdir -p "$class"
-cp -R tests/submissions/buggy-raycast-longer "$class/longer"
+cp -R build/samples/buggy-raycast-longer "$class/longer"
 expect_status 0 $grade --batch "$class" --out "$work/out" -j 2
 grep -q '"visibility": "hidden"' "$work/out/longer/results.json" || fail "a batch's results.json has no hidden tests"
 grep -q 'input:' "$work/out/longer/report.txt" || fail "a batch's report.txt lost the inputs"
@@ -97,6 +99,6 @@ printf '%s' "$OUT" | grep -q "unchanged" && fail "--reveal-hidden did not regrad
 grep -q '"visibility": "hidden"' "$work/out/longer/results.json" && fail "--reveal-hidden still hides tests"
 ok "a batch's results.json hides the hidden cases' inputs unless --reveal-hidden (which regrades); report.txt keeps them"
 
-expect_status 2 $grade --reveal-hidden tests/submissions/buggy-raycast-longer
-expect_status 2 $grade --public-cases --seed 5 tests/submissions/buggy-raycast-longer
+expect_status 2 $grade --reveal-hidden build/samples/buggy-raycast-longer
+expect_status 2 $grade --public-cases --seed 5 build/samples/buggy-raycast-longer
 ok "--reveal-hidden with the instructors' formats, and --public-cases with a seed: exit 2"
