@@ -45,13 +45,14 @@ $(BUILD)/%/raycaster: $(ENGINE_OBJECTS) $(STUDENT_FILES:%=$(BUILD)/\%/%.o)
 
 # --- The grader ---------------------------------------------------------------
 
-GRADER_INCLUDES := $(addprefix -Igrader/,core probe sandbox build oracle checks reports batch kit compare) $(KIT_INCLUDES)
+GRADER_INCLUDES := $(addprefix -Igrader/,core probe sandbox build oracle checks reports batch kit compare similarity) \
+                   $(KIT_INCLUDES)
 # Shared by the grader and the student kit's self-check.
 COMMON_SOURCES := $(wildcard grader/core/*.c grader/sandbox/*.c grader/reports/*.c) \
                   grader/build/compile.c grader/build/objectfile.c grader/kit/vectors.c
 # The grader's alone: the oracle, the generators, batches, comparisons.
 GRADER_SOURCES := $(COMMON_SOURCES) $(wildcard grader/oracle/*.c grader/checks/*.c grader/batch/*.c \
-                  grader/compare/*.c) grader/kit/publish.c grader/main.c
+                  grader/compare/*.c grader/similarity/*.c) grader/kit/publish.c grader/main.c
 GRADER_OBJECTS := $(GRADER_SOURCES:%.c=$(BUILD)/%.o)
 
 $(BUILD)/grader/%.o: grader/%.c

@@ -4,6 +4,7 @@
  *   grade [--format F] [--stage ID] [--seed N] [--scheme FILE] [--show-output] DIR
  *   grade --batch DIR --out OUT [-j N] [--force] [--seed N] [--scheme FILE]
  *   grade --compare DIR --out OUT [--keys KEYS] [--map FILE]
+ *   grade --similarity DIR... --out OUT [--similarity-threshold X]
  *   grade --list-checks | --write-public-vectors FILE | --help
  */
 #include <errno.h>
@@ -18,6 +19,7 @@
 #include "paths.h"
 #include "reports.h"
 #include "publish.h"
+#include "similarity.h"
 
 #define DEFAULT_SEED 373u
 #define PUBLIC_SEED 2015u
@@ -25,7 +27,9 @@
 #define USAGE "usage: grade [--format text|json|gradescope|prairielearn] [--stage ID] [--seed N]\n" \
               "             [--scheme FILE] [--show-output] DIR\n" \
               "       grade --batch DIR --out OUT [-j N] [--force] [--seed N] [--scheme FILE]\n" \
+              "                     [--frames] [--similarity [--similarity-threshold X]]\n" \
               "       grade --compare DIR --out OUT [--keys KEYS] [--map FILE]\n" \
+              "       grade --similarity DIR... --out OUT [--similarity-threshold X]\n" \
               "       grade --list-checks | --help\n"
 
 static const char HELP[] =
@@ -49,7 +53,23 @@ static const char HELP[] =
     "                   and marks.txt into OUT instead of printing (what a batch does)\n"
     "  --batch DIR      grade every folder in DIR into --out OUT: marks.csv, summary.txt,\n"
     "                   and per submission report.txt, result.json, results.json;\n"
-    "                   a rerun skips what is graded and unchanged (--force regrades)\n"
+    "                   a rerun skips what is graded and unchanged (--force regrades),\n"
+    "                   and index.html, a page of the class (marks, pass rates, failing\n"
+    "                   checks and their hints, a link to each report)\n"
+    "  --frames         with --batch: each student's frame beside the reference's on\n"
+    "                   index.html (the PNGs of --compare, in OUT/SUBMISSION/frames/)\n"
+    "  --similarity     with --batch: also compare the submissions with each other;\n"
+    "                   alone, --similarity DIR... --out OUT compares the submissions in\n"
+    "                   the DIRs (a DIR with a student file at its top is one submission,\n"
+    "                   any other DIR a class whose every folder is one). Writes\n"
+    "                   OUT/similarity.csv (every pair scoring " SIMILARITY_FLOOR_TEXT " or more) and\n"
+    "                   OUT/similarity.html (the pairs from the threshold up, their\n"
+    "                   matching functions side by side). Only what the students wrote\n"
+    "                   counts: the skeleton, the reference and the provided code are\n"
+    "                   taken out first\n"
+    "  --similarity-threshold X\n"
+    "                   the score from 0 to 1 from which similarity.html shows a pair\n"
+    "                   (default " SIMILARITY_THRESHOLD_TEXT ")\n"
     "  -j N             submissions graded at once in a batch (default: the cores)\n"
     "  --compare DIR    render the student's build and the reference with the same key\n"
     "                   script, write both frames, a diff and rays.csv into --out OUT\n"
@@ -69,6 +89,10 @@ typedef struct {
     int showOutput;
     const char *batchDir, *compareDir, *outDir, *keys, *mapPath, *vectorsPath, *dir, *reportDir, *fixturesPath;
     int jobs, force, listChecks, timings;
+    int frames, similarity, thresholdGiven;
+    double similarityThreshold;
+    const char **dirs;     /* every DIR given: --similarity takes several */
+    int dirCount;
 } Options;
 
 static int usage(const char *message, const char *detail)
@@ -104,6 +128,11 @@ static int parseOptions(int argc, char **argv, Options *options)
     memset(options, 0, sizeof *options);
     options->stage = -1;
     options->seed = DEFAULT_SEED;
+    options->similarityThreshold = SIMILARITY_THRESHOLD;
+    static const char *noDirs[1];
+    options->dirs = argc > 1 ? calloc((size_t)argc, sizeof *options->dirs) : NULL;
+    if (!options->dirs)
+        options->dirs = noDirs;
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
         if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
@@ -126,15 +155,20 @@ static int parseOptions(int argc, char **argv, Options *options)
             options->listChecks = 1;
             continue;
         }
+        if (strcmp(arg, "--frames") == 0 || strcmp(arg, "--similarity") == 0) {
+            *(arg[2] == 'f' ? &options->frames : &options->similarity) = 1;
+            continue;
+        }
         if (arg[0] != '-') {
-            if (options->dir)
-                return usage("one submission folder at a time; extra argument ", arg);
-            options->dir = arg;
+            if (!options->dir)
+                options->dir = arg;
+            if (options->dirs != noDirs)
+                options->dirs[options->dirCount++] = arg;
             continue;
         }
         static const char *const valued[] = {"--format", "--stage", "--seed", "--scheme", "--batch", "--out", "-j",
                                              "--compare", "--keys", "--map", "--write-public-vectors",
-                                             "--report-dir", "--write-compare-fixtures"};
+                                             "--report-dir", "--write-compare-fixtures", "--similarity-threshold"};
         int known = 0;
         for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
             known |= strcmp(arg, valued[k]) == 0;
@@ -173,22 +207,38 @@ static int parseOptions(int argc, char **argv, Options *options)
             options->reportDir = value;
         } else if (strcmp(arg, "--write-compare-fixtures") == 0) {
             options->fixturesPath = value;
+        } else if (strcmp(arg, "--similarity-threshold") == 0) {
+            if (parseSimilarityThreshold(value, &options->similarityThreshold) != 0)
+                return usage("--similarity-threshold takes a score from 0 to 1, not ", value);
+            options->thresholdGiven = 1;
         } else {
             options->vectorsPath = value;
         }
     }
+    /* --similarity without --batch compares the DIRs instead of grading one. */
+    int comparing = options->similarity && !options->batchDir;
+    if (comparing && !options->dir)
+        return usage("--similarity needs the folders to compare (DIR...) or --batch DIR", NULL);
+    if (!comparing && options->dirCount > 1)
+        return usage("one submission folder at a time; extra argument ", options->dirs[1]);
     int modes = !!options->batchDir + !!options->compareDir + !!options->dir + options->listChecks +
                 !!options->vectorsPath + !!options->fixturesPath;
     if (modes == 0)
         return usage("which submission? give a folder (DIR), --batch DIR or --compare DIR", NULL);
     if (modes > 1)
-        return usage("give one of DIR, --batch, --compare, --list-checks", NULL);
-    if ((options->batchDir || options->compareDir) && !options->outDir)
-        return usage(options->batchDir ? "--batch" : "--compare", " needs --out OUT");
-    if (options->reportDir && !options->dir)
+        return usage("give one of DIR, --batch, --compare, --similarity, --list-checks", NULL);
+    if ((options->batchDir || options->compareDir || comparing) && !options->outDir)
+        return usage(options->batchDir ? "--batch" : comparing ? "--similarity" : "--compare", " needs --out OUT");
+    if (options->reportDir && (!options->dir || comparing))
         return usage("--report-dir goes with a single submission DIR", NULL);
-    if (options->outDir && !options->batchDir && !options->compareDir)
-        return usage("--out goes with --batch or --compare", NULL);
+    if (options->outDir && !options->batchDir && !options->compareDir && !comparing)
+        return usage("--out goes with --batch, --compare or --similarity", NULL);
+    if (options->frames && !options->batchDir)
+        return usage("--frames goes with --batch", NULL);
+    if (options->thresholdGiven && !options->similarity)
+        return usage("--similarity-threshold goes with --similarity", NULL);
+    if (comparing)
+        return 0; /* each DIR is checked as it is read */
     if ((options->keys || options->mapPath) && !options->compareDir)
         return usage("--keys and --map go with --compare", NULL);
     const char *dir = options->dir ? options->dir : options->batchDir ? options->batchDir : options->compareDir;
@@ -284,9 +334,13 @@ int main(int argc, char **argv)
         status = writeCompareFixtures(options.fixturesPath, here, &grade.build, error, sizeof error);
     } else if (options.vectorsPath) {
         status = writePublicVectors(options.vectorsPath, &set, &grade, root, error, sizeof error);
+    } else if (options.similarity && !options.batchDir) {
+        SimilarityOptions similarity = {kit, options.outDir, options.similarityThreshold, grade.build.sourceLimit, 0};
+        status = runSimilarityCommand(options.dirs, options.dirCount, &similarity, error, sizeof error);
     } else if (options.batchDir) {
         BatchOptions batch = {options.batchDir, options.outDir, options.jobs, options.force, options.seed,
-                              options.schemePath};
+                              options.schemePath,
+                              {options.frames, options.similarity, options.similarityThreshold, here}};
         status = runBatch(&batch, &set, &grade, error, sizeof error);
     } else if (options.compareDir) {
         CompareOptions compare = {options.compareDir, options.outDir, options.keys, options.mapPath, here};

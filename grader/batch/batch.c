@@ -25,11 +25,13 @@
 #include <unistd.h>
 #include "batch.h"
 #include "files.h"
+#include "insight.h"
 #include "reports.h"
+#include "summary.h"
 #include "text.h"
 
 #define WORKER_SECONDS 240.0 /* a worker is the grader itself; this only guards against a grader bug */
-#define RECORD_LIMIT (256 * 1024)
+#define RECORD_LIMIT MARKS_RECORD_LIMIT
 
 typedef enum { ENTRY_PENDING, ENTRY_RUNNING, ENTRY_DONE, ENTRY_UP_TO_DATE, ENTRY_FAILED } EntryState;
 
@@ -328,17 +330,9 @@ static void runWorkers(Batch *batch)
         fputs("\n", stderr);
 }
 
-/* A CSV field: quoted when it holds a comma, a quote or a line break (RFC 4180). */
 static void csvField(Text *out, const char *value)
 {
-    if (!strpbrk(value, ",\"\r\n")) {
-        textAppend(out, value);
-        return;
-    }
-    textAppend(out, "\"");
-    for (const char *c = value; *c; c++)
-        textAppendBytes(out, *c == '"' ? "\"\"" : c, *c == '"' ? 2 : 1);
-    textAppend(out, "\"");
+    textAppendCsvField(out, value);
 }
 
 static int writeMarksTable(Batch *batch, char *error, size_t errorSize)
@@ -368,134 +362,19 @@ static int writeMarksTable(Batch *batch, char *error, size_t errorSize)
     return failed ? -1 : 0;
 }
 
-typedef struct {
-    char *name;
-    int count;
-} FailureCount;
-
-static int byCountThenName(const void *a, const void *b)
+/* The class as summary.h reads it: each entry's marks and where its reports are. */
+static ClassMember *classMembers(const Batch *batch)
 {
-    const FailureCount *x = a, *y = b;
-    return x->count != y->count ? y->count - x->count : strcmp(x->name, y->name);
-}
-
-/* Counts how often each check failed, over every graded submission. */
-static int countFailures(Batch *batch, FailureCount **counts)
-{
-    int used = 0, capacity = 64;
-    *counts = calloc((size_t)capacity, sizeof **counts);
-    for (int i = 0; i < batch->count; i++) {
-        char path[4200];
-        formatText(path, sizeof path, "%s/marks.txt", batch->entries[i].out);
-        char *record = readWholeFile(path, RECORD_LIMIT, NULL);
-        for (char *line = record ? strtok(record, "\n") : NULL; line; line = strtok(NULL, "\n")) {
-            if (strncmp(line, "failed ", 7) != 0)
-                continue;
-            int found = -1;
-            for (int k = 0; k < used && found < 0; k++)
-                if (strcmp((*counts)[k].name, line + 7) == 0)
-                    found = k;
-            if (found < 0) {
-                if (used == capacity)
-                    *counts = realloc(*counts, sizeof **counts * (size_t)(capacity *= 2));
-                (*counts)[used].name = strdup(line + 7);
-                (*counts)[used].count = 0;
-                found = used++;
-            }
-            (*counts)[found].count++;
-        }
-        free(record);
+    ClassMember *members = calloc((size_t)batch->count + 1, sizeof *members);
+    for (int i = 0; members && i < batch->count; i++) {
+        const Entry *entry = &batch->entries[i];
+        ClassMember member = {entry->name, entry->source, entry->out, entry->status, {0}, {0},
+                              entry->total, entry->max, entry->haveMarks};
+        memcpy(member.scores, entry->scores, sizeof member.scores);
+        memcpy(member.maxes, entry->maxes, sizeof member.maxes);
+        members[i] = member;
     }
-    qsort(*counts, (size_t)used, sizeof **counts, byCountThenName);
-    return used;
-}
-
-static void writeHistogram(Batch *batch, Text *out, double max)
-{
-    int bins = max > 0 && max <= 20 ? (int)max : 10;
-    double width = max > 0 ? max / bins : 1;
-    int counts[21] = {0}, graded = 0;
-    for (int i = 0; i < batch->count; i++) {
-        if (!batch->entries[i].haveMarks)
-            continue;
-        int bin = (int)(batch->entries[i].total / width);
-        counts[bin > bins - 1 ? bins - 1 : bin < 0 ? 0 : bin]++;
-        graded++;
-    }
-    textAppend(out, "\nTotals\n");
-    for (int b = 0; b < bins; b++) {
-        textPrintf(out, "  %5.1f-%-5.1f %4d  ", b * width, (b + 1) * width, counts[b]);
-        int bar = graded ? (counts[b] * 40 + graded - 1) / graded : 0;
-        for (int k = 0; k < bar; k++)
-            textAppend(out, "#");
-        textAppend(out, "\n");
-    }
-}
-
-static void writeSummaryText(Batch *batch, Text *out)
-{
-    int graded = 0;
-    double max = 0;
-    for (int i = 0; i < batch->count; i++)
-        if (batch->entries[i].haveMarks) {
-            graded++;
-            max = batch->entries[i].max;
-        }
-    textPrintf(out, "Batch of %d submission%s from ", batch->count, batch->count == 1 ? "" : "s");
-    textAppend(out, batch->options->dir);
-    textPrintf(out, " (seed %llu): %d graded", batch->options->seed, graded);
-    if (batch->upToDate)
-        textPrintf(out, ", %d of them unchanged since the last run and not regraded", batch->upToDate);
-    textAppend(out, "\n\n");
-    textPrintf(out, "%-10s %8s %8s %10s\n", "stage", "mean", "of", "full marks");
-    for (int s = 0; s < STAGE_COUNT; s++) {
-        double sum = 0, stageMax = 0;
-        int full = 0;
-        for (int i = 0; i < batch->count; i++) {
-            Entry *entry = &batch->entries[i];
-            if (!entry->haveMarks)
-                continue;
-            sum += entry->scores[s];
-            stageMax = entry->maxes[s];
-            full += entry->scores[s] >= entry->maxes[s] - 1e-9;
-        }
-        textPrintf(out, "%-10s %8.2f %8.2f %9.0f%%\n", STAGES[s].id, graded ? sum / graded : 0, stageMax,
-                   graded ? 100.0 * full / graded : 0);
-    }
-    double total = 0;
-    int statusCount[8] = {0};
-    static const char *const statuses[] = {"graded", "no-files", "compile-error", "timeout", "crashed"};
-    for (int i = 0; i < batch->count; i++) {
-        Entry *entry = &batch->entries[i];
-        if (!entry->haveMarks)
-            continue;
-        total += entry->total;
-        for (int k = 0; k < 5; k++)
-            statusCount[k] += strcmp(entry->status, statuses[k]) == 0;
-    }
-    textPrintf(out, "%-10s %8.2f %8.2f\n", "total", graded ? total / graded : 0, max);
-    textAppend(out, "\nStatus\n");
-    for (int k = 0; k < 5; k++)
-        if (statusCount[k])
-            textPrintf(out, "  %-14s %d\n", statuses[k], statusCount[k]);
-    if (graded < batch->count)
-        textPrintf(out, "  %-14s %d\n", "grader-error", batch->count - graded);
-
-    FailureCount *counts;
-    int distinct = countFailures(batch, &counts);
-    textAppend(out, "\nMost common failing checks\n");
-    for (int k = 0; k < distinct && k < 12; k++) {
-        const char *name = counts[k].name;
-        int stageLength = (int)strcspn(name, " ");
-        textPrintf(out, "  %4d  [%.*s] %s\n", counts[k].count, stageLength, name,
-                   name[stageLength] ? name + stageLength + 1 : "");
-    }
-    if (distinct == 0)
-        textAppend(out, "  none\n");
-    for (int k = 0; k < distinct; k++)
-        free(counts[k].name);
-    free(counts);
-    writeHistogram(batch, out, max);
+    return members;
 }
 
 int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOptions *grade, char *error,
@@ -537,7 +416,10 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     }
     int status = writeMarksTable(&batch, error, errorSize);
     Text summary = {0};
-    writeSummaryText(&batch, &summary);
+    ClassMember *members = classMembers(&batch);
+    ClassSummary numbers;
+    summarizeClass(members, members ? batch.count : 0, options->dir, options->seed, batch.upToDate, &numbers);
+    writeSummaryText(&numbers, &summary);
     char path[4200];
     formatText(path, sizeof path, "%s/summary.txt", options->outDir);
     if (status == 0 && writeFileAtomically(path, summary.data, summary.length) != 0) {
@@ -549,6 +431,11 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
         printf("\nWrote %s/marks.csv and %s/summary.txt; a report per submission beside them (%.1f s).\n",
                options->outDir, options->outDir, now() - batch.started);
     }
+    if (status == 0)
+        status = writeClassInsight(&numbers, set, grade, &options->insight, options->jobs, options->outDir, error,
+                                   errorSize);
+    freeClassSummary(&numbers);
+    free(members);
     if (status == 0 && failed) {
         formatText(error, errorSize, "%d submission%s could not be graded (see the messages above)", failed,
                    failed == 1 ? "" : "s");

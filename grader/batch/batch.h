@@ -5,6 +5,7 @@
 #define GRADER_BATCH_H
 
 #include "grade.h"
+#include "insight.h"
 
 typedef struct {
     const char *dir;          /* holds one folder per submission */
@@ -13,6 +14,7 @@ typedef struct {
     int force;                /* regrade what is already graded */
     unsigned long long seed;
     const char *schemePath;   /* the scheme's file (part of what a submission's marks depend on), or NULL */
+    ClassInsightOptions insight; /* what the instructor's pages show (index.html, frames, similarity) */
 } BatchOptions;
 
 /* Returns 0 when the batch finished (whatever the marks), -1 with a message otherwise. */

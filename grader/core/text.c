@@ -54,6 +54,18 @@ void textPrintf(Text *text, const char *format, ...)
     va_end(arguments);
 }
 
+void textAppendCsvField(Text *text, const char *value)
+{
+    if (!strpbrk(value, ",\"\r\n")) {
+        textAppend(text, value);
+        return;
+    }
+    textAppend(text, "\"");
+    for (const char *c = value; *c; c++)
+        textAppendBytes(text, *c == '"' ? "\"\"" : c, *c == '"' ? 2 : 1);
+    textAppend(text, "\"");
+}
+
 void textFree(Text *text)
 {
     free(text->data);

@@ -20,6 +20,9 @@ void textAppendBytes(Text *text, const char *bytes, size_t count);
 void textPrintf(Text *text, const char *format, ...) __attribute__((format(printf, 2, 3)));
 void textFree(Text *text);
 
+/* Appends a CSV field: quoted when it holds a comma, a quote or a line break (RFC 4180). */
+void textAppendCsvField(Text *text, const char *value);
+
 /* Like snprintf; returns the length written, or -1 when the output was cut to fit. */
 int formatText(char *out, size_t size, const char *format, ...) __attribute__((format(printf, 3, 4)));
 int formatTextV(char *out, size_t size, const char *format, va_list arguments);

@@ -143,7 +143,17 @@ void writeMarksRecord(const GradeResult *result, Text *out)
         textPrintf(out, "score %s %.2f %.2f\n", STAGES[s].id, result->stages[s].score, result->stages[s].maxScore);
     textPrintf(out, "total %.2f %.2f\n", result->score, result->maxScore);
     for (int s = 0; s < STAGE_COUNT; s++)
-        for (int c = 0; c < result->stages[s].checkCount; c++)
-            if (!result->stages[s].checks[c].passed)
-                textPrintf(out, "failed %s %s\n", STAGES[s].id, result->stages[s].checks[c].check->name);
+        for (int c = 0; c < result->stages[s].checkCount; c++) {
+            const CheckResult *check = &result->stages[s].checks[c];
+            if (check->passed)
+                continue;
+            textPrintf(out, "failed %s %s\n", STAGES[s].id, check->check->name);
+            /* The hint it gave, on one line: the class page counts which hints a failing check gives most. */
+            if (check->hint) {
+                textPrintf(out, "hint %s %s\t", STAGES[s].id, check->check->name);
+                for (const char *h = check->hint; *h; h++)
+                    textAppendBytes(out, *h == '\n' || *h == '\t' || *h == '\r' ? " " : h, 1);
+                textAppend(out, "\n");
+            }
+        }
 }

@@ -31,6 +31,7 @@ void writePrairieLearnReport(const GradeResult *result, Text *out);
 /*
  * The batch's record of one submission, a line a fact:
  *   status graded | score linalg 2 | ... | total 10 | failed linalg NAME OF CHECK
+ *   | hint linalg NAME OF CHECK<tab>the hint it gave (after its failed line, when it gave one)
  */
 void writeMarksRecord(const GradeResult *result, Text *out);
 

@@ -80,7 +80,7 @@ for root, dirs, files in os.walk(sys.argv[1]):
         if f.endswith(".json"):
             json.load(open(path, encoding="utf-8"))
         if f == "marks.txt":
-            assert open(path).read().rstrip().split("\n")[-1].startswith(("total", "failed")), path
+            assert open(path).read().rstrip().split("\n")[-1].startswith(("total", "failed", "hint")), path
 PY
 expect_status 0 $grade --batch "$class" --out "$out" -j 2
 [ -z "$(find "$out" -name '*.partial-*')" ] || fail "partial files survived the rerun"

@@ -1,0 +1,280 @@
+/*
+ * pairs.c - the inverted index and the scores of pairs.
+ */
+#include <stdlib.h>
+#include <string.h>
+#include "pairs.h"
+
+typedef struct {
+    uint64_t hash;
+    int submission, function;
+} Posting;
+
+typedef struct {
+    int f, g, shared, submission; /* submission: g's */
+} Record;
+
+/* The index: postings grouped by hash, and each function's groups (the common ones left out). */
+typedef struct {
+    Posting *postings;
+    int postingCount;
+    int *groupStart, *groupEnd; /* group i is postings [groupStart[i], groupEnd[i]) */
+    int groupCount;
+    int *functionGroups;    /* function f's groups: [functionStart[f], functionStart[f] + table->functionPrints[f]) */
+    int *functionStart;
+} Index;
+
+static int byPosting(const void *a, const void *b)
+{
+    const Posting *x = a, *y = b;
+    if (x->hash != y->hash)
+        return x->hash < y->hash ? -1 : 1;
+    if (x->submission != y->submission)
+        return x->submission - y->submission;
+    return x->function - y->function;
+}
+
+static int byHash(const void *a, const void *b)
+{
+    uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
+    return x < y ? -1 : x > y;
+}
+
+static int buildIndex(const Corpus *corpus, PairTable *table, Index *index)
+{
+    int functions = corpus->functionCount;
+    long total = 0;
+    for (int f = 0; f < functions; f++)
+        total += corpus->functions[f].hashCount;
+    index->postings = malloc(sizeof *index->postings * (size_t)(total + 1));
+    index->groupStart = malloc(sizeof *index->groupStart * (size_t)(total + 1));
+    index->groupEnd = malloc(sizeof *index->groupEnd * (size_t)(total + 1));
+    index->functionGroups = malloc(sizeof *index->functionGroups * (size_t)(total + 1));
+    index->functionStart = malloc(sizeof *index->functionStart * (size_t)(functions + 1));
+    table->functionPrints = calloc((size_t)functions + 1, sizeof *table->functionPrints);
+    table->submissionPrints = calloc((size_t)corpus->count + 1, sizeof *table->submissionPrints);
+    table->commonHashes = malloc(sizeof *table->commonHashes * (size_t)(total + 1));
+    if (!index->postings || !index->groupStart || !index->groupEnd || !index->functionGroups || !index->functionStart ||
+        !table->functionPrints || !table->submissionPrints || !table->commonHashes)
+        return -1;
+    int used = 0;
+    for (int f = 0; f < functions; f++) {
+        const CorpusFunction *function = &corpus->functions[f];
+        index->functionStart[f] = used;
+        for (int h = 0; h < function->hashCount; h++)
+            index->postings[used++] = (Posting){function->hashes[h], function->submission, f};
+    }
+    index->functionStart[functions] = used;
+    index->postingCount = used;
+    qsort(index->postings, (size_t)used, sizeof *index->postings, byPosting);
+
+    double limit = COMMON_FRACTION * corpus->count;
+    table->commonLimit = limit > COMMON_FLOOR ? (int)limit : COMMON_FLOOR;
+    for (int p = 0; p < used;) {
+        int end = p, distinct = 0;
+        for (; end < used && index->postings[end].hash == index->postings[p].hash; end++)
+            distinct += end == p || index->postings[end].submission != index->postings[end - 1].submission;
+        if (distinct > table->commonLimit) {
+            table->commonHashes[table->commonPrints++] = index->postings[p].hash;
+        } else {
+            index->groupStart[index->groupCount] = p;
+            index->groupEnd[index->groupCount] = end;
+            for (int i = p; i < end; i++) {
+                int f = index->postings[i].function;
+                index->functionGroups[index->functionStart[f] + table->functionPrints[f]++] = index->groupCount;
+            }
+            index->groupCount++;
+        }
+        p = end;
+    }
+    for (int f = 0; f < functions; f++)
+        table->submissionPrints[corpus->functions[f].submission] += table->functionPrints[f];
+    qsort(table->commonHashes, (size_t)table->commonPrints, sizeof *table->commonHashes, byHash);
+    return 0;
+}
+
+/* The first posting of [start, end) whose submission comes after a. */
+static int firstAfter(const Posting *postings, int start, int end, int a)
+{
+    while (start < end) {
+        int middle = start + (end - start) / 2;
+        if (postings[middle].submission <= a)
+            start = middle + 1;
+        else
+            end = middle;
+    }
+    return start;
+}
+
+static int byPartnerThenShared(const void *x, const void *y)
+{
+    const Record *a = x, *b = y;
+    if (a->submission != b->submission)
+        return a->submission - b->submission;
+    if (a->shared != b->shared)
+        return b->shared - a->shared;
+    return a->f != b->f ? a->f - b->f : a->g - b->g;
+}
+
+static int byScore(const void *x, const void *y)
+{
+    const PairScore *a = x, *b = y;
+    if (a->score != b->score)
+        return a->score > b->score ? -1 : 1;
+    return a->a != b->a ? a->a - b->a : a->b - b->b;
+}
+
+static double functionScore(const PairTable *table, int f, int g, int shared)
+{
+    int smaller = table->functionPrints[f] < table->functionPrints[g] ? table->functionPrints[f]
+                                                                        : table->functionPrints[g];
+    return (double)shared / (smaller > MIN_FUNCTION_PRINTS ? smaller : MIN_FUNCTION_PRINTS);
+}
+
+typedef struct {
+    int *stampF, *stampG;   /* per function: the pair that last matched it */
+    int stamp;
+    FunctionMatch *matches;
+} Matcher;
+
+/* Scores submission a against the partner whose records are run[0..count). Returns -1 when out of memory. */
+static int scorePartner(const Corpus *corpus, PairTable *table, Matcher *m, int a, const Record *run, int count,
+                        int *capacity)
+{
+    int b = run[0].submission, matched = 0, matchCount = 0;
+    double single = 0;
+    m->stamp++;
+    for (int i = 0; i < count; i++) {
+        const Record *r = &run[i];
+        if (m->stampF[r->f] == m->stamp || m->stampG[r->g] == m->stamp)
+            continue;
+        double score = functionScore(table, r->f, r->g, r->shared);
+        if (score < FUNCTION_MATCH_FLOOR)
+            continue;
+        m->stampF[r->f] = m->stampG[r->g] = m->stamp;
+        m->matches[matchCount++] = (FunctionMatch){r->f, r->g, r->shared, score > 1 ? 1 : score};
+        matched += r->shared;
+        if (r->shared >= MIN_FUNCTION_EVIDENCE && score > single)
+            single = score;
+    }
+    int smaller = table->submissionPrints[a] < table->submissionPrints[b] ? table->submissionPrints[a]
+                                                                            : table->submissionPrints[b];
+    double whole = (double)matched / (smaller > MIN_SUBMISSION_PRINTS ? smaller : MIN_SUBMISSION_PRINTS);
+    double score = whole > single ? whole : single;
+    if (score > 1)
+        score = 1;
+    if (score < SIMILARITY_FLOOR || matchCount == 0)
+        return 0;
+    if (table->count == *capacity) {
+        int grown = *capacity ? 2 * *capacity : 256;
+        PairScore *pairs = realloc(table->pairs, sizeof *pairs * (size_t)grown);
+        if (!pairs)
+            return -1;
+        table->pairs = pairs;
+        *capacity = grown;
+    }
+    PairScore *pair = &table->pairs[table->count];
+    pair->matches = malloc(sizeof *pair->matches * (size_t)matchCount);
+    if (!pair->matches)
+        return -1;
+    memcpy(pair->matches, m->matches, sizeof *pair->matches * (size_t)matchCount);
+    pair->a = a, pair->b = b, pair->score = score, pair->shared = matched, pair->matchCount = matchCount;
+    table->count++;
+    (void)corpus;
+    return 0;
+}
+
+int scorePairs(const Corpus *corpus, PairTable *table)
+{
+    memset(table, 0, sizeof *table);
+    Index index;
+    memset(&index, 0, sizeof index);
+    int functions = corpus->functionCount, capacity = 0, status = buildIndex(corpus, table, &index);
+    table->comparedPairs = (long long)corpus->count * (corpus->count - 1) / 2;
+    int *counts = calloc((size_t)functions + 1, sizeof *counts), *touched = malloc(sizeof *touched * (size_t)(functions + 1));
+    Matcher m = {calloc((size_t)functions + 1, sizeof(int)), calloc((size_t)functions + 1, sizeof(int)), 0,
+                 malloc(sizeof(FunctionMatch) * (size_t)(functions + 1))};
+    int recordCapacity = 1024, recordCount = 0;
+    Record *records = malloc(sizeof *records * (size_t)recordCapacity);
+    if (!counts || !touched || !m.stampF || !m.stampG || !m.matches || !records)
+        status = -1;
+    for (int a = 0; status == 0 && a < corpus->count; a++) {
+        const CorpusSubmission *submission = &corpus->submissions[a];
+        recordCount = 0;
+        for (int f = submission->firstFunction; status == 0 && f < submission->firstFunction + submission->functionCount;
+             f++) {
+            int touchedCount = 0;
+            for (int k = 0; k < table->functionPrints[f]; k++) {
+                int g = index.functionGroups[index.functionStart[f] + k];
+                int end = index.groupEnd[g];
+                for (int p = firstAfter(index.postings, index.groupStart[g], end, a); p < end; p++) {
+                    int other = index.postings[p].function;
+                    if (counts[other]++ == 0)
+                        touched[touchedCount++] = other;
+                }
+            }
+            for (int t = 0; t < touchedCount; t++) {
+                int g = touched[t];
+                if (recordCount == recordCapacity) {
+                    Record *grown = realloc(records, sizeof *records * (size_t)(recordCapacity *= 2));
+                    if (!grown) {
+                        status = -1;
+                        break;
+                    }
+                    records = grown;
+                }
+                records[recordCount++] = (Record){f, g, counts[g], corpus->functions[g].submission};
+            }
+            for (int t = 0; t < touchedCount; t++)
+                counts[touched[t]] = 0;
+        }
+        qsort(records, (size_t)recordCount, sizeof *records, byPartnerThenShared);
+        for (int r = 0; status == 0 && r < recordCount;) {
+            int end = r;
+            while (end < recordCount && records[end].submission == records[r].submission)
+                end++;
+            status = scorePartner(corpus, table, &m, a, records + r, end - r, &capacity);
+            r = end;
+        }
+    }
+    if (table->count > 1)
+        qsort(table->pairs, (size_t)table->count, sizeof *table->pairs, byScore);
+    free(records);
+    free(counts);
+    free(touched);
+    free(m.stampF);
+    free(m.stampG);
+    free(m.matches);
+    free(index.postings);
+    free(index.groupStart);
+    free(index.groupEnd);
+    free(index.functionGroups);
+    free(index.functionStart);
+    return status;
+}
+
+int isCommonHash(const PairTable *table, uint64_t hash)
+{
+    int low = 0, high = table->commonPrints - 1;
+    while (low <= high) {
+        int middle = low + (high - low) / 2;
+        if (table->commonHashes[middle] == hash)
+            return 1;
+        if (table->commonHashes[middle] < hash)
+            low = middle + 1;
+        else
+            high = middle - 1;
+    }
+    return 0;
+}
+
+void freePairTable(PairTable *table)
+{
+    for (int i = 0; i < table->count; i++)
+        free(table->pairs[i].matches);
+    free(table->pairs);
+    free(table->functionPrints);
+    free(table->submissionPrints);
+    free(table->commonHashes);
+    memset(table, 0, sizeof *table);
+}

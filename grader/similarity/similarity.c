@@ -1,0 +1,192 @@
+/*
+ * similarity.c - the driver: read, fingerprint, score, write.
+ */
+#include <dirent.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include "files.h"
+#include "pairs.h"
+#include "similarity.h"
+#include "writers.h"
+
+int parseSimilarityThreshold(const char *text, double *threshold)
+{
+    char *end;
+    errno = 0;
+    double value = strtod(text, &end);
+    if (!text[0] || *end || errno || !(value >= 0 && value <= 1))
+        return -1;
+    *threshold = value;
+    return 0;
+}
+
+int findSimilarities(const SimilaritySubmission *submissions, int count, const SimilarityOptions *options,
+                     char *error, size_t errorSize)
+{
+    Corpus corpus;
+    memset(&corpus, 0, sizeof corpus);
+    corpus.sourceLimit = options->sourceLimit > 0 ? options->sourceLimit : 1 << 20;
+    int status = loadBaseCode(&corpus, options->kitDir);
+    for (int i = 0; status == 0 && i < count; i++)
+        status = addSubmission(&corpus, submissions[i].name, submissions[i].dir);
+    PairTable table;
+    memset(&table, 0, sizeof table);
+    if (status == 0)
+        status = scorePairs(&corpus, &table);
+    if (status != 0)
+        formatText(error, errorSize, "similarity: out of memory");
+    if (status == 0 && makeDirectories(options->outDir) != 0) {
+        formatText(error, errorSize, "%s: cannot make the folder: %s", options->outDir, strerror(errno));
+        status = -1;
+    }
+    char csv[4200], html[4200];
+    formatText(csv, sizeof csv, "%s/similarity.csv", options->outDir);
+    formatText(html, sizeof html, "%s/similarity.html", options->outDir);
+    if (status == 0)
+        status = writeSimilarityCsv(&corpus, &table, csv, error, errorSize);
+    if (status == 0)
+        status = writeSimilarityHtml(&corpus, &table, options->threshold, html, error, errorSize);
+    if (status == 0 && !options->quiet) {
+        int above = 0;
+        for (int i = 0; i < table.count; i++)
+            above += table.pairs[i].score >= options->threshold;
+        printf("Similarity: %d submission%s, %lld pair%s compared, %d at %.2f or more; wrote %s and %s\n", count,
+               count == 1 ? "" : "s", table.comparedPairs, table.comparedPairs == 1 ? "" : "s", above,
+               options->threshold, csv, html);
+    }
+    freePairTable(&table);
+    freeCorpus(&corpus);
+    return status;
+}
+
+/* TRUE if the folder holds one of the student files at its top: then it is one submission. */
+static int holdsStudentFiles(const char *dir)
+{
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
+        char path[4200];
+        struct stat status;
+        formatText(path, sizeof path, "%s/%s", dir, STUDENT_FILE_NAMES[f]);
+        if (lstat(path, &status) == 0)
+            return 1;
+    }
+    return 0;
+}
+
+typedef struct {
+    SimilaritySubmission *items;
+    int count, capacity;
+} SubmissionList;
+
+static void addToList(SubmissionList *list, const char *name, const char *dir)
+{
+    if (list->count == list->capacity) {
+        list->capacity = list->capacity ? 2 * list->capacity : 64;
+        SimilaritySubmission *grown = realloc(list->items, sizeof *grown * (size_t)list->capacity);
+        if (!grown) {
+            fputs("grader: out of memory\n", stderr);
+            exit(1);
+        }
+        list->items = grown;
+    }
+    list->items[list->count].name = strdup(name);
+    list->items[list->count].dir = strdup(dir);
+    list->count++;
+}
+
+static int byName(const void *a, const void *b)
+{
+    const SimilaritySubmission *x = a, *y = b;
+    int d = strcmp(x->name, y->name);
+    return d ? d : strcmp(x->dir, y->dir);
+}
+
+/* The submissions of a class folder: every folder in it that is not hidden, as --batch takes them. */
+static int addClass(SubmissionList *list, const char *dir, char *error, size_t errorSize)
+{
+    DIR *folder = opendir(dir);
+    if (!folder) {
+        formatText(error, errorSize, "%s: cannot read: %s", dir, strerror(errno));
+        return -1;
+    }
+    struct dirent *item;
+    while ((item = readdir(folder)) != NULL) {
+        char path[4200];
+        struct stat status;
+        if (item->d_name[0] == '.')
+            continue;
+        formatText(path, sizeof path, "%s/%s", dir, item->d_name);
+        if (lstat(path, &status) == 0 && S_ISDIR(status.st_mode))
+            addToList(list, item->d_name, path);
+    }
+    closedir(folder);
+    return 0;
+}
+
+static const char *baseName(const char *path)
+{
+    size_t length = strlen(path);
+    while (length > 1 && path[length - 1] == '/')
+        length--;
+    const char *slash = NULL;
+    for (size_t i = 0; i + 1 < length; i++)
+        if (path[i] == '/')
+            slash = path + i;
+    return slash ? slash + 1 : path;
+}
+
+int runSimilarityCommand(const char *const *dirs, int count, const SimilarityOptions *options, char *error,
+                         size_t errorSize)
+{
+    for (int i = 0; i < count; i++) {
+        struct stat status;
+        if (stat(dirs[i], &status) != 0 || !S_ISDIR(status.st_mode)) {
+            fprintf(stderr, "grade: %s: not a folder (%s)\n", dirs[i],
+                    access(dirs[i], F_OK) == 0 ? "a file" : "no such folder");
+            return 2;
+        }
+    }
+    SubmissionList list = {NULL, 0, 0};
+    int status = 0;
+    for (int i = 0; i < count && status == 0; i++) {
+        int before = list.count;
+        if (holdsStudentFiles(dirs[i])) {
+            char name[4200];
+            formatText(name, sizeof name, "%s", baseName(dirs[i]));
+            name[strcspn(name, "/")] = '\0';
+            addToList(&list, name, dirs[i]);
+        } else {
+            status = addClass(&list, dirs[i], error, errorSize);
+        }
+        if (status == 0 && list.count == before) {
+            formatText(error, errorSize, "%s holds no submission: neither student files (linalg.c, player.c, "
+                                         "raycaster.c, renderer.c) nor folders",
+                       dirs[i]);
+            status = -1;
+        }
+    }
+    /* Two submissions of the same name (from two classes) are told apart by their paths. */
+    qsort(list.items, (size_t)list.count, sizeof *list.items, byName);
+    char *same = calloc((size_t)list.count + 1, 1);
+    for (int i = 0; same && i + 1 < list.count; i++)
+        if (strcmp(list.items[i].name, list.items[i + 1].name) == 0)
+            same[i] = same[i + 1] = 1;
+    for (int i = 0; same && i < list.count; i++)
+        if (same[i]) {
+            free((char *)list.items[i].name);
+            list.items[i].name = list.items[i].dir;
+        }
+    free(same);
+    if (status == 0)
+        status = findSimilarities(list.items, list.count, options, error, errorSize);
+    for (int i = 0; i < list.count; i++) {
+        if (list.items[i].name != list.items[i].dir)
+            free((char *)list.items[i].name);
+        free((char *)list.items[i].dir);
+    }
+    free(list.items);
+    return status;
+}
