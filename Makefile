@@ -3,7 +3,7 @@
 #
 #   make            build everything (viewers, grader, probes)
 #   make test       run every test
-#   make demo       grade the bundled sample submissions into build/demo
+#   make demo       grade the bundled sample submissions into build/demo (index.html, similarity.html)
 #   make bench      time the renderer, the grader and a batch
 #   make dist       write the student kit to dist/raycaster-student (and a .tar.gz)
 #   make handout    render the handout's figures from the reference
@@ -170,9 +170,9 @@ test: all
 
 # The main job on the bundled samples: a class's batch, and the reference's frame.
 demo: all
-	$(BUILD)/grade --batch tests/submissions --out $(BUILD)/demo -j 2
+	$(BUILD)/grade --batch tests/submissions --out $(BUILD)/demo -j 2 --similarity
 	$(BUILD)/reference/raycaster --png $(BUILD)/demo/frame.png --view both
-	@echo "demo: marks in $(BUILD)/demo/marks.csv, reports in $(BUILD)/demo/*/report.txt, the frame in $(BUILD)/demo/frame.png"
+	@echo "demo: marks in $(BUILD)/demo/marks.csv, reports in $(BUILD)/demo/*/report.txt, the class page in $(BUILD)/demo/index.html, similar pairs in $(BUILD)/demo/similarity.html, the frame in $(BUILD)/demo/frame.png"
 
 # Each benchmark script prints its own medians; see tests/bench/.
 bench: all dist

@@ -129,10 +129,11 @@ static int parseOptions(int argc, char **argv, Options *options)
     options->stage = -1;
     options->seed = DEFAULT_SEED;
     options->similarityThreshold = SIMILARITY_THRESHOLD;
-    static const char *noDirs[1];
-    options->dirs = argc > 1 ? calloc((size_t)argc, sizeof *options->dirs) : NULL;
-    if (!options->dirs)
-        options->dirs = noDirs;
+    options->dirs = calloc((size_t)argc + 1, sizeof *options->dirs);
+    if (!options->dirs) {
+        fputs("grade: out of memory\n", stderr);
+        return 2;
+    }
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
         if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
@@ -162,8 +163,7 @@ static int parseOptions(int argc, char **argv, Options *options)
         if (arg[0] != '-') {
             if (!options->dir)
                 options->dir = arg;
-            if (options->dirs != noDirs)
-                options->dirs[options->dirCount++] = arg;
+            options->dirs[options->dirCount++] = arg;
             continue;
         }
         static const char *const valued[] = {"--format", "--stage", "--seed", "--scheme", "--batch", "--out", "-j",
@@ -283,8 +283,10 @@ int main(int argc, char **argv)
 {
     Options options;
     int parsed = parseOptions(argc, argv, &options);
-    if (parsed)
+    if (parsed) {
+        free(options.dirs);
         return parsed == 1 ? 0 : 2;
+    }
 
     char here[1024], root[1200], kit[1300], compat[1300], probes[1300], skeletons[1300];
     if (programDirectory(argv[0], here, sizeof here) != 0) {
@@ -368,5 +370,6 @@ int main(int argc, char **argv)
         fprintf(stderr, "grade: %s\n", error);
     freeMarkScheme(&scheme);
     arenaFree(&arena);
+    free(options.dirs);
     return status < 0 ? 1 : status;
 }

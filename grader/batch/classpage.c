@@ -112,8 +112,10 @@ static void writeFailing(Text *out, const ClassSummary *summary, const CheckSet 
             textPrintf(out, " <span class=\"note\">(%d)</span>", failure->hints[h].count);
         }
         const Check *check = failure->hintCount ? NULL : findNamedCheck(set, failure->name);
-        if (check && check->hint)
+        if (check && check->hint) {
+            textAppend(out, "<span class=\"note\">none given; the check's own:</span> ");
             htmlText(out, check->hint);
+        }
         textAppend(out, "</td></tr>\n");
     }
     textAppend(out, shown ? "</table>\n" : "<p>None: every graded submission passed every check.</p>\n");

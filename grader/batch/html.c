@@ -98,6 +98,8 @@ void htmlPageStart(Text *out, const char *title)
                "td.number, th.number { text-align: right; }\n"
                ".bar { display: inline-block; background: #4a7fb5; height: 0.9em; }\n"
                ".low { color: #a00; }\n"
+               "table.side { width: 100%; table-layout: fixed; }\n"
+               "table.side td { overflow-x: auto; }\n"
                "pre { margin: 0; font-size: 0.85em; }\n"
                "pre span.match { background: #ffe08a; }\n"
                "img { max-width: 320px; border: 1px solid #ccc; }\n"

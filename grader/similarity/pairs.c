@@ -71,10 +71,14 @@ static int buildIndex(const Corpus *corpus, PairTable *table, Index *index)
     double limit = COMMON_FRACTION * corpus->count;
     table->commonLimit = limit > COMMON_FLOOR ? (int)limit : COMMON_FLOOR;
     for (int p = 0; p < used;) {
-        int end = p, distinct = 0;
-        for (; end < used && index->postings[end].hash == index->postings[p].hash; end++)
-            distinct += end == p || index->postings[end].submission != index->postings[end - 1].submission;
-        if (distinct > table->commonLimit) {
+        int end = p, distinct = 0, run = 0, longestRun = 0;
+        for (; end < used && index->postings[end].hash == index->postings[p].hash; end++) {
+            int another = end == p || index->postings[end].submission != index->postings[end - 1].submission;
+            distinct += another;
+            run = another ? 1 : run + 1;
+            longestRun = run > longestRun ? run : longestRun;
+        }
+        if (distinct > table->commonLimit || longestRun > REPEATS_LIMIT) {
             table->commonHashes[table->commonPrints++] = index->postings[p].hash;
         } else {
             index->groupStart[index->groupCount] = p;

@@ -5,7 +5,10 @@
  *
  * A fingerprint found in more than commonLimit submissions (COMMON_FRACTION
  * of the class, and never fewer than COMMON_FLOOR) counts for nothing, as in
- * MOSS: it is a phrase the assignment makes everyone write.
+ * MOSS: it is a phrase the assignment makes everyone write. So does one found
+ * in more than REPEATS_LIMIT functions of one submission: that student's own
+ * boilerplate, and (as every function holding it would match every other) the
+ * one way a hostile file could make the work grow with the square of its size.
  *
  * Two functions score the fingerprints they share over the smaller one's
  * fingerprints (at least MIN_FUNCTION_PRINTS, so that a function of two
@@ -27,6 +30,7 @@
 
 #define COMMON_FRACTION 0.10
 #define COMMON_FLOOR 5
+#define REPEATS_LIMIT 4
 #define MIN_FUNCTION_PRINTS 6
 #define MIN_SUBMISSION_PRINTS 20
 #define MIN_FUNCTION_EVIDENCE 12

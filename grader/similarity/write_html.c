@@ -64,7 +64,8 @@ static void writeSideBySide(Text *out, const Corpus *corpus, const PairTable *ta
         htmlText(out, functions[side]->name);
         textPrintf(out, " (%s)", STUDENT_FILE_NAMES[functions[side]->file]);
     }
-    textPrintf(out, ": %.0f%%, %d fingerprints shared</h3>\n<table>\n<tr>", 100 * match->score, match->shared);
+    textPrintf(out, ": %.0f%%, %d fingerprints shared</h3>\n<table class=\"side\">\n<tr>", 100 * match->score,
+               match->shared);
     for (int side = 0; side < 2; side++) {
         textAppend(out, "<th>");
         htmlText(out, owners[side]->name);
@@ -190,8 +191,11 @@ int writeSimilarityHtml(const Corpus *corpus, const PairTable *table, double thr
         textAppend(&out, " and ");
         htmlText(&out, corpus->submissions[pair->b].name);
         textPrintf(&out, ": %.0f%%</h2>\n", 100 * pair->score);
-        for (int m = 0; m < pair->matchCount; m++)
+        for (int m = 0; m < pair->matchCount && m < HTML_MATCH_LIMIT; m++)
             writeSideBySide(&out, corpus, table, pair, &pair->matches[m]);
+        if (pair->matchCount > HTML_MATCH_LIMIT)
+            textPrintf(&out, "<p class=\"note\">%d more matching functions, named in similarity.csv.</p>\n",
+                       pair->matchCount - HTML_MATCH_LIMIT);
     }
     writeOtherFindings(&out, corpus);
     htmlPageEnd(&out);

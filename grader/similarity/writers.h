@@ -10,6 +10,8 @@
 
 /* The most pairs similarity.html shows in full; the rest are in similarity.csv. */
 #define HTML_PAIR_LIMIT 200
+/* The most matching functions it shows of one pair. */
+#define HTML_MATCH_LIMIT 40
 
 /* Appends a pair's matching functions as similarity.csv says them: "raycast~castRay 97%; ...". */
 void describeMatches(const Corpus *corpus, const PairScore *pair, Text *out);

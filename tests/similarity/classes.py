@@ -2,8 +2,9 @@
 """Classes of submissions for testing and timing similarity detection.
 
     classes.py planted OUT [SEED]   the independent correct samples, and copies of them planted as
-                                    a student would disguise them; OUT/expected.txt names the pairs
-                                    that must be found, OUT/families.txt which submissions share a base
+                                    a student would disguise them; OUT.meta/expected.txt names the
+                                    pairs that must be found, OUT.meta/families.txt which submissions
+                                    share a base, OUT.meta/related.txt the pairs that may match too
     classes.py mutated OUT N [SEED [RATE]]
                                     N submissions made from the correct samples, each renamed and
                                     mutated at random: each statement has chance RATE (default 0.25)
@@ -175,6 +176,23 @@ def change_comments(text, rng):
     return "\n".join(lines) + "\n"
 
 
+PLAIN = re.compile(r"^\s*(?!return\b|if\b|for\b|while\b|else\b|do\b|break\b|continue\b|case\b)[^{}]*;\s*$")
+
+
+def swap_statements(text):
+    """Swaps each pair of neighbouring plain statements (declarations, assignments) inside functions."""
+    lines, depth, i = text.split("\n"), 0, 0
+    while i < len(lines):
+        line = lines[i]
+        if depth > 0 and i + 1 < len(lines) and PLAIN.match(line) and PLAIN.match(lines[i + 1]):
+            lines[i], lines[i + 1] = lines[i + 1], line
+            i += 2
+            continue
+        depth += line.count("{") - line.count("}")
+        i += 1
+    return "\n".join(lines)
+
+
 def replace_function(text, name, source_text):
     """text with its function name replaced by the one of source_text (or appended if text has none)."""
     donor = [c for c in split_file(source_text)[1] if function_name(c) == name]
@@ -202,8 +220,9 @@ def transform(folder, edit):
 
 
 def planted(out, seed):
-    """The independent samples, each under its own name, and four disguised copies:
-    renamed variables, reordered functions, changed comments and layout, one function copied."""
+    """The independent samples, each under its own name, and five disguised copies:
+    renamed variables, reordered functions, changed comments and layout, neighbouring statements
+    swapped, one function copied; and two unedited skeletons."""
     rng = random.Random(seed)
     if os.path.exists(out):
         shutil.rmtree(out)
@@ -228,6 +247,11 @@ def planted(out, seed):
     transform(os.path.join(out, "planted-comments"), lambda t: change_comments(t, rng))
     expected.append(("correct-static-helpers", "planted-comments"))
     families["planted-comments"] = "correct-static-helpers"
+
+    copy_sample("correct-dda", os.path.join(out, "planted-swapped"))
+    transform(os.path.join(out, "planted-swapped"), lambda t: swap_statements(rename_variables(t, rng)[0]))
+    expected.append(("correct-dda", "planted-swapped"))
+    families["planted-swapped"] = "correct-dda"
 
     # One function of one student in another's otherwise independent work, renamed.
     folder = os.path.join(out, "planted-one-function")

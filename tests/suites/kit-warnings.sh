@@ -11,7 +11,7 @@ scratchdir=$(scratch kit-warnings)
 flags="-std=gnu99 -O2 -Wall -Wextra -Werror"
 kit_includes="-Iskeleton -Iskeleton/engine"
 grader_includes=""
-for folder in core probe sandbox build oracle checks reports batch kit compare; do
+for folder in core probe sandbox build oracle checks reports batch kit compare similarity; do
     grader_includes="$grader_includes -Igrader/$folder"
 done
 grader_includes="$grader_includes $kit_includes"

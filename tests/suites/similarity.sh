@@ -2,9 +2,10 @@
 # similarity: the class pages of a batch and similarity detection.
 # 1. A class generated now (tests/similarity/classes.py) from the independent
 #    correct samples with planted copies (renamed variables, reordered
-#    functions, changed comments and layout, one function copied into another
-#    student's work): every copy is found at the default threshold, no two
-#    independent solutions and no two unedited skeletons are.
+#    functions, changed comments and layout, neighbouring statements swapped,
+#    one function copied into another student's work): every copy is found at
+#    the default threshold, no two independent solutions and no two unedited
+#    skeletons are.
 # 2. Student code that tries to break the page stays text; the pages parse,
 #    balance and link only to files that exist.
 # 3. Bad input: missing folders, a file, an empty class, garbage bytes, an
@@ -25,7 +26,7 @@ ok "--help states the default threshold ($threshold)"
 for seed in 1 2 3; do
     python3 tests/similarity/classes.py planted "$work/planted-$seed" "$seed" || fail "cannot make the planted class"
     expect_status 0 $grade --similarity "$work/planted-$seed" --out "$work/planted-$seed-out"
-    expect_output "15 submissions, 105 pairs compared"
+    expect_output "16 submissions, 120 pairs compared"
     out=$($check planted "$work/planted-$seed-out" "$work/planted-$seed.meta" "$threshold") || fail "$out"
     $check pages "$work/planted-$seed-out" >/dev/null || fail "seed $seed: $($check pages "$work/planted-$seed-out")"
 done
@@ -38,10 +39,15 @@ grep '^correct-doubles,planted-renamed,' "$work/planted-1-out/similarity.csv" | 
     fail "the renamed helper was not matched to its original"
 ok "similarity.csv names the matching functions, renamed ones too"
 
+# Swapped statements change nothing at all: the order of plain statements is taken away.
+grep -q '^correct-dda,planted-swapped,1.000,raycast~raycast 100%$' "$work/planted-1-out/similarity.csv" ||
+    fail "swapping neighbouring statements changed the score: $(grep planted-swapped "$work/planted-1-out/similarity.csv")"
+ok "a copy with its neighbouring statements swapped scores 1.000"
+
 # Several DIRs: two submission folders and a class; the same name in two places is told apart by path.
 expect_status 0 $grade --similarity "$work/planted-1/correct-doubles" "$work/planted-1/planted-renamed" \
     "$work/planted-2" --out "$work/several"
-expect_output "17 submissions"
+expect_output "18 submissions"
 grep -q "^$work/planted-1/correct-doubles,$work/planted-1/planted-renamed,1.000," "$work/several/similarity.csv" ||
     fail "two folders given on their own were not compared by their paths: $(head -3 "$work/several/similarity.csv")"
 ok "--similarity takes submission folders and class folders together; same names are told apart by path"
