@@ -3,7 +3,7 @@
 #
 #   make            build everything (viewers, grader, probes)
 #   make test       run every test
-#   make demo       grade the bundled sample submissions into build/demo
+#   make demo       grade the bundled sample submissions into build/demo (index.html, similarity.html)
 #   make samples    assemble the sample submissions into build/samples (python3)
 #   make bench      time the renderer, the grader and a batch
 #   make dist       write the student kit to dist/raycaster-student (and a .tar.gz)
@@ -49,14 +49,14 @@ $(BUILD)/%/raycaster: $(ENGINE_OBJECTS) $(STUDENT_FILES:%=$(BUILD)/\%/%.o)
 
 # --- The grader ---------------------------------------------------------------
 
-GRADER_INCLUDES := $(addprefix -Igrader/,core probe sandbox build oracle checks reports batch kit compare intake) \
+GRADER_INCLUDES := $(addprefix -Igrader/,core probe sandbox build oracle checks reports batch kit compare intake similarity) \
                    $(KIT_INCLUDES)
 # Shared by the grader and the student kit's self-check.
 COMMON_SOURCES := $(wildcard grader/core/*.c grader/sandbox/*.c grader/reports/*.c) \
                   grader/build/compile.c grader/build/objectfile.c grader/kit/vectors.c skeleton/tools/linkage.c
 # The grader's alone: the oracle, the generators, batches, reading class downloads, comparisons.
 GRADER_SOURCES := $(COMMON_SOURCES) $(wildcard grader/oracle/*.c grader/checks/*.c grader/batch/*.c \
-                  grader/intake/*.c grader/compare/*.c) grader/kit/publish.c grader/main.c
+                  grader/intake/*.c grader/compare/*.c grader/similarity/*.c) grader/kit/publish.c grader/main.c
 GRADER_OBJECTS := $(patsubst skeleton/tools/%.c,$(BUILD)/tools/%.o,$(GRADER_SOURCES:grader/%.c=$(BUILD)/grader/%.o))
 
 $(BUILD)/grader/%.o: grader/%.c
@@ -199,9 +199,9 @@ test: all samples
 
 # The main job on the bundled samples: a class's batch, and the reference's frame.
 demo: all samples
-	$(BUILD)/grade --batch $(SAMPLES) --out $(BUILD)/demo -j 2
+	$(BUILD)/grade --batch $(SAMPLES) --out $(BUILD)/demo -j 2 --similarity
 	$(BUILD)/reference/raycaster --png $(BUILD)/demo/frame.png --view both
-	@echo "demo: marks in $(BUILD)/demo/marks.csv, reports in $(BUILD)/demo/*/report.txt, the frame in $(BUILD)/demo/frame.png"
+	@echo "demo: marks in $(BUILD)/demo/marks.csv, reports in $(BUILD)/demo/*/report.txt, the class page in $(BUILD)/demo/index.html, similar pairs in $(BUILD)/demo/similarity.html, the frame in $(BUILD)/demo/frame.png"
 
 # Each benchmark script prints its own medians; see tests/bench/.
 bench: all dist samples

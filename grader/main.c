@@ -5,6 +5,7 @@
  *   grade --batch DIR --out OUT [-j N] [--force] [--shard K/N] [--seed N] [--scheme FILE]
  *   grade --merge OUT1 OUT2 ... --out OUT
  *   grade --compare DIR --out OUT [--keys KEYS] [--map FILE]
+ *   grade --similarity DIR... --out OUT [--similarity-threshold X]
  *   grade --list-checks | --write-public-vectors FILE | --help
  */
 #include <errno.h>
@@ -23,6 +24,7 @@
 #include "reports.h"
 #include "publish.h"
 #include "shard.h"
+#include "similarity.h"
 
 #define DEFAULT_SEED 373u
 #define PUBLIC_SEED 2015u
@@ -30,8 +32,10 @@
 #define USAGE "usage: grade [--format text|json|gradescope|prairielearn] [--stage ID] [--seed N]\n" \
               "             [--scheme FILE] [--show-output] DIR\n" \
               "       grade --batch DIR --out OUT [-j N] [--force] [--shard K/N] [--seed N] [--scheme FILE]\n" \
+              "                     [--frames] [--similarity [--similarity-threshold X]]\n" \
               "       grade --merge OUT1 OUT2 ... --out OUT\n" \
               "       grade --compare DIR --out OUT [--keys KEYS] [--map FILE]\n" \
+              "       grade --similarity DIR... --out OUT [--similarity-threshold X]\n" \
               "       grade --list-checks | --help\n"
 
 static const char HELP[] =
@@ -63,7 +67,23 @@ static const char HELP[] =
     "                   class as Moodle, Gradescope or Canvas export it) into --out OUT:\n"
     "                   marks.csv (with the student ids), summary.txt, and per submission\n"
     "                   report.txt, result.json, results.json; a rerun skips what is\n"
-    "                   graded and unchanged (--force regrades)\n"
+    "                   graded and unchanged (--force regrades); and index.html, a page\n"
+    "                   of the class (marks, pass rates, failing checks and their hints,\n"
+    "                   a link to each report)\n"
+    "  --frames         with --batch: each student's frame beside the reference's on\n"
+    "                   index.html (the PNGs of --compare, in OUT/SUBMISSION/frames/)\n"
+    "  --similarity     with --batch: also compare the submissions with each other;\n"
+    "                   alone, --similarity DIR... --out OUT compares the submissions in\n"
+    "                   the DIRs (a DIR with a student file at its top is one submission,\n"
+    "                   any other DIR a class whose every folder is one). Writes\n"
+    "                   OUT/similarity.csv (every pair scoring " SIMILARITY_FLOOR_TEXT " or more) and\n"
+    "                   OUT/similarity.html (the pairs from the threshold up, their\n"
+    "                   matching functions side by side). Only what the students wrote\n"
+    "                   counts: the skeleton, the reference and the provided code are\n"
+    "                   taken out first\n"
+    "  --similarity-threshold X\n"
+    "                   the score from 0 to 1 from which similarity.html shows a pair\n"
+    "                   (default " SIMILARITY_THRESHOLD_TEXT ")\n"
     "  -j N             submissions graded at once in a batch (default: the cores)\n"
     "  --shard K/N      grade only the K-th of N slices of the batch (by name)\n"
     "  --merge OUT...   join the shards' output folders into --out OUT's marks.csv and\n"
@@ -92,6 +112,10 @@ typedef struct {
     int merging, mergeCount;
     const char **mergeDirs;
     int jobs, force, listChecks, timings;
+    int frames, similarity, thresholdGiven;
+    double similarityThreshold;
+    const char **dirs;     /* every DIR given: --similarity takes several */
+    int dirCount;
 } Options;
 
 static int usage(const char *message, const char *detail)
@@ -156,6 +180,12 @@ static int parseOptions(int argc, char **argv, Options *options)
     options->mergeDirs = argc > 1 ? calloc((size_t)argc, sizeof *options->mergeDirs) : noDirs;
     options->stage = -1;
     options->seed = DEFAULT_SEED;
+    options->similarityThreshold = SIMILARITY_THRESHOLD;
+    options->dirs = calloc((size_t)argc + 1, sizeof *options->dirs);
+    if (!options->dirs) {
+        fputs("grade: out of memory\n", stderr);
+        return 2;
+    }
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
         if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
@@ -194,15 +224,20 @@ static int parseOptions(int argc, char **argv, Options *options)
             options->mergeDirs[options->mergeCount++] = arg;
             continue;
         }
+        if (strcmp(arg, "--frames") == 0 || strcmp(arg, "--similarity") == 0) {
+            *(arg[2] == 'f' ? &options->frames : &options->similarity) = 1;
+            continue;
+        }
         if (arg[0] != '-') {
-            if (options->dir)
-                return usage("one submission folder at a time; extra argument ", arg);
-            options->dir = arg;
+            if (!options->dir)
+                options->dir = arg;
+            options->dirs[options->dirCount++] = arg;
             continue;
         }
         static const char *const valued[] = {"--format", "--stage", "--seed", "--scheme", "--batch", "--out", "-j",
                                              "--compare", "--keys", "--map", "--write-public-vectors",
-                                             "--report-dir", "--write-compare-fixtures", "--seed-file", "--shard"};
+                                             "--report-dir", "--write-compare-fixtures", "--seed-file", "--shard",
+                                             "--similarity-threshold"};
         int known = 0;
         for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
             known |= strcmp(arg, valued[k]) == 0;
@@ -248,26 +283,46 @@ static int parseOptions(int argc, char **argv, Options *options)
             options->reportDir = value;
         } else if (strcmp(arg, "--write-compare-fixtures") == 0) {
             options->fixturesPath = value;
+        } else if (strcmp(arg, "--similarity-threshold") == 0) {
+            if (parseSimilarityThreshold(value, &options->similarityThreshold) != 0)
+                return usage("--similarity-threshold takes a score from 0 to 1, not ", value);
+            options->thresholdGiven = 1;
         } else {
             options->vectorsPath = value;
         }
     }
+    /* --similarity without --batch compares the DIRs instead of grading one. */
+    int comparing = options->similarity && !options->batchDir;
+    if (comparing && !options->dir)
+        return usage("--similarity needs the folders to compare (DIR...) or --batch DIR", NULL);
+    if (!comparing && options->dirCount > 1)
+        return usage("one submission folder at a time; extra argument ", options->dirs[1]);
     int modes = !!options->batchDir + !!options->compareDir + !!options->dir + options->listChecks +
                 !!options->vectorsPath + !!options->fixturesPath + options->merging;
     if (modes == 0)
         return usage("which submission? give a folder (DIR), --batch DIR or --compare DIR", NULL);
     if (modes > 1)
-        return usage("give one of DIR, --batch, --merge, --compare, --list-checks", NULL);
-    if ((options->batchDir || options->compareDir || options->merging) && !options->outDir)
-        return usage(options->batchDir ? "--batch" : options->merging ? "--merge" : "--compare", " needs --out OUT");
+        return usage("give one of DIR, --batch, --merge, --compare, --similarity, --list-checks", NULL);
+    if ((options->batchDir || options->compareDir || options->merging || comparing) && !options->outDir)
+        return usage(options->batchDir  ? "--batch"
+                     : options->merging ? "--merge"
+                     : comparing        ? "--similarity"
+                                        : "--compare",
+                     " needs --out OUT");
     if (options->merging && options->mergeCount == 0)
         return usage("--merge needs the shards' output folders: --merge OUT1 OUT2 ... --out OUT", NULL);
     if (options->shardCount && !options->batchDir)
         return usage("--shard goes with --batch", NULL);
-    if (options->reportDir && !options->dir)
+    if (options->reportDir && (!options->dir || comparing))
         return usage("--report-dir goes with a single submission DIR", NULL);
-    if (options->outDir && !options->batchDir && !options->compareDir && !options->merging)
-        return usage("--out goes with --batch, --merge or --compare", NULL);
+    if (options->outDir && !options->batchDir && !options->compareDir && !options->merging && !comparing)
+        return usage("--out goes with --batch, --merge, --compare or --similarity", NULL);
+    if (options->frames && !options->batchDir)
+        return usage("--frames goes with --batch", NULL);
+    if (options->thresholdGiven && !options->similarity)
+        return usage("--similarity-threshold goes with --similarity", NULL);
+    if (comparing)
+        return 0; /* each DIR is checked as it is read */
     if ((options->keys || options->mapPath) && !options->compareDir)
         return usage("--keys and --map go with --compare", NULL);
     if (options->seedGiven > 1)
@@ -373,8 +428,10 @@ int main(int argc, char **argv)
 {
     Options options;
     int parsed = parseOptions(argc, argv, &options);
-    if (parsed)
+    if (parsed) {
+        free(options.dirs);
         return parsed == 1 ? 0 : 2;
+    }
 
     char here[1024], root[1200], kit[1300], probes[1300], skeletons[1300];
     if (programDirectory(argv[0], here, sizeof here) != 0) {
@@ -427,13 +484,18 @@ int main(int argc, char **argv)
         status = writeCompareFixtures(options.fixturesPath, here, &grade.build, error, sizeof error);
     } else if (options.vectorsPath) {
         status = writePublicVectors(options.vectorsPath, &set, &grade, root, error, sizeof error);
+    } else if (options.similarity && !options.batchDir) {
+        SimilarityOptions similarity = {kit, options.outDir, options.similarityThreshold, grade.build.sourceLimit, 0};
+        status = runSimilarityCommand(options.dirs, options.dirCount, &similarity, error, sizeof error);
     } else if (options.batchDir) {
-        BatchOptions batch = {options.batchDir, options.outDir, options.jobs, options.force, options.seed,
-                              options.schemePath, options.revealHidden, options.shardIndex, options.shardCount,
-                              NULL, 0};
+        BatchOptions batch = {.dir = options.batchDir, .outDir = options.outDir, .jobs = options.jobs,
+                              .force = options.force, .seed = options.seed, .schemePath = options.schemePath,
+                              .revealHidden = options.revealHidden, .shardIndex = options.shardIndex,
+                              .shardCount = options.shardCount,
+                              .insight = {options.frames, options.similarity, options.similarityThreshold, here}};
         status = runBatch(&batch, &set, &grade, error, sizeof error);
     } else if (options.merging) {
-        BatchOptions merge = {NULL, options.outDir, 0, 0, 0, NULL, 0, 0, 0, options.mergeDirs, options.mergeCount};
+        BatchOptions merge = {.outDir = options.outDir, .mergeDirs = options.mergeDirs, .mergeCount = options.mergeCount};
         status = runBatch(&merge, &set, &grade, error, sizeof error);
     } else if (options.compareDir) {
         LocatedSubmission located;
@@ -475,5 +537,6 @@ int main(int argc, char **argv)
         free(options.mergeDirs);
     freeMarkScheme(&scheme);
     arenaFree(&arena);
+    free(options.dirs);
     return status < 0 ? 1 : status;
 }

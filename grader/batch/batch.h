@@ -7,6 +7,7 @@
 #define GRADER_BATCH_H
 
 #include "grade.h"
+#include "insight.h"
 
 typedef struct {
     const char *dir;          /* holds one folder per submission */
@@ -19,6 +20,7 @@ typedef struct {
     int shardIndex, shardCount; /* grade slice shardIndex (1-based) of shardCount; 0 and 0 for all */
     const char *const *mergeDirs; /* instead of grading: join these shards' outputs into outDir */
     int mergeCount;
+    ClassInsightOptions insight; /* what the instructor's pages show (index.html, frames, similarity) */
 } BatchOptions;
 
 /*
