@@ -444,8 +444,8 @@ static ClassMember *classMembers(const Batch *batch)
     ClassMember *members = calloc((size_t)batch->count + 1, sizeof *members);
     for (int i = 0; members && i < batch->count; i++) {
         const Entry *entry = &batch->entries[i];
-        ClassMember member = {entry->name, entry->source, entry->out, entry->status, {0}, {0},
-                              entry->total, entry->max, entry->haveMarks};
+        ClassMember member = {entry->name, entry->source, entry->out, entry->status, entry->studentId,
+                              entry->studentName, {0}, {0}, entry->total, entry->max, entry->haveMarks};
         memcpy(member.scores, entry->scores, sizeof member.scores);
         memcpy(member.maxes, entry->maxes, sizeof member.maxes);
         members[i] = member;

@@ -181,7 +181,8 @@ static void writeStudents(Text *out, const ClassSummary *summary, int withFrames
     textAppend(out, "<h2>Submissions</h2>\n<table id=\"students\">\n<tr><th>submission</th>");
     for (int s = 0; s < STAGE_COUNT; s++)
         textPrintf(out, "<th class=\"number\">%s</th>", STAGES[s].id);
-    textAppend(out, "<th class=\"number\">total</th><th>status</th><th>reports</th>");
+    textAppend(out, "<th class=\"number\">total</th><th>status</th><th>student id</th><th>student name</th>"
+                    "<th>reports</th>");
     textAppend(out, withFrames ? "<th>their frame and the reference's</th></tr>\n" : "</tr>\n");
     for (int i = 0; i < summary->count; i++) {
         const ClassMember *member = &summary->members[i];
@@ -201,6 +202,10 @@ static void writeStudents(Text *out, const ClassSummary *summary, int withFrames
         } else
             textAppend(out, "<td></td><td class=\"low\">grader-error</td>");
         textAppend(out, "<td>");
+        htmlText(out, member->studentId);
+        textAppend(out, "</td><td>");
+        htmlText(out, member->studentName);
+        textAppend(out, "</td><td>");
         static const char *const reports[] = {"report.txt", "result.json"};
         for (int r = 0; r < 2; r++)
             if (fileExists(outDir, folder, reports[r])) {

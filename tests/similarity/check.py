@@ -154,7 +154,8 @@ def check_index(out):
 
     students = page.tables["students"]
     header = students[0]
-    if header[:len(marks[0]) - 1] != marks[0][:-1] or header[len(marks[0]) - 1] != "status":
+    # The page writes marks.csv's column names for people: "student id" for student_id.
+    if header[:len(marks[0])] != [name.replace("_", " ") for name in marks[0]]:
         fail("the students table's header %s is not marks.csv's %s" % (header, marks[0]))
     rows = [row[:len(marks[0])] for row in students[1:]]
     if rows != marks[1:]:
@@ -178,7 +179,7 @@ def check_index(out):
     if listed != [list(line) for line in failing]:
         fail("the failing checks %s are not summary.txt's %s" % (listed, failing))
 
-    statuses = dict(re.findall(r"^  ([a-z-]+)\s+(\d+)$", summary.split("\nStatus\n")[1].split("\n\n")[0], re.M))
+    statuses = dict(re.findall(r"^  ([a-z-]+)\s+(\d+)$", re.split(r"\nStatus of the \d+ submissions?\n", summary)[1].split("\n\n")[0], re.M))
     if dict(page.tables["statuses"][1:]) != statuses:
         fail("the statuses %s are not summary.txt's %s" % (page.tables["statuses"][1:], statuses))
 

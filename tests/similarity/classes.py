@@ -11,7 +11,7 @@
                                     of a statement added after it, and half that of being dropped or
                                     swapped with the one before
 
-Made at test time from tests/submissions/correct-*, so no big fixture is committed.
+Made at test time from the assembled samples, build/samples/correct-*, so no big fixture is committed.
 """
 import os
 import random
@@ -20,13 +20,20 @@ import shutil
 import sys
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", ".."))
-SAMPLES = os.path.join(ROOT, "tests", "submissions")
+SAMPLES = os.path.join(ROOT, "build", "samples")  # the samples as make samples assembles them
 FILES = ["linalg.c", "player.c", "raycaster.c", "renderer.c"]
 TYPES = r"(?:float|int|double|char|unsigned|long|short|Vector3f|Ray|Matrix3f|RayType)"
 
 
+# Correct samples made from another one by construction, so not independent solutions.
+DERIVED = {
+    "correct-2015-static": "correct-2015-kit with the 2015 header's static declarations",
+    "correct-static-function": "the reference with its functions made static",
+}
+
+
 def correct_samples():
-    return sorted(d for d in os.listdir(SAMPLES) if d.startswith("correct-"))
+    return sorted(d for d in os.listdir(SAMPLES) if d.startswith("correct-") and d not in DERIVED)
 
 
 def read(path):
@@ -255,12 +262,12 @@ def planted(out, seed):
 
     # One function of one student in another's otherwise independent work, renamed.
     folder = os.path.join(out, "planted-one-function")
-    copy_sample("correct-2015-style", folder)
+    copy_sample("correct-2015-kit", folder)
     donor = read(os.path.join(SAMPLES, "correct-doubles", "raycaster.c"))
     path = os.path.join(folder, "raycaster.c")
     write(path, rename_variables(replace_function(read(path), "raycast", donor), rng)[0])
     expected.append(("correct-doubles", "planted-one-function"))
-    families["planted-one-function"] = "correct-2015-style"
+    families["planted-one-function"] = "correct-2015-kit"
 
     # Unedited skeletons: two students who handed in nothing of their own.
     for name in ["skeleton-a", "skeleton-b"]:

@@ -105,7 +105,7 @@ for sample in "$samples"/*-2015-*; do
 done
 expect_status 0 $grade --batch "$class" --out "$work/batch" -j 2
 for sample in correct-2015-kit correct-2015-static partial-2015-part2-half; do
-    grep -q "^$sample,2.00,1.00,1.00,2.00,2.00,2.00,10.00,graded$" "$work/batch/marks.csv" ||
+    grep -q "^$sample,2.00,1.00,1.00,2.00,2.00,2.00,10.00,graded," "$work/batch/marks.csv" ||
         fail "the batch did not give $sample 10.00: $(grep "^$sample," "$work/batch/marks.csv")"
 done
 ok "build/grade --batch gives correct-2015-kit, correct-2015-static and partial-2015-part2-half 10.00"

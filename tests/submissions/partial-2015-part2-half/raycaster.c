@@ -105,37 +105,31 @@ Vector3f findHorizontalRayStepVector(Vector3f rayVec)
 Ray raycast(Ray ray, Vector3f rayStart)
 {
     Vector3f vray = findInitialVerticalRayStepVector(ray.vec, rayStart);
-    Vector3f vstep = findVerticalRayStepVector(ray.vec);
     Vector3f hray = findInitialHorizontalRayStepVector(ray.vec, rayStart);
+    Vector3f vstep = findVerticalRayStepVector(ray.vec);
     Vector3f hstep = findHorizontalRayStepVector(ray.vec);
-    Vector3f tile;
-    int i;
+    int vhit = FALSE, hhit = FALSE, guard = 0;
 
-    for (i = 0; i <= WORLD_GRID_COLUMNS; i++) {
-        tile = getTileCoordinateForVerticalRay(vray, rayStart);
-        if (tile.x < 0 || tile.x >= WORLD_GRID_COLUMNS || tile.y < 0 || tile.y >= WORLD_GRID_ROWS)
-            break;
-        if (WORLD_GRID[(int)tile.y][(int)tile.x] >= 1)
-            break;
-        vray = homogeneousVectorAdd(vray, vstep);
+    /* both walks side by side, one crossing each per turn */
+    while ((!vhit || !hhit) && guard++ < WORLD_GRID_ROWS + WORLD_GRID_COLUMNS + 2) {
+        if (!vhit) {
+            Vector3f t = getTileCoordinateForVerticalRay(vray, rayStart);
+            int c = (int)t.x, r = (int)t.y;
+            vhit = t.x < 0 || t.y < 0 || c >= WORLD_GRID_COLUMNS || r >= WORLD_GRID_ROWS || WORLD_GRID[r][c] > 0;
+            if (!vhit)
+                vray = homogeneousVectorAdd(vray, vstep);
+        }
+        if (!hhit) {
+            Vector3f t = getTileCoordinateForHorizontalRay(hray, rayStart);
+            int c = (int)t.x, r = (int)t.y;
+            hhit = t.x < 0 || t.y < 0 || c >= WORLD_GRID_COLUMNS || r >= WORLD_GRID_ROWS || WORLD_GRID[r][c] > 0;
+            if (!hhit)
+                hray = homogeneousVectorAdd(hray, hstep);
+        }
     }
 
-    for (i = 0; i <= WORLD_GRID_ROWS; i++) {
-        tile = getTileCoordinateForHorizontalRay(hray, rayStart);
-        if (tile.x < 0 || tile.x >= WORLD_GRID_COLUMNS || tile.y < 0 || tile.y >= WORLD_GRID_ROWS)
-            break;
-        if (WORLD_GRID[(int)tile.y][(int)tile.x] >= 1)
-            break;
-        hray = homogeneousVectorAdd(hray, hstep);
-    }
-
-    if (homogeneousVectorMagnitude(vray) < homogeneousVectorMagnitude(hray)) {
-        ray.vec = vray;
-        ray.intersectionType = VERTICAL;
-    } else {
-        ray.vec = hray;
-        ray.intersectionType = HORIZONTAL;
-    }
+    ray.intersectionType = homogeneousVectorMagnitude(vray) < homogeneousVectorMagnitude(hray) ? VERTICAL : HORIZONTAL;
+    ray.vec = ray.intersectionType == VERTICAL ? vray : hray;
     return ray;
 }
 
