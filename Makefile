@@ -20,7 +20,7 @@ KIT_API := skeleton/tools/kit_api.def
 ENGINE_SOURCES := $(wildcard $(ENGINE_DIR)/*.c)
 ENGINE_OBJECTS := $(patsubst $(ENGINE_DIR)/%.c,$(BUILD)/engine/%.o,$(ENGINE_SOURCES))
 STUDENT_FILES := linalg player raycaster renderer
-GRADED_FILES := linalg player raycaster
+GRADED_FILES := linalg player raycaster renderer
 
 VIEWERS := $(BUILD)/reference/raycaster $(BUILD)/skeleton/raycaster
 
@@ -49,7 +49,8 @@ $(BUILD)/%/raycaster: $(ENGINE_OBJECTS) $(STUDENT_FILES:%=$(BUILD)/\%/%.o)
 GRADER_INCLUDES := $(addprefix -Igrader/,core probe sandbox build oracle checks reports batch kit compare) $(KIT_INCLUDES)
 # Shared by the grader and the student kit's self-check.
 COMMON_SOURCES := $(wildcard grader/core/*.c grader/sandbox/*.c grader/reports/*.c) \
-                  grader/build/compile.c grader/build/objectfile.c grader/kit/vectors.c skeleton/tools/linkage.c
+                  grader/build/compile.c grader/build/objectfile.c grader/build/stubs.c grader/kit/vectors.c \
+                  skeleton/tools/linkage.c
 # The grader's alone: the oracle, the generators, batches, comparisons.
 GRADER_SOURCES := $(COMMON_SOURCES) $(wildcard grader/oracle/*.c grader/checks/*.c grader/batch/*.c \
                   grader/compare/*.c) grader/kit/publish.c grader/main.c
@@ -80,19 +81,22 @@ $(BUILD)/grader/reference/%.o: reference/%.c
 	@mkdir -p $(@D)
 	$(CC) -std=gnu99 -O0 -g -fPIC -ffunction-sections -Wall -Wextra $(KIT_INCLUDES) -MMD -MP -c $< -o $@
 
-PROBE_OBJECTS := $(BUILD)/grader/probe/probe.o $(BUILD)/grader/probe/channel.o $(BUILD)/grader/sandbox/seccomp.o \
-                 $(BUILD)/grader/core/functions.o \
-                 $(BUILD)/engine/globals.o $(BUILD)/engine/grid.o $(BUILD)/engine/linalg_given.o
+# The engine's shadeColor (gfx.o) and COLORS and TEXTURES (textures.o) are what Part 2's code uses of it.
+PROBE_OBJECTS := $(BUILD)/grader/probe/probe.o $(BUILD)/grader/probe/channel.o $(BUILD)/grader/probe/canvas.o \
+                 $(BUILD)/grader/sandbox/seccomp.o $(BUILD)/grader/core/functions.o \
+                 $(BUILD)/engine/globals.o $(BUILD)/engine/grid.o $(BUILD)/engine/linalg_given.o \
+                 $(BUILD)/engine/gfx.o $(BUILD)/engine/textures.o
 PROBE_LDFLAGS := -rdynamic -Wl,--gc-sections -Wl,-z,lazy -Wl,--unresolved-symbols=ignore-in-object-files
 # libdl only where the C library lacks dlopen (glibc before 2.34); libm always, for the student's code.
 PROBE_LIBRARIES := -Wl,--as-needed -ldl -Wl,--no-as-needed -lm
 REFERENCE_PROBE_OBJECTS := $(GRADED_FILES:%=$(BUILD)/grader/reference/%.o)
 
 # The graded functions of each file, from the kit's one list of them.
-graded_functions_in = $(shell sed -n 's/^PART1_FUNCTION.[A-Z_]*, *\([A-Za-z0-9_]*\), *$(1),.*/\1/p' $(KIT_API))
+graded_functions_in = $(shell sed -n 's/^PART[12]_FUNCTION.[A-Z_]*, *\([A-Za-z0-9_]*\), *$(1),.*/\1/p' $(KIT_API))
 FUNCTIONS_linalg := $(call graded_functions_in,LINALG)
 FUNCTIONS_player := $(call graded_functions_in,PLAYER)
 FUNCTIONS_raycaster := $(call graded_functions_in,RAYCASTER)
+FUNCTIONS_renderer := $(call graded_functions_in,RENDERER)
 
 define PROBE_RULES
 $(BUILD)/grader/without/$(1)/$(2).o: $(BUILD)/grader/reference/$(2).o $(UNDEFINE)
@@ -109,6 +113,7 @@ endef
 $(foreach f,$(FUNCTIONS_linalg),$(eval $(call PROBE_RULES,$(f),linalg)))
 $(foreach f,$(FUNCTIONS_player),$(eval $(call PROBE_RULES,$(f),player)))
 $(foreach f,$(FUNCTIONS_raycaster),$(eval $(call PROBE_RULES,$(f),raycaster)))
+$(foreach f,$(FUNCTIONS_renderer),$(eval $(call PROBE_RULES,$(f),renderer)))
 
 # The unedited student files as loadable libraries: what a missing file counts as.
 $(BUILD)/grader/skeleton/%.o: skeleton/%.c
@@ -145,6 +150,7 @@ grader: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES) $(RENDER_PROBE) $(REFEREN
 DIST := dist/raycaster-student
 SELFCHECK_FILES := $(wildcard grader/core/*.[ch] grader/sandbox/*.[ch] grader/reports/*.[ch]) \
                    grader/build/compile.c grader/build/compile.h grader/build/objectfile.c grader/build/objectfile.h \
+                   grader/build/stubs.c grader/build/stubs.h grader/probe/canvas.c grader/probe/canvas.h \
                    grader/kit/vectors.c grader/kit/vectors.h grader/kit/check.c grader/kit/compare_kit.c \
                    grader/probe/probe.c grader/probe/protocol.h grader/probe/channel.c grader/probe/channel.h \
                    $(addprefix grader/compare/,render.c render.h render_probe.c diff.c diff.h stored.c stored.h)
@@ -159,6 +165,8 @@ dist: grader
 	    cp $$file $(DIST)/selfcheck/src/$$(basename $$(dirname $$file))/ || exit 1; \
 	done
 	cp grader/kit/selfcheck.mk $(DIST)/selfcheck/selfcheck.mk
+	mkdir -p $(DIST)/selfcheck/skeleton
+	cp skeleton/renderer.c $(DIST)/selfcheck/skeleton/renderer.c
 	cp grader/kit/README-student.md $(DIST)/README.md
 	$(BUILD)/grade --write-public-vectors $(DIST)/selfcheck/public-vectors.txt
 	$(BUILD)/grade --write-compare-fixtures $(DIST)/selfcheck/compare

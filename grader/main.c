@@ -1,7 +1,7 @@
 /*
  * main.c - build/grade, the instructor's grader.
  *
- *   grade [--format F] [--stage ID] [--seed N] [--scheme FILE] [--show-output] DIR
+ *   grade [--part 1|2|all] [--format F] [--stage ID] [--seed N] [--scheme FILE] [--show-output] DIR
  *   grade --batch DIR --out OUT [-j N] [--force] [--seed N] [--scheme FILE]
  *   grade --compare DIR --out OUT [--keys KEYS] [--map FILE]
  *   grade --list-checks | --write-public-vectors FILE | --help
@@ -22,28 +22,33 @@
 #define DEFAULT_SEED 373u
 #define PUBLIC_SEED 2015u
 
-#define USAGE "usage: grade [--format text|json|gradescope|prairielearn] [--stage ID] [--seed N]\n" \
-              "             [--scheme FILE] [--show-output] DIR\n" \
-              "       grade --batch DIR --out OUT [-j N] [--force] [--seed N] [--scheme FILE]\n" \
-              "       grade --compare DIR --out OUT [--keys KEYS] [--map FILE]\n" \
-              "       grade --list-checks | --help\n"
+#define USAGE "usage: grade [--part 1|2|all] [--format text|json|gradescope|prairielearn] [--stage ID]\n" \
+              "             [--seed N] [--scheme FILE] [--show-output] DIR\n" \
+              "       grade --batch DIR --out OUT [--part 1|2|all] [-j N] [--force] [--seed N] [--scheme FILE]\n" \
+              "       grade --compare DIR --out OUT [--part 1|2|all] [--keys KEYS] [--map FILE]\n" \
+              "       grade --list-checks [--part 1|2|all] | --help\n"
 
 static const char HELP[] =
     "grade - marks ray caster submissions, stage by stage.\n\n" USAGE
     "\n"
-    "DIR holds a student's linalg.c, player.c and raycaster.c (any of them; a missing\n"
-    "file counts as the unedited skeleton's). Each file is compiled on its own in a\n"
+    "DIR holds a student's linalg.c, player.c, raycaster.c and renderer.c (any of them;\n"
+    "a missing file counts as the unedited skeleton's). Each file is compiled on its own in a\n"
     "sandbox; each stage is checked against the reference's versions of everything\n"
     "else, so a bug costs marks in its own stage only. Hidden cases are made from the\n"
     "seed: the same submission and seed always give the same marks.\n"
     "\n"
     "Options:\n"
+    "  --part P         which part to grade: 1 (the default: linalg setup rotation rayinit\n"
+    "                   steps raycast), 2 (renderer.c: height untextured textured texcol)\n"
+    "                   or all (both, Part 1's stages first); --batch, --compare, --stage,\n"
+    "                   --scheme and --list-checks follow it\n"
     "  --format F       text (default: a report to act on), json (one object, as the\n"
     "                   kit's SPEC says), gradescope or prairielearn (their results.json)\n"
-    "  --stage ID       check one stage only: linalg setup rotation rayinit steps raycast\n"
+    "  --stage ID       check one stage only (of the part; a Part 2 stage alone implies --part 2)\n"
     "  --seed N         the seed of the hidden cases (default 373); use your own\n"
     "  --scheme FILE    stage marks and check weights (see --list-checks; the default\n"
-    "                   is linalg 2, setup 1, rotation 1, rayinit 2, steps 2, raycast 2)\n"
+    "                   is linalg 2, setup 1, rotation 1, rayinit 2, steps 2, raycast 2 for\n"
+    "                   Part 1, and height 3, untextured 2, textured 3, texcol 2 for Part 2)\n"
     "  --show-output    show (escaped) what the student's code printed\n"
     "  --report-dir OUT write report.txt, result.json (this JSON), results.json (Gradescope's)\n"
     "                   and marks.txt into OUT instead of printing (what a batch does)\n"
@@ -52,7 +57,9 @@ static const char HELP[] =
     "                   a rerun skips what is graded and unchanged (--force regrades)\n"
     "  -j N             submissions graded at once in a batch (default: the cores)\n"
     "  --compare DIR    render the student's build and the reference with the same key\n"
-    "                   script, write both frames, a diff and rays.csv into --out OUT\n"
+    "                   script, write both frames, a diff and rays.csv into --out OUT;\n"
+    "                   --part 1 draws the student's rays with the reference's renderer,\n"
+    "                   2 the reference's rays with the student's, all the student's own\n"
     "  --list-checks    every check's id, stage and weight, for mark schemes\n"
     "  --timings        also print where the time went (compile, link, runs) on stderr\n"
     "\n"
@@ -64,6 +71,7 @@ typedef enum { FORMAT_TEXT, FORMAT_JSON, FORMAT_GRADESCOPE, FORMAT_PRAIRIELEARN 
 typedef struct {
     Format format;
     int stage;
+    int parts, partGiven;
     unsigned long long seed;
     const char *schemePath;
     int showOutput;
@@ -103,6 +111,7 @@ static int parseOptions(int argc, char **argv, Options *options)
 {
     memset(options, 0, sizeof *options);
     options->stage = -1;
+    options->parts = PART_1;
     options->seed = DEFAULT_SEED;
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
@@ -132,7 +141,7 @@ static int parseOptions(int argc, char **argv, Options *options)
             options->dir = arg;
             continue;
         }
-        static const char *const valued[] = {"--format", "--stage", "--seed", "--scheme", "--batch", "--out", "-j",
+        static const char *const valued[] = {"--format", "--stage", "--part", "--seed", "--scheme", "--batch", "--out", "-j",
                                              "--compare", "--keys", "--map", "--write-public-vectors",
                                              "--report-dir", "--write-compare-fixtures"};
         int known = 0;
@@ -148,8 +157,17 @@ static int parseOptions(int argc, char **argv, Options *options)
             if (parseFormat(value, &options->format) != 0)
                 return usage("--format takes text, json, gradescope or prairielearn, not ", value);
         } else if (strcmp(arg, "--stage") == 0) {
-            if ((options->stage = findStage(value)) < 0)
-                return usage("--stage takes linalg, setup, rotation, rayinit, steps or raycast, not ", value);
+            if ((options->stage = findStage(value)) < 0) {
+                char ids[200];
+                stageIdsOfParts(PARTS_ALL, ids, sizeof ids);
+                fprintf(stderr, "grade: --stage takes one of %s, not %s\n%sTry 'grade --help' for more.\n", ids, value,
+                        USAGE);
+                return 2;
+            }
+        } else if (strcmp(arg, "--part") == 0) {
+            if ((options->parts = parsePart(value)) < 0)
+                return usage("--part takes 1, 2 or all, not ", value);
+            options->partGiven = 1;
         } else if (strcmp(arg, "--seed") == 0) {
             if (parseWhole(value, &options->seed) != 0)
                 return usage("--seed takes a whole number, not ", value);
@@ -191,6 +209,10 @@ static int parseOptions(int argc, char **argv, Options *options)
         return usage("--out goes with --batch or --compare", NULL);
     if ((options->keys || options->mapPath) && !options->compareDir)
         return usage("--keys and --map go with --compare", NULL);
+    if (options->stage >= 0 && !options->partGiven)
+        options->parts = stagePart(options->stage);
+    if (options->stage >= 0 && !stageInParts(options->stage, options->parts))
+        return usage("--stage names a stage of the other part: ", STAGES[options->stage].id);
     const char *dir = options->dir ? options->dir : options->batchDir ? options->batchDir : options->compareDir;
     if (dir && !isDirectory(dir)) {
         fprintf(stderr, "grade: %s: not a folder (%s)\n", dir, access(dir, F_OK) == 0 ? "a file" : "no such folder");
@@ -214,9 +236,9 @@ static int writeResult(const GradeResult *result, const Options *options)
     Text out = {0};
     TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), options->showOutput, 0, NULL};
     char hint[2400];
-    formatText(hint, sizeof hint, "build/grade --compare %s --out compare-out, then open compare-out/diff-scene.png, "
+    formatText(hint, sizeof hint, "build/grade --compare %s%s --out compare-out, then open compare-out/diff-scene.png, "
                                   "compare-out/diff-map.png and compare-out/rays.csv",
-               options->dir);
+               options->dir, options->parts == PART_2 ? " --part 2" : options->parts == PARTS_ALL ? " --part all" : "");
     text.compareHint = hint;
     switch (options->format) {
     case FORMAT_TEXT: writeTextReport(result, &text, &out); break;
@@ -250,10 +272,15 @@ int main(int argc, char **argv)
         return 1;
     }
 
+    /* Every check of both parts; a scheme may name any of them, and the part asked for is graded. */
     Arena arena = {0};
-    CheckSet set;
+    CheckSet all, set;
+    initCheckSet(&all, &arena);
     initCheckSet(&set, &arena);
-    generateChecks(&set, options.vectorsPath ? PUBLIC_SEED : options.seed, options.vectorsPath != NULL);
+    generateChecks(&all, options.vectorsPath ? PUBLIC_SEED : options.seed, options.vectorsPath != NULL);
+    if (options.vectorsPath)
+        options.parts = PARTS_ALL;
+    keepChecksOfParts(&all, options.parts, &set);
     if (options.listChecks) {
         listChecks(&set);
         arenaFree(&arena);
@@ -262,7 +289,7 @@ int main(int argc, char **argv)
     MarkScheme scheme;
     defaultMarkScheme(&scheme);
     char error[1024];
-    if (options.schemePath && readMarkScheme(options.schemePath, &set, &scheme, error, sizeof error) != 0) {
+    if (options.schemePath && readMarkScheme(options.schemePath, &all, &scheme, error, sizeof error) != 0) {
         fprintf(stderr, "grade: %s\n", error);
         return 2;
     }
@@ -276,6 +303,8 @@ int main(int argc, char **argv)
     grade.isolated = 1;
     grade.scheme = &scheme;
     grade.onlyStage = options.stage;
+    grade.parts = options.parts;
+    grade.build.withRenderer = (options.parts & PART_2) != 0;
 
     int status = 0;
     if (options.fixturesPath) {
@@ -287,7 +316,8 @@ int main(int argc, char **argv)
                               options.schemePath};
         status = runBatch(&batch, &set, &grade, error, sizeof error);
     } else if (options.compareDir) {
-        CompareOptions compare = {options.compareDir, options.outDir, options.keys, options.mapPath, here};
+        CompareOptions compare = {options.compareDir, options.outDir, options.keys, options.mapPath, here,
+                                  options.parts};
         status = runComparison(&compare, &grade.build, error, sizeof error);
     } else {
         GradeResult result;

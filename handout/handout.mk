@@ -45,15 +45,20 @@ HANDOUT_NEAR_EAST_WALL := aaaaaaaaaaaaaaaaaaaaaaaaaaaaaawwwwwwwwwwwwwwwwwwwwwwww
 HANDOUT_ARGS_fisheye-corrected := --view both --keys $(HANDOUT_NEAR_EAST_WALL)
 HANDOUT_ARGS_fisheye-raw := --view both --keys $(HANDOUT_NEAR_EAST_WALL)f
 
+# Part 2, stage 4: one white block seen from the east and from the west, from the
+# same distance (handout/maps): the texture column's flip keeps both the same way round.
+HANDOUT_ARGS_texture-from-east := --view both --map handout/maps/block-east-side.txt --keys dddddddddddddddddddddddddddddd
+HANDOUT_ARGS_texture-from-west := --view both --map handout/maps/block-west-side.txt --keys aaaaaaaaaaaaaaaaaaaaaaaaaaaaaa
+
 HANDOUT_FIGURES := map-start map-turned rays-x50 rays-x50-turned rays-cast scene scene-flat \
-                   fisheye-corrected fisheye-raw
+                   fisheye-corrected fisheye-raw texture-from-east texture-from-west
 HANDOUT_FIGURE_FILES := $(HANDOUT_FIGURES:%=$(HANDOUT_FIGURE_DIR)/%.png)
 
 handout: $(HANDOUT_FIGURE_FILES)
 
 # Written beside the final name and renamed into place, so that an interrupted
 # run never leaves half a PNG behind.
-$(HANDOUT_FIGURE_FILES): $(HANDOUT_FIGURE_DIR)/%.png: $(HANDOUT_VIEWER) handout/handout.mk
+$(HANDOUT_FIGURE_FILES): $(HANDOUT_FIGURE_DIR)/%.png: $(HANDOUT_VIEWER) handout/handout.mk $(wildcard handout/maps/*.txt)
 	$(if $(HANDOUT_ARGS_$*),,$(error handout/handout.mk: figure $* has no HANDOUT_ARGS_$*))
 	@mkdir -p $(@D)
 	$(HANDOUT_VIEWER) --png $@.part $(HANDOUT_ARGS_$*)

@@ -12,6 +12,10 @@ Several pairs may be given: each is checked and reported in turn.
 EXPECT files, one statement a line; '#' starts a comment (outside quotes):
 
     # what this submission is and why it must get these marks
+    part 1                 the part it is graded with: 1 (the default), 2 or
+                           all (build/grade --part ...); the stages below are
+                           that part's: 1 linalg ... raycast, 2 height
+                           untextured textured texcol, all both
     linalg full            every stage once: full (score == max), lost
     setup full             (strictly below max, possibly 0), zero (== 0)
     rotation full          or score=N
@@ -40,7 +44,10 @@ import os
 import sys
 import tempfile
 
-STAGES = ("linalg", "setup", "rotation", "rayinit", "steps", "raycast")
+PART_STAGES = {"1": ("linalg", "setup", "rotation", "rayinit", "steps", "raycast"),
+               "2": ("height", "untextured", "textured", "texcol")}
+PART_STAGES["all"] = PART_STAGES["1"] + PART_STAGES["2"]
+STAGES = PART_STAGES["all"]
 STATUSES = ("graded", "compile-error", "timeout", "crashed", "no-files")
 SCORE_TOLERANCE = 1e-6
 
@@ -108,7 +115,7 @@ def parse_mark(word, where):
 
 def parse_expect(path, text):
     """Parses an EXPECT file's text; returns a dict; raises ExpectError."""
-    expect = {"marks": {}, "fails": [], "hints": [], "status": None, "described": False}
+    expect = {"marks": {}, "fails": [], "hints": [], "status": None, "described": False, "part": None}
     for number, line in enumerate(text.splitlines(), 1):
         where = f"{path}:{number}"
         if line.lstrip().startswith("#") and line.strip() != "#":
@@ -146,12 +153,26 @@ def parse_expect(path, text):
             if expect["status"] is not None:
                 raise ExpectError(f"{where}: 'status' is given twice")
             expect["status"] = args[0][1]
+        elif keyword == "part":
+            if len(args) != 1 or args[0][0] or args[0][1] not in PART_STAGES:
+                raise ExpectError(f"{where}: usage: part 1 | 2 | all")
+            if expect["part"] is not None:
+                raise ExpectError(f"{where}: 'part' is given twice")
+            expect["part"] = args[0][1]
         else:
-            raise ExpectError(f"{where}: unknown keyword '{keyword}' (stage ids, fails, hint, status)")
-    missing = [stage for stage in STAGES if stage not in expect["marks"]]
+            raise ExpectError(f"{where}: unknown keyword '{keyword}' (part, stage ids, fails, hint, status)")
+    expect["part"] = expect["part"] or "1"
+    stages = PART_STAGES[expect["part"]]
+    for stage, (_, number) in expect["marks"].items():
+        if stage not in stages:
+            raise ExpectError(f"{path}:{number}: '{stage}' is not a stage of part {expect['part']}: {', '.join(stages)}")
+    for stage, _, number in expect["fails"]:
+        if stage not in stages:
+            raise ExpectError(f"{path}:{number}: '{stage}' is not a stage of part {expect['part']}: {', '.join(stages)}")
+    missing = [stage for stage in stages if stage not in expect["marks"]]
     if missing:
-        raise ExpectError(f"{path}:{len(text.splitlines()) + 1}: every stage must be listed; missing: "
-                          f"{', '.join(missing)}")
+        raise ExpectError(f"{path}:{len(text.splitlines()) + 1}: every stage of part {expect['part']} must be "
+                          f"listed; missing: {', '.join(missing)}")
     if not expect["described"]:
         raise ExpectError(f"{path}:1: start with a '#' line saying what the submission is")
     return expect
@@ -161,8 +182,8 @@ def is_number(value):
     return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
 
 
-def shape_problems(result):
-    """Checks that the JSON has SPEC's shape; returns a list of problems (empty when fine)."""
+def shape_problems(result, stage_ids=PART_STAGES["1"]):
+    """Checks that the JSON has SPEC's shape for a part's stages; returns a list of problems (empty when fine)."""
     if not isinstance(result, dict):
         return ["the JSON is not an object"]
     problems = []
@@ -177,8 +198,8 @@ def shape_problems(result):
     if not isinstance(stages, list):
         return problems + ["'stages' is not a list"]
     ids = [stage.get("id") if isinstance(stage, dict) else None for stage in stages]
-    if tuple(ids) != STAGES:
-        problems.append(f"the stages are {ids}, SPEC says {list(STAGES)}")
+    if tuple(ids) != stage_ids:
+        problems.append(f"the stages are {ids}, SPEC says {list(stage_ids)}")
     total = 0.0
     for stage in stages:
         if not isinstance(stage, dict):
@@ -228,11 +249,11 @@ def mark_matches(kind, value, stage):
 
 def compare(name, result, expect, status=None):
     """Returns the list of mismatches between a parsed JSON result and a parsed EXPECT."""
-    problems = [f"{name}: {problem}" for problem in shape_problems(result)]
+    problems = [f"{name}: {problem}" for problem in shape_problems(result, PART_STAGES[expect["part"]])]
     if problems:
         return problems
     stages = {stage["id"]: stage for stage in result["stages"]}
-    for stage_id in STAGES:
+    for stage_id in PART_STAGES[expect["part"]]:
         (kind, value), line = expect["marks"][stage_id]
         stage = stages[stage_id]
         if not mark_matches(kind, value, stage):
@@ -295,13 +316,13 @@ def check_files(json_path, expect_path, status=None, out=None):
 
 # --- Self-test ------------------------------------------------------------------
 
-def make_result(scores=None, failed=None):
-    """A JSON result like the grader's: every stage out of 2, each with two checks.
+def make_result(scores=None, failed=None, part="1"):
+    """A JSON result like the grader's: every stage of the part out of 2, each with two checks.
     scores maps a stage to its score; failed maps a stage to (check name, message)."""
     scores = scores or {}
     failed = failed or {}
     stages = []
-    for stage_id in STAGES:
+    for stage_id in PART_STAGES[part]:
         score = scores.get(stage_id, 2)
         checks = [{"name": f"{stage_id} first check", "passed": True, "score": 1, "max_score": 1, "message": ""}]
         if stage_id in failed:
@@ -312,10 +333,13 @@ def make_result(scores=None, failed=None):
             checks.append({"name": f"{stage_id} second check", "passed": True, "score": 1, "max_score": 1,
                            "message": ""})
         stages.append({"id": stage_id, "title": stage_id, "score": score, "max_score": 2, "checks": checks})
-    return {"submission": "x/", "score": sum(s["score"] for s in stages), "max_score": 12, "stages": stages}
+    return {"submission": "x/", "score": sum(s["score"] for s in stages), "max_score": 2 * len(stages),
+            "stages": stages}
 
 
-ALL_FULL = "# a test\n" + "".join(f"{stage} full\n" for stage in STAGES)
+ALL_FULL = "# a test\n" + "".join(f"{stage} full\n" for stage in PART_STAGES["1"])
+PART2_FULL = "# a test\npart 2\n" + "".join(f"{stage} full\n" for stage in PART_STAGES["2"])
+BOTH_FULL = "# a test\npart all\n" + "".join(f"{stage} full\n" for stage in PART_STAGES["all"])
 
 
 def with_line(base, old, new):
@@ -331,7 +355,7 @@ def self_test():
     cases = [
         ("all full", make_result(), ALL_FULL, 0, "ok "),
         ("full with comments and blank lines", make_result(),
-         "# a test\n\n" + "".join(f"  {s}   full   # why\n" for s in STAGES), 0, "ok "),
+         "# a test\n\n" + "".join(f"  {s}   full   # why\n" for s in PART_STAGES["1"]), 0, "ok "),
         ("a lost stage that is full", make_result(), lost_raycast, 1, "stage raycast scored 2/2"),
         ("a lost stage", buggy, lost_raycast, 0, "ok "),
         ("full where marks were lost", buggy, ALL_FULL, 1, "stage raycast scored 1.5/2, EXPECT line 7 wants full"),
@@ -356,7 +380,7 @@ def self_test():
         ("escaped quotes", make_result({"linalg": 1}, {"linalg": ("dot", 'say "hi" \\ there')}),
          with_line(ALL_FULL, "linalg full", "linalg lost") + 'hint "say \\"hi\\" \\\\ there"\n', 0, "ok "),
         ("status is ignored without --status", buggy, lost_raycast + "status crashed\n", 0, "ok "),
-        ("missing stage", make_result(), ALL_FULL.replace("rayinit full\n", ""), 2, ": every stage must be listed"),
+        ("missing stage", make_result(), ALL_FULL.replace("rayinit full\n", ""), 2, ": every stage of part 1 must be listed"),
         ("stage twice", make_result(), ALL_FULL + "setup full\n", 2, ":8: stage 'setup' is listed twice"),
         ("unknown keyword", make_result(), ALL_FULL + "expect full\n", 2, ":8: unknown keyword 'expect'"),
         ("unknown mark", make_result(), with_line(ALL_FULL, "setup full", "setup fine"), 2, ":3: 'fine' is not a mark"),
@@ -383,6 +407,29 @@ def self_test():
          {**make_result(), "stages": [dict(s, checks=[{"name": "x"}]) for s in make_result()["stages"]]},
          ALL_FULL, 1, "a check lacks"),
         ("JSON that is not JSON", "{not json", ALL_FULL, 1, "unreadable"),
+        ("part 2 all full", make_result(part="2"), PART2_FULL, 0, "ok "),
+        ("part 2, a lost stage", make_result({"texcol": 1}, {"texcol": ("texcol east", "the column is not flipped")},
+                                             part="2"),
+         with_line(PART2_FULL, "texcol full", "texcol lost") + 'fails texcol "east"\nhint "not flipped"\n', 0, "ok "),
+        ("part 2, full where marks were lost", make_result({"texcol": 1}, part="2"), PART2_FULL, 1,
+         "stage texcol scored 1/2, EXPECT line 6 wants full"),
+        ("part 2 given Part 1's JSON", make_result(), PART2_FULL, 1, "the stages are ['linalg'"),
+        ("part 1 given Part 2's JSON", make_result(part="2"), ALL_FULL, 1, "the stages are ['height'"),
+        ("part all all full", make_result(part="all"), BOTH_FULL, 0, "ok "),
+        ("part all, a Part 2 stage lost", make_result({"textured": 0.5}, part="all"),
+         with_line(BOTH_FULL, "\ntextured full", "\ntextured lost"), 0, "ok "),
+        ("part all missing a Part 2 stage", make_result(part="all"), BOTH_FULL.replace("texcol full\n", ""), 2,
+         "every stage of part all must be listed; missing: texcol"),
+        ("part 2 listing a Part 1 stage", make_result(part="2"), PART2_FULL + "linalg full\n", 2,
+         ":7: 'linalg' is not a stage of part 2"),
+        ("part 1 listing a Part 2 stage", make_result(), ALL_FULL + "height full\n", 2,
+         ":8: 'height' is not a stage of part 1"),
+        ("fails naming a stage of the other part", make_result(part="2"), PART2_FULL + 'fails raycast "x"\n', 2,
+         ":7: 'raycast' is not a stage of part 2"),
+        ("part line after the stages", make_result(part="2"),
+         "# a test\n" + "".join(f"{stage} full\n" for stage in PART_STAGES["2"]) + "part 2\n", 0, "ok "),
+        ("unknown part", make_result(), ALL_FULL + "part 3\n", 2, ":8: usage: part 1 | 2 | all"),
+        ("part twice", make_result(part="2"), PART2_FULL + "part 2\n", 2, ":7: 'part' is given twice"),
     ]
     failures = 0
     with tempfile.TemporaryDirectory() as scratch:

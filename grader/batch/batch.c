@@ -341,23 +341,33 @@ static void csvField(Text *out, const char *value)
     textAppend(out, "\"");
 }
 
+/* TRUE for the stages of the parts being graded (--part), the columns of marks.csv. */
+static int stageInBatch(const Batch *batch, int stage)
+{
+    return stageInParts(stage, batch->grade->parts ? batch->grade->parts : PART_1);
+}
+
 static int writeMarksTable(Batch *batch, char *error, size_t errorSize)
 {
     Text csv = {0};
     textAppend(&csv, "submission");
     for (int s = 0; s < STAGE_COUNT; s++)
-        textPrintf(&csv, ",%s", STAGES[s].id);
+        if (stageInBatch(batch, s))
+            textPrintf(&csv, ",%s", STAGES[s].id);
     textAppend(&csv, ",total,status\n");
     for (int i = 0; i < batch->count; i++) {
         Entry *entry = &batch->entries[i];
         csvField(&csv, entry->name);
-        if (entry->haveMarks) {
-            for (int s = 0; s < STAGE_COUNT; s++)
+        for (int s = 0; s < STAGE_COUNT; s++) {
+            if (stageInBatch(batch, s) && entry->haveMarks)
                 textPrintf(&csv, ",%.2f", entry->scores[s]);
-            textPrintf(&csv, ",%.2f,%s\n", entry->total, entry->status);
-        } else {
-            textAppend(&csv, ",,,,,,,,grader-error\n");
+            else if (stageInBatch(batch, s))
+                textAppend(&csv, ",");
         }
+        if (entry->haveMarks)
+            textPrintf(&csv, ",%.2f,%s\n", entry->total, entry->status);
+        else
+            textAppend(&csv, ",,grader-error\n");
     }
     char path[4200];
     formatText(path, sizeof path, "%s/marks.csv", batch->options->outDir);
@@ -449,6 +459,8 @@ static void writeSummaryText(Batch *batch, Text *out)
     textAppend(out, "\n\n");
     textPrintf(out, "%-10s %8s %8s %10s\n", "stage", "mean", "of", "full marks");
     for (int s = 0; s < STAGE_COUNT; s++) {
+        if (!stageInBatch(batch, s))
+            continue;
         double sum = 0, stageMax = 0;
         int full = 0;
         for (int i = 0; i < batch->count; i++) {

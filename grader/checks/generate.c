@@ -175,4 +175,8 @@ void generateChecks(CheckSet *set, uint64_t seed, int publicOnly)
     addRayDirectionChecks(&generator);
     addStepChecks(&generator);
     addRaycastChecks(&generator);
+    addHeightChecks(&generator);
+    addUntexturedChecks(&generator);
+    addTexturedChecks(&generator);
+    addTextureColumnChecks(&generator);
 }

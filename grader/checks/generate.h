@@ -70,8 +70,12 @@ void addRotationChecks(Generator *generator);
 void addRayDirectionChecks(Generator *generator);
 void addStepChecks(Generator *generator);
 void addRaycastChecks(Generator *generator);
+void addHeightChecks(Generator *generator);
+void addUntexturedChecks(Generator *generator);
+void addTexturedChecks(Generator *generator);
+void addTextureColumnChecks(Generator *generator);
 
-/* Every check of every stage, in report order. */
+/* Every check of every stage of both parts, in report order (CheckSet's keepChecksOfParts picks a part's). */
 void generateChecks(CheckSet *set, uint64_t seed, int publicOnly);
 
 #endif

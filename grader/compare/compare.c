@@ -12,28 +12,54 @@
 #include "diff.h"
 #include "files.h"
 #include "stored.h"
+#include "stubs.h"
 #include "text.h"
 
 static RenderRun studentRun, referenceRun; /* 2.5 MB each: not for the stack */
 
-/* The libraries to play with: the student's, with the skeleton's file wherever theirs cannot be used. */
-static int studentLibraries(const Build *build, const char *skeletonDir, const char *referenceDir, char paths[][4200],
-                            const char **list, Text *notes)
+/* The part a student file belongs to: renderer.c is Part 2, the others Part 1. */
+static int partOfFile(int file)
+{
+    return file == FILE_RENDERER ? PART_2 : PART_1;
+}
+
+/*
+ * The libraries to play with: for the files of the parts compared, the
+ * student's, with the skeleton's wherever theirs cannot be used; for the
+ * others the reference's, so that only the parts compared can differ. A
+ * renderer.c still holding the skeleton's stubs draws nothing worth
+ * comparing, so with --part all the reference's draws in its place.
+ */
+static int studentLibraries(const Build *build, const CompareOptions *options, const char *skeletonDir,
+                            const char *referenceDir, const char *kitDir, char paths[][4200], const char **list,
+                            Text *notes)
 {
     int count = 0;
     for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
         const FileBuild *file = &build->files[f];
-        if (f == FILE_RENDERER && file->outcome == FILE_NOT_SUBMITTED) {
-            /* Part 1 students have not written a renderer yet: the reference's draws their rays. */
-            formatText(paths[count], sizeof paths[count], "%s/renderer.so", referenceDir);
-            textAppend(notes, "  renderer.c was not submitted: the reference's renderer draws your rays\n");
+        char base[32], submitted[4200], skeleton[4200];
+        formatText(base, sizeof base, "%.*s", (int)strlen(STUDENT_FILE_NAMES[f]) - 2, STUDENT_FILE_NAMES[f]);
+        formatText(submitted, sizeof submitted, "%s/%s", options->dir, STUDENT_FILE_NAMES[f]);
+        formatText(skeleton, sizeof skeleton, "%s/%s", kitDir, STUDENT_FILE_NAMES[f]);
+        int compared = (partOfFile(f) & options->parts) != 0;
+        int stubs = f == FILE_RENDERER && file->outcome == FILE_COMPILED && options->parts == PARTS_ALL &&
+                    !fileDiffersFromSkeleton(submitted, skeleton);
+        if (!compared || (f == FILE_RENDERER && file->outcome == FILE_NOT_SUBMITTED) || stubs) {
+            formatText(paths[count], sizeof paths[count], "%s/%s.so", referenceDir, base);
+            if (!compared && f == FILE_RENDERER)
+                textAppend(notes, "  renderer.c: the reference's draws your rays (--part 1 compares Part 1; "
+                                  "--part all draws them with your renderer.c)\n");
+            else if (!compared && f == 0)
+                textAppend(notes, "  linalg.c, player.c and raycaster.c: the reference's cast the rays (--part 2 "
+                                  "compares the renderer alone)\n");
+            else if (compared)
+                textPrintf(notes, "  renderer.c %s: the reference's renderer draws your rays\n",
+                           stubs ? "still holds the skeleton's stubs (Part 2 not started)" : "was not submitted");
         } else if (file->outcome == FILE_COMPILED || file->outcome == FILE_NOT_SUBMITTED) {
             formatText(paths[count], sizeof paths[count], "%s", file->libraryPath);
             if (file->outcome == FILE_NOT_SUBMITTED)
                 textPrintf(notes, "  %s was not submitted: the unedited skeleton's stands in\n", STUDENT_FILE_NAMES[f]);
         } else {
-            char base[32];
-            formatText(base, sizeof base, "%.*s", (int)strlen(STUDENT_FILE_NAMES[f]) - 2, STUDENT_FILE_NAMES[f]);
             formatText(paths[count], sizeof paths[count], "%s/%s.so", skeletonDir, base);
             textPrintf(notes, "  %s: %s; the unedited skeleton's stands in\n", STUDENT_FILE_NAMES[f], file->reason);
         }
@@ -65,7 +91,8 @@ int runComparison(const CompareOptions *options, const BuildOptions *buildOption
     char studentPaths[STUDENT_FILE_COUNT][4200], referencePaths[STUDENT_FILE_COUNT][4200];
     const char *studentList[STUDENT_FILE_COUNT], *referenceList[STUDENT_FILE_COUNT];
     Text notes = {0}, summary = {0};
-    int studentCount = studentLibraries(&build, skeletonDir, referenceDir, studentPaths, studentList, &notes);
+    int studentCount = studentLibraries(&build, options, skeletonDir, referenceDir, buildOptions->kitDir, studentPaths,
+                                        studentList, &notes);
     for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
         formatText(referencePaths[f], sizeof referencePaths[f], "%s/%.*s.so", referenceDir,
                    (int)strlen(STUDENT_FILE_NAMES[f]) - 2, STUDENT_FILE_NAMES[f]);
@@ -88,7 +115,8 @@ int runComparison(const CompareOptions *options, const BuildOptions *buildOption
         if (notes.data)
             textAppend(&summary, notes.data);
         Comparison comparison;
-        status = writeComparison(&studentRun, &referenceRun, options->outDir, &comparison, &summary, error, errorSize);
+        status = writeComparison(&studentRun, &referenceRun, options->outDir, 1, &comparison, &summary, error,
+                                 errorSize);
     }
     if (status == 0) {
         textPrintf(&summary, "Written to %s: student-scene.png reference-scene.png diff-scene.png (the band on top: "

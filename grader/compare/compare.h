@@ -13,6 +13,8 @@ typedef struct {
     const char *keys;         /* key script, or NULL */
     const char *mapPath;      /* map file, or NULL */
     const char *programDir;   /* where the grader's own files are */
+    int parts;                /* PART_1: the reference's renderer draws the student's rays; PART_2: the student's
+                                 renderer draws the reference's rays; both: the student's files throughout */
 } CompareOptions;
 
 /* Returns 0 when the comparison was written, 2 for a bad key script or map, -1 with a message otherwise. */

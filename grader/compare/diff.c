@@ -7,7 +7,9 @@
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include "373assignment.h"
 #include "diff.h"
 #include "files.h"
 #include "png.h"
@@ -61,8 +63,52 @@ static const char *const STEP_NAMES[STEP_KINDS] = {"findInitialVerticalRayStepVe
                                                    "findInitialHorizontalRayStepVector",
                                                    "findVerticalRayStepVector", "findHorizontalRayStepVector"};
 
+/* Takes a scene; finds the rows of column x that are wall, not the ceiling or floor renderProjectedScene painted. */
+static void wallSpan(const uint32_t *scene, int x, int *first, int *last)
+{
+    *first = WINDOW_HEIGHT, *last = -1;
+    for (int y = 0; y < WINDOW_HEIGHT; y++)
+        if (scene[y * WINDOW_WIDTH + x] != (y < WINDOW_HEIGHT / 2 ? CEILING_COLOR : FLOOR_COLOR)) {
+            *first = y < *first ? y : *first;
+            *last = y;
+        }
+}
+
+/*
+ * Where the rays agree and the scenes do not, tells the height functions from
+ * the drawing ones: walls of other heights, or the same walls in other
+ * pixels. A row at either end of a wall may go either way, so a difference
+ * of one row there is no culprit at all.
+ */
+static const char *sceneCulprit(const uint32_t *student, const uint32_t *reference, Text *why)
+{
+    int pixelColumn = -1, pixelRow = 0;
+    for (int x = 0; x < WINDOW_WIDTH; x++) {
+        int mineFirst, mineLast, theirFirst, theirLast;
+        wallSpan(student, x, &mineFirst, &mineLast);
+        wallSpan(reference, x, &theirFirst, &theirLast);
+        if (abs(mineFirst - theirFirst) > 1 || abs(mineLast - theirLast) > 1) {
+            textPrintf(why, "column %d's wall covers rows %d to %d; the reference's covers rows %d to %d", x,
+                       mineFirst, mineLast, theirFirst, theirLast);
+            return "the wall heights (Part 2, stage height): calculateWallColumnHeight or getUndistortedRayLength";
+        }
+        for (int y = theirFirst + 2; y < theirLast - 1 && pixelColumn < 0; y++)
+            if (student[y * WINDOW_WIDTH + x] != reference[y * WINDOW_WIDTH + x])
+                pixelColumn = x, pixelRow = y;
+    }
+    if (pixelColumn < 0) {
+        textAppend(why, "the scenes differ only in the first or last row of some walls, where either way is right");
+        return NULL;
+    }
+    textPrintf(why, "the walls are as tall as the reference's, but pixel (%d, %d) is 0x%08X; the reference's is "
+                    "0x%08X", pixelColumn, pixelRow, student[pixelRow * WINDOW_WIDTH + pixelColumn],
+               reference[pixelRow * WINDOW_WIDTH + pixelColumn]);
+    return "the wall columns' pixels (Part 2): drawTexturedWallColumn (stage textured) or "
+           "getTextureColumnNumberForRay (stage texcol); with textures off, drawUntexturedWallColumn";
+}
+
 /* Finds the first stage at which the student's run parts from the reference's. */
-static const char *findCulprit(const RenderRun *student, const RenderRun *reference, Text *why)
+static const char *findCulprit(const RenderRun *student, const RenderRun *reference, int withScene, Text *why)
 {
     const RenderState *s = &student->state, *r = &reference->state;
     if (!student->haveState)
@@ -119,8 +165,12 @@ static const char *findCulprit(const RenderRun *student, const RenderRun *refere
                        reference->hits[n].intersectionType == VERTICAL ? "VERTICAL" : "HORIZONTAL");
             return "raycast (stage 6)";
         }
-    if (!student->haveScene || memcmp(student->scene, reference->scene, sizeof student->scene) != 0)
-        return "the renderer (Part 2, renderer.c): the rays agree but the scene is drawn differently";
+    if (!withScene)
+        return NULL;
+    if (!student->haveScene)
+        return "the renderer (Part 2, renderer.c): the run stopped while drawing the scene";
+    if (memcmp(student->scene, reference->scene, sizeof student->scene) != 0)
+        return sceneCulprit(student->scene, reference->scene, why);
     return NULL;
 }
 
@@ -191,7 +241,7 @@ static int writeRayTable(const RenderRun *student, const RenderRun *reference, c
     return status;
 }
 
-int writeComparison(const RenderRun *student, const RenderRun *reference, const char *outDir,
+int writeComparison(const RenderRun *student, const RenderRun *reference, const char *outDir, int withScene,
                     Comparison *comparison, Text *summary, char *error, size_t errorSize)
 {
     static uint32_t diff[RENDER_PIXELS], blank[RENDER_PIXELS];
@@ -220,7 +270,9 @@ int writeComparison(const RenderRun *student, const RenderRun *reference, const 
     int status = writePicture(outDir, "reference-scene.png", reference->scene, error, errorSize);
     if (!status)
         status = writePicture(outDir, "student-scene.png", student->haveScene ? student->scene : blank, error, errorSize);
-    comparison->scenePixelsDiffering = makeDiff(student->scene, student->haveScene, reference->scene, diff);
+    /* A scene left out of the comparison is shown as the reference's alone, no pixel marked. */
+    comparison->scenePixelsDiffering = withScene ? makeDiff(student->scene, student->haveScene, reference->scene, diff)
+                                                 : makeDiff(reference->scene, 1, reference->scene, diff);
     markColumns(diff, agrees);
     if (!status)
         status = writePicture(outDir, "diff-scene.png", diff, error, errorSize);
@@ -250,15 +302,22 @@ int writeComparison(const RenderRun *student, const RenderRun *reference, const 
     if (comparison->typesDiffering)
         textPrintf(summary, "  %d rays hit the right point but report the other intersectionType\n",
                    comparison->typesDiffering);
-    textPrintf(summary, "  pixels that differ: %ld of %d in the scene, %ld in the map\n",
-               comparison->scenePixelsDiffering, RENDER_PIXELS, comparison->mapPixelsDiffering);
+    if (withScene)
+        textPrintf(summary, "  pixels that differ: %ld of %d in the scene, %ld in the map\n",
+                   comparison->scenePixelsDiffering, RENDER_PIXELS, comparison->mapPixelsDiffering);
+    else
+        textPrintf(summary, "  pixels that differ: %ld in the map; the scene was not compared (renderer.c still "
+                            "holds the skeleton's stubs: Part 2 not started)\n", comparison->mapPixelsDiffering);
     Text why = {0};
-    comparison->culprit = findCulprit(student, reference, &why);
+    comparison->culprit = findCulprit(student, reference, withScene, &why);
     if (comparison->culprit)
         textPrintf(summary, "  likely cause: %s%s%s\n", comparison->culprit, why.data ? "\n    " : "",
                    why.data ? why.data : "");
+    else if (why.data)
+        textPrintf(summary, "  your ray caster agrees with the reference (%s)\n", why.data);
     else
-        textAppend(summary, "  your ray caster agrees with the reference everywhere\n");
+        textPrintf(summary, "  your ray caster agrees with the reference everywhere%s\n",
+                   withScene ? "" : " it was compared");
     textFree(&why);
     return 0;
 }

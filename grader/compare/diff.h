@@ -22,9 +22,10 @@ typedef struct {
 /*
  * Writes into outDir: student-scene.png, reference-scene.png, diff-scene.png,
  * the same three for the map, and rays.csv; fills *comparison and appends a
- * summary to summary. Returns 0, or -1 with a message.
+ * summary to summary. With withScene FALSE the scenes are written but not
+ * compared (a renderer.c still the skeleton's stubs). Returns 0, or -1 with a message.
  */
-int writeComparison(const RenderRun *student, const RenderRun *reference, const char *outDir,
+int writeComparison(const RenderRun *student, const RenderRun *reference, const char *outDir, int withScene,
                     Comparison *comparison, Text *summary, char *error, size_t errorSize);
 
 #endif

@@ -32,3 +32,10 @@ const Check *findCheck(const CheckSet *set, const char *id)
             return &set->checks[i];
     return NULL;
 }
+
+void keepChecksOfParts(const CheckSet *from, int parts, CheckSet *into)
+{
+    for (int i = 0; i < from->count; i++)
+        if (stageInParts(STUDENT_FUNCTIONS[from->checks[i].function].stage, parts))
+            *addCheck(into) = from->checks[i];
+}

@@ -40,4 +40,8 @@ void initCheckSet(CheckSet *set, Arena *arena);
 Check *addCheck(CheckSet *set);
 const Check *findCheck(const CheckSet *set, const char *id);
 
+/* Fills `into` (initialised) with the checks of `from` whose stages are in the parts (PART_ flags);
+   the cases are shared, not copied. */
+void keepChecksOfParts(const CheckSet *from, int parts, CheckSet *into);
+
 #endif

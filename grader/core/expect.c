@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "expect.h"
+#include "pixels.h"
 #include "text.h"
 
 typedef struct {
@@ -30,6 +31,8 @@ static const AspectInfo ASPECTS[ASPECT_COUNT] = {
     [ASPECT_FAR_ALONG_RAY] = {"far-along-ray", 3, 0},
     [ASPECT_HIT] = {"hit", 2, 0},
     [ASPECT_HIT_TYPE] = {"hit-type", 1, 0},
+    [ASPECT_WALL_COLUMN] = {"wall-column", COLUMN_VALUES, 1},
+    [ASPECT_TEXTURED_COLUMN] = {"textured-column", COLUMN_VALUES, 1},
 };
 
 int aspectSize(Aspect aspect)
@@ -67,9 +70,10 @@ static void observeFarAlongRay(Vector3f got, Vector3f ray, double *values)
     values[2] = length > 0 ? log10(length) : -300;
 }
 
-void observe(Aspect aspect, const ProbeCase *input, const ProbeResult *result, const Ray *rays,
+void observe(Aspect aspect, const ProbeCase *input, const ProbeResult *result, const void *extra,
              double *values)
 {
+    const Ray *rays = extra;
     switch (aspect) {
     case ASPECT_VECTOR:
         values[0] = result->vec.x, values[1] = result->vec.y, values[2] = result->vec.z;
@@ -119,6 +123,9 @@ void observe(Aspect aspect, const ProbeCase *input, const ProbeResult *result, c
         break;
     case ASPECT_HIT_TYPE:
         values[0] = (double)(int)result->ray.intersectionType;
+        break;
+    case ASPECT_WALL_COLUMN: case ASPECT_TEXTURED_COLUMN:
+        observeColumn(input, extra, values);
         break;
     default:
         break;
@@ -188,6 +195,8 @@ void midpoints(const Interval *intervals, int count, double *values)
 
 int firstMisfit(Aspect aspect, const Interval *intervals, const double *values)
 {
+    if (aspect == ASPECT_WALL_COLUMN || aspect == ASPECT_TEXTURED_COLUMN)
+        return tellingColumnMisfit(intervals, values);
     int group = ASPECTS[aspect].groupSize;
     for (int i = 0; i < aspectSize(aspect); i++)
         if (!(values[i] >= intervals[i].low && values[i] <= intervals[i].high))
@@ -296,6 +305,9 @@ void describeValues(Aspect aspect, const double *values, int focus, char *out, s
     case ASPECT_HIT_TYPE:
         putHitType(&text, values[0]);
         break;
+    case ASPECT_WALL_COLUMN: case ASPECT_TEXTURED_COLUMN:
+        describeColumnValues(aspect == ASPECT_TEXTURED_COLUMN, values, focus, &text);
+        break;
     default:
         break;
     }
@@ -310,6 +322,14 @@ static int isFree(Interval interval)
 
 void describeExpected(Aspect aspect, const Interval *intervals, int focus, char *out, size_t size)
 {
+    if (aspect == ASPECT_WALL_COLUMN || aspect == ASPECT_TEXTURED_COLUMN) {
+        /* A range of palette indexes is a set of colours, which a midpoint would not describe. */
+        Text text = {0};
+        describeColumnExpected(aspect == ASPECT_TEXTURED_COLUMN, intervals, focus, &text);
+        formatText(out, size, "%s", text.data ? text.data : "");
+        textFree(&text);
+        return;
+    }
     int count = aspectSize(aspect);
     double values[2 * VIEWPLANE_LENGTH];
     midpoints(intervals, count, values);

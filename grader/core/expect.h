@@ -17,7 +17,7 @@
 #include "protocol.h"
 
 #define MAX_ACCEPTED 16
-#define MAX_MISTAKES 8
+#define MAX_MISTAKES 12
 
 typedef enum {
     ASPECT_VECTOR,          /* the returned vector's x, y, z */
@@ -35,6 +35,8 @@ typedef enum {
     ASPECT_FAR_ALONG_RAY,     /* 1 if finite; cosine to the ray; log10 of the length */
     ASPECT_HIT,               /* the returned ray's vec x, y */
     ASPECT_HIT_TYPE,          /* its intersectionType (0 HORIZONTAL, 1 VERTICAL) */
+    ASPECT_WALL_COLUMN,       /* a flat wall column drawn: pixels.h */
+    ASPECT_TEXTURED_COLUMN,   /* a textured one: the same values, the wall's read as texel rows */
     ASPECT_COUNT
 } Aspect;
 
@@ -59,8 +61,8 @@ int aspectSize(Aspect aspect);
 const char *aspectName(Aspect aspect);
 int aspectFromName(const char *name);
 
-/* Fills values (aspectSize numbers) from what a call returned. */
-void observe(Aspect aspect, const ProbeCase *input, const ProbeResult *result, const Ray *rays,
+/* Fills values (aspectSize numbers) from what a call returned, and what came after it (CaseOutcome's extra). */
+void observe(Aspect aspect, const ProbeCase *input, const ProbeResult *result, const void *extra,
              double *values);
 
 /* Returns TRUE when every value lies in its interval (NaN lies in none). */
@@ -88,7 +90,8 @@ void describeValues(Aspect aspect, const double *values, int focus, char *text, 
 void describeExpected(Aspect aspect, const Interval *intervals, int focus, char *text, size_t size);
 void midpoints(const Interval *intervals, int count, double *values);
 
-/* The first index where values leave the intervals, grouped as the aspect displays them. */
+/* The first index where values leave the intervals, grouped as the aspect displays them (for a drawn
+   column, the row that misses by the most: pixels.h). */
 int firstMisfit(Aspect aspect, const Interval *intervals, const double *values);
 
 #endif

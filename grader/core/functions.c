@@ -14,11 +14,17 @@ const Stage STAGES[STAGE_COUNT] = {
     {"rayinit", "Stage 4: ray directions", 2},
     {"steps", "Stage 5: step vectors", 2},
     {"raycast", "Stage 6: ray casting", 2},
+    {"height", "Part 2, stage 1: wall heights and the fisheye correction", 3},
+    {"untextured", "Part 2, stage 2: flat wall columns", 2},
+    {"textured", "Part 2, stage 3: textured wall columns", 3},
+    {"texcol", "Part 2, stage 4: texture columns", 2},
 };
 
 const StudentFunction STUDENT_FUNCTIONS[FUNCTION_COUNT] = {
 #define PART1_FUNCTION(id, name, file, stage, returns, parameters) \
-    {#name, FILE_##file, STAGE_##stage, #returns " " #name #parameters},
+    {#name, FILE_##file, STAGE_##stage, #returns " " #name #parameters, PART_1},
+#define PART2_FUNCTION(id, name, file, stage, returns, parameters) \
+    {#name, FILE_##file, STAGE_##stage, #returns " " #name #parameters, PART_2},
 #include "kit_api.def"
 };
 
@@ -59,6 +65,45 @@ int findStage(const char *id)
         if (strcmp(STAGES[i].id, id) == 0)
             return i;
     return -1;
+}
+
+int stagePart(int stage)
+{
+    for (int f = 0; f < FUNCTION_COUNT; f++)
+        if ((int)STUDENT_FUNCTIONS[f].stage == stage)
+            return STUDENT_FUNCTIONS[f].part;
+    return 0;
+}
+
+int stageInParts(int stage, int parts)
+{
+    return (stagePart(stage) & parts) != 0;
+}
+
+int parsePart(const char *text)
+{
+    return strcmp(text, "1") == 0 ? PART_1 : strcmp(text, "2") == 0 ? PART_2 : strcmp(text, "all") == 0 ? PARTS_ALL : -1;
+}
+
+void stageIdsOfParts(int parts, char *out, size_t size)
+{
+    size_t used = 0;
+    if (size)
+        out[0] = '\0';
+    for (int s = 0; s < STAGE_COUNT; s++) {
+        size_t length = strlen(STAGES[s].id);
+        if (!stageInParts(s, parts) || used + length + 2 > size)
+            continue;
+        if (used)
+            out[used++] = ' ';
+        memcpy(out + used, STAGES[s].id, length + 1);
+        used += length;
+    }
+}
+
+int isDrawingFunction(FunctionId function)
+{
+    return function == FN_UNTEXTURED_COLUMN || function == FN_TEXTURED_COLUMN;
 }
 
 /* The engine's own functions and every global of the student API. */

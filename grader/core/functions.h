@@ -7,12 +7,20 @@
 #ifndef GRADER_FUNCTIONS_H
 #define GRADER_FUNCTIONS_H
 
-/* The graded student functions, in kit_api.def's order. */
+#include <stddef.h>
+
+/* The graded student functions, in kit_api.def's order: Part 1's, then Part 2's. */
 typedef enum {
 #define PART1_FUNCTION(id, name, file, stage, returns, parameters) id,
+#define PART2_FUNCTION(id, name, file, stage, returns, parameters) id,
 #include "kit_api.def"
     FUNCTION_COUNT
 } FunctionId;
+
+/* The two parts of the assignment as flags, so that --part all is both. */
+#define PART_1 1
+#define PART_2 2
+#define PARTS_ALL (PART_1 | PART_2)
 
 typedef enum {
     STAGE_LINALG,
@@ -21,6 +29,10 @@ typedef enum {
     STAGE_RAYINIT,
     STAGE_STEPS,
     STAGE_RAYCAST,
+    STAGE_HEIGHT,      /* Part 2 from here on */
+    STAGE_UNTEXTURED,
+    STAGE_TEXTURED,
+    STAGE_TEXCOL,
     STAGE_COUNT
 } StageId;
 
@@ -31,6 +43,7 @@ typedef struct {
     StudentFileId file;      /* where the kit expects it */
     StageId stage;
     const char *signature;   /* as in the kit's header, for messages */
+    int part;                /* PART_1 or PART_2, from the kit_api.def macro that lists it */
 } StudentFunction;
 
 typedef struct {
@@ -48,6 +61,21 @@ int findStudentFunction(const char *name);
 
 /* Returns the stage with that id, or -1. */
 int findStage(const char *id);
+
+/* The part a stage belongs to (its functions'): PART_1 or PART_2. */
+int stagePart(int stage);
+
+/* TRUE when the stage is in one of the parts (PART_ flags). */
+int stageInParts(int stage, int parts);
+
+/* Takes "1", "2" or "all"; returns its PART_ flags, or -1. */
+int parsePart(const char *text);
+
+/* Writes the ids of the parts' stages, space-separated ("height untextured textured texcol"). */
+void stageIdsOfParts(int parts, char *out, size_t size);
+
+/* TRUE for the functions that draw into screenBuffer (their probes lend them a guarded screen). */
+int isDrawingFunction(FunctionId function);
 
 /*
  * The student functions a solution normally calls from this one (the handout's

@@ -16,6 +16,11 @@ const char *statusName(SubmissionStatus status)
     return names[status];
 }
 
+int stageGraded(const GradeResult *result, int stage)
+{
+    return stageInParts(stage, result->parts);
+}
+
 double roundMarks(double marks)
 {
     return round(marks * 100) / 100;
@@ -107,7 +112,7 @@ static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckRes
         const CaseOutcome *outcome = &outcomes[i];
         int accepted = 0;
         if (outcome->status == CASE_ANSWERED) {
-            observe(check->aspect, &test->input, &outcome->result, outcome->rays, values);
+            observe(check->aspect, &test->input, &outcome->result, outcome->extra, values);
             accepted = answerAccepted(&test->expect, check->aspect, values);
             for (int m = 0; !accepted && m < test->expect.mistakeCount; m++)
                 if (valuesFit(test->expect.mistakes[m].values, values, size))
@@ -131,7 +136,7 @@ static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckRes
     if (!hint && outcome->status != CASE_NOT_RUN)
         hint = check->hint;
     if (outcome->status == CASE_ANSWERED)
-        observe(check->aspect, &check->cases[shown].input, &outcome->result, outcome->rays, values);
+        observe(check->aspect, &check->cases[shown].input, &outcome->result, outcome->extra, values);
     result->hint = hint;
     result->message = describeFailure(check, &check->cases[shown], outcome, values, hint, arena);
     if (result->total > 1 && fits && fits < failures)
@@ -268,6 +273,7 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
     result->submission = dir;
     result->seed = seed;
     result->onlyStage = options->onlyStage;
+    result->parts = options->parts ? options->parts : PART_1;
     double start = monotonicSeconds();
     if (buildSubmission(dir, &options->build, &result->build, error, errorSize) != 0)
         return -1;
@@ -277,7 +283,7 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
     for (int s = 0; s < STAGE_COUNT; s++) {
         StageResult *stage = &result->stages[s];
         stage->checks = arenaAlloc(arena, sizeof(CheckResult) * (size_t)(set->count + 1));
-        for (int c = 0; c < set->count; c++)
+        for (int c = 0; c < set->count && stageGraded(result, s); c++)
             if ((int)STUDENT_FUNCTIONS[set->checks[c].function].stage == s)
                 stage->checks[stage->checkCount++].check = &set->checks[c];
     }
@@ -314,6 +320,8 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
     }
     for (int s = 0; s < STAGE_COUNT; s++) {
         StageResult *stage = &result->stages[s];
+        if (!stageGraded(result, s))
+            continue;
         applyDependencies(stage, arena);
         shareMarks(options->scheme, stage, options->scheme->stageMarks[s]);
         stage->passed = stage->checkCount > 0;

@@ -23,6 +23,7 @@ typedef struct {
     int isolated;              /* TRUE: each function runs against the reference's others (the grader) */
     const MarkScheme *scheme;
     int onlyStage;             /* -1 for all */
+    int parts;                 /* the parts graded (PART_ flags); 0 means PART_1 */
     double caseSeconds;
     double submissionSeconds;  /* wall time budget for running one submission's code */
 } GradeOptions;
@@ -62,6 +63,7 @@ typedef struct {
     RunSummary runs[FUNCTION_COUNT];
     SubmissionStatus status;
     int onlyStage;                   /* the one stage checked, or -1 */
+    int parts;                       /* the parts graded: only their stages are in the result */
     double buildSeconds, runSeconds, totalSeconds;
 } GradeResult;
 
@@ -72,6 +74,9 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
 void freeGradeResult(GradeResult *result);
 
 const char *statusName(SubmissionStatus status);
+
+/* TRUE when the stage is one the result grades (its part was asked for). */
+int stageGraded(const GradeResult *result, int stage);
 
 /* Rounds a mark to hundredths, as every report shows it. */
 double roundMarks(double marks);

@@ -171,8 +171,8 @@ static int runProbeFrom(Run *run, int first, char *error, size_t errorSize)
         markRest(run, first, -1, CASE_NOT_RUN, note);
         return -1;
     }
-    int withRays = run->function == FN_RAY_DIRECTIONS;
-    size_t payloadSize = sizeof(ProbeResult) + (withRays ? sizeof(Ray) * VIEWPLANE_LENGTH : 0);
+    size_t extraSize = resultExtraBytes(run->function);
+    size_t payloadSize = sizeof(ProbeResult) + extraSize;
     char *payload = malloc(payloadSize);
     int next = -1;
     for (int i = first; i < run->count; i++) {
@@ -185,9 +185,9 @@ static int runProbeFrom(Run *run, int first, char *error, size_t errorSize)
             CaseOutcome *case_ = &run->outcomes[i];
             case_->status = CASE_ANSWERED;
             memcpy(&case_->result, payload, sizeof(ProbeResult));
-            if (withRays) {
-                case_->rays = arenaAlloc(run->arena, sizeof(Ray) * VIEWPLANE_LENGTH);
-                memcpy(case_->rays, payload + sizeof(ProbeResult), sizeof(Ray) * VIEWPLANE_LENGTH);
+            if (extraSize) {
+                case_->extra = arenaAlloc(run->arena, extraSize);
+                memcpy(case_->extra, payload + sizeof(ProbeResult), extraSize);
             }
             continue;
         }

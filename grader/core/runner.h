@@ -24,7 +24,7 @@ typedef enum {
 typedef struct {
     CaseStatus status;
     ProbeResult result;
-    Ray *rays;          /* initializeRayDirections only */
+    void *extra;        /* what came after the result (resultExtraBytes): rays[], a column's pixels, or NULL */
     const char *note;   /* why it crashed or was not run */
 } CaseOutcome;
 

@@ -80,8 +80,9 @@ int readMarkScheme(const char *path, const CheckSet *set, MarkScheme *scheme, ch
         } else {
             int stage = findStage(name);
             if (stage < 0) {
-                formatText(error, errorSize, "%s:%d: there is no stage '%s' (stages: linalg setup rotation "
-                                             "rayinit steps raycast)", path, number, name);
+                char ids[200];
+                stageIdsOfParts(PARTS_ALL, ids, sizeof ids);
+                formatText(error, errorSize, "%s:%d: there is no stage '%s' (stages: %s)", path, number, name, ids);
                 failed = 1;
             } else {
                 scheme->stageMarks[stage] = value;

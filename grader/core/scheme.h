@@ -2,8 +2,9 @@
  * scheme.h - the mark scheme: what each stage is worth, and optionally the
  * relative weight of single checks within their stage.
  *
- * The default gives 10 marks: linalg 2, setup 1, rotation 1, rayinit 2,
- * steps 2, raycast 2. A scheme file holds lines of the form
+ * The default gives each part 10 marks: linalg 2, setup 1, rotation 1,
+ * rayinit 2, steps 2, raycast 2 (Part 1); height 3, untextured 2, textured 3,
+ * texcol 2 (Part 2). A scheme file holds lines of the form
  *     linalg = 3            a stage's marks
  *     check linalg.dot.ignores-z = 0.1   a check's weight within its stage
  * with '#' starting a comment. Unknown names are errors, so that a typo in a

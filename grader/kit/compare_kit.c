@@ -10,6 +10,7 @@
 #include "diff.h"
 #include "paths.h"
 #include "stored.h"
+#include "stubs.h"
 #include "text.h"
 
 static RenderRun studentRun, referenceRun;
@@ -22,7 +23,8 @@ int main(int argc, char **argv)
                 "usage: make compare\n\nPlays the kit's key scripts with your files and with the reference (stored in "
                 "the kit),\nand writes for each into compare/NAME/: both frames of both views, diff pictures\n"
                 "(magenta: pixels that differ; the band over the scene: red columns' rays differ) and\nrays.csv, "
-                "then says which stage's function most likely makes the difference.\n");
+                "then says which stage's function most likely makes the difference.\nThe 3D scene is compared "
+                "once renderer.c is no longer the skeleton's (Part 2 started).\n");
         return help ? 0 : 2;
     }
     char kit[1024], probe[1200], error[1024];
@@ -56,6 +58,11 @@ int main(int argc, char **argv)
         }
         libraries[count++] = build.files[f].libraryPath;
     }
+    /* The kit keeps the skeleton's renderer.c, to tell whether Part 2 has been started. */
+    char renderer[1300], skeletonRenderer[1300];
+    formatText(renderer, sizeof renderer, "%s/renderer.c", kit);
+    formatText(skeletonRenderer, sizeof skeletonRenderer, "%s/selfcheck/skeleton/renderer.c", kit);
+    int withScene = fileDiffersFromSkeleton(renderer, skeletonRenderer);
     int status = broken ? 1 : 0;
     for (int s = 0; s < STORED_SCRIPT_COUNT && status == 0; s++) {
         char stored[1300], out[1300];
@@ -66,7 +73,7 @@ int main(int argc, char **argv)
         Comparison comparison;
         if (readStoredRun(stored, &referenceRun, &keys, error, sizeof error) != 0 ||
             runRenderProbe(probe, libraries, count, keys, NULL, build.workDir, &studentRun, error, sizeof error) != 0 ||
-            writeComparison(&studentRun, &referenceRun, out, &comparison, &summary, error, sizeof error) != 0) {
+            writeComparison(&studentRun, &referenceRun, out, withScene, &comparison, &summary, error, sizeof error) != 0) {
             fprintf(stderr, "compare: %s\n", error);
             status = 1;
         } else {

@@ -13,9 +13,10 @@ COMPARE_OBJECTS := $(SELFCHECK_COMMON:%.c=%.o) build/tools/linkage.o $(SELFCHECK
 SELFCHECK_HEADERS := $(wildcard $(SELFCHECK_SRC)/*/*.h) $(wildcard *.h engine/*.h tools/*.h tools/*.def)
 SELFCHECK_PROGRAM := selfcheck/bin/check
 # The probe runs your code in the sandbox; it holds no solution, so your stages use your own earlier ones.
-PROBE_OBJECTS := $(SELFCHECK_SRC)/probe/probe.o $(SELFCHECK_SRC)/probe/channel.o $(SELFCHECK_SRC)/sandbox/seccomp.o \
-                 $(SELFCHECK_SRC)/core/functions.o \
-                 build/engine/globals.o build/engine/grid.o build/engine/linalg_given.o
+PROBE_OBJECTS := $(SELFCHECK_SRC)/probe/probe.o $(SELFCHECK_SRC)/probe/channel.o $(SELFCHECK_SRC)/probe/canvas.o \
+                 $(SELFCHECK_SRC)/sandbox/seccomp.o $(SELFCHECK_SRC)/core/functions.o \
+                 build/engine/globals.o build/engine/grid.o build/engine/linalg_given.o \
+                 build/engine/gfx.o build/engine/textures.o
 
 $(SELFCHECK_SRC)/%.o: $(SELFCHECK_SRC)/%.c $(SELFCHECK_HEADERS)
 	$(CC) $(CFLAGS) $(SELFCHECK_INCLUDES) -c $< -o $@

@@ -32,6 +32,41 @@ static int inputFields(ProbeCase *input, float **fields)
     return n; /* 18 + 2 + 27 = 47; the ray's type and repeat are written apart */
 }
 
+/* The drawing functions' case, on a line of its own: x top length color illumination textureCol split palette... */
+static void writeDrawCase(Text *out, const DrawCase *draw)
+{
+    textPrintf(out, "draw %d %a %a %u %a %d %d", (int)draw->x, (double)draw->top, (double)draw->length,
+               (unsigned)draw->color, (double)draw->illumination, (int)draw->textureCol, (int)draw->split);
+    for (int i = 0; i < CANVAS_PALETTE_SIZE; i++)
+        textPrintf(out, " %u", (unsigned)draw->palette[i]);
+    textAppend(out, "\n");
+}
+
+static int readDrawCase(char *text, DrawCase *draw)
+{
+    double numbers[7 + CANVAS_PALETTE_SIZE];
+    int n = 0;
+    for (char *token = strtok(text, " "); token; token = strtok(NULL, " "), n++) {
+        char *end;
+        double value = strtod(token, &end);
+        if (*end || n >= 7 + CANVAS_PALETTE_SIZE)
+            return -1;
+        numbers[n] = value;
+    }
+    if (n != 7 + CANVAS_PALETTE_SIZE)
+        return -1;
+    draw->x = (int32_t)numbers[0];
+    draw->top = (float)numbers[1];
+    draw->length = (float)numbers[2];
+    draw->color = (uint32_t)numbers[3];
+    draw->illumination = (float)numbers[4];
+    draw->textureCol = (int32_t)numbers[5];
+    draw->split = (int32_t)numbers[6];
+    for (int i = 0; i < CANVAS_PALETTE_SIZE; i++)
+        draw->palette[i] = (uint32_t)numbers[7 + i];
+    return 0;
+}
+
 static void writeIntervals(Text *out, const char *key, const Interval *intervals, int count)
 {
     textAppend(out, key);
@@ -42,6 +77,10 @@ static void writeIntervals(Text *out, const char *key, const Interval *intervals
             textAppend(out, " any");
         } else if (isinf(interval.high)) {
             textPrintf(out, " ge=%.17g", interval.low);
+        } else if (fabs(interval.low) > 1e6 || fabs(interval.high) > 1e6) {
+            /* Large ends (a pixel's code, a height that only needs to be finite) as they are: a midpoint
+               printed to ten digits would move them. */
+            textPrintf(out, " in=%.17g:%.17g", interval.low, interval.high);
         } else {
             double width = (interval.high - interval.low) / 2;
             if (width != half) {
@@ -76,6 +115,8 @@ void formatPublicVectors(const CheckSet *set, Text *out)
                 for (int k = 0; k < WORLD_GRID_COLUMNS; k++)
                     textPrintf(out, " %d", test.input.grid[r][k]);
             textAppend(out, "\n");
+            if (isDrawingFunction(check->function))
+                writeDrawCase(out, &test.input.draw);
             for (int a = 0; a < test.expect.accepted; a++)
                 writeIntervals(out, "answer", test.expect.answers[a], size);
             for (int m = 0; m < test.expect.mistakeCount; m++) {
@@ -140,6 +181,15 @@ static int readIntervals(Reader *reader, char *text, Interval *intervals, int co
             n++;
             continue;
         }
+        if (strncmp(token, "in=", 3) == 0) {
+            double low = strtod(token + 3, &end), high = *end == ':' ? strtod(end + 1, &end) : NAN;
+            if (*end || !(low <= high))
+                return refuse(reader, "'in=' takes LOW:HIGH");
+            if (n < count)
+                intervals[n].low = low, intervals[n].high = high;
+            n++;
+            continue;
+        }
         int isHalf = strncmp(token, "t=", 2) == 0, isFloor = strncmp(token, "ge=", 3) == 0;
         double value = strtod(token + (isHalf ? 2 : isFloor ? 3 : 0), &end);
         if (*end)
@@ -197,6 +247,8 @@ static int readCase(Reader *reader, const Check *check, TestCase *test)
             test->input.grid[n / WORLD_GRID_COLUMNS][n % WORLD_GRID_COLUMNS] = (short)atoi(token);
     if (n != WORLD_GRID_ROWS * WORLD_GRID_COLUMNS)
         return refuse(reader, "'grid' holds the wrong number of cells");
+    if (peekIs(reader, "draw") && readDrawCase(expectLine(reader, "draw"), &test->input.draw) != 0)
+        return refuse(reader, "'draw' holds the wrong values");
     while (peekIs(reader, "answer") || peekIs(reader, "mistake")) {
         int isAnswer = peekIs(reader, "answer");
         const char *hint = NULL;

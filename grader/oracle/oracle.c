@@ -275,3 +275,37 @@ int oracleCastCandidates(const Grid grid, Vec2 start, Vec2 ray, Hit *hits, int c
     }
     return answers.count;
 }
+
+double oracleWallHeight(double rayLength, double distFromViewplane)
+{
+    return WALL_SIZE * distFromViewplane / makeNonzero(rayLength);
+}
+
+double oracleUndistortedLength(Vec2 hit, Vec2 playerDir)
+{
+    return fabs(vec2Dot(hit, playerDir));
+}
+
+uint32_t oracleShade(uint32_t abgr, double illumination)
+{
+    double k = illumination > 0 ? (illumination < 1 ? illumination : 1) : 0;
+    uint32_t red = (uint32_t)floor((abgr & 0xFF) * k), green = (uint32_t)floor(((abgr >> 8) & 0xFF) * k);
+    uint32_t blue = (uint32_t)floor(((abgr >> 16) & 0xFF) * k);
+    return 0xFF000000u | blue << 16 | green << 8 | red;
+}
+
+double oracleTextureRow(double y, double top, double length)
+{
+    return (y - top) * TEXTURE_SIZE / length;
+}
+
+double oracleFaceOffset(Vec2 hitPoint, RayType type)
+{
+    double along = type == VERTICAL ? hitPoint.y : hitPoint.x;
+    return along - floor(along / WALL_SIZE) * WALL_SIZE;
+}
+
+int oracleColumnFlipped(Vec2 ray, RayType type)
+{
+    return type == VERTICAL ? ray.x < 0 : ray.y > 0;
+}

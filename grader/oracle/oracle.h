@@ -9,6 +9,7 @@
 #ifndef GRADER_ORACLE_H
 #define GRADER_ORACLE_H
 
+#include <stdint.h>
 #include "373assignment.h"
 #include "raycaster.h"
 
@@ -80,5 +81,23 @@ Vec2 hitVector(Vec2 start, Vec2 ray, Hit hit);
  * distinct (line kind, line, cell) hits there are, up to capacity.
  */
 int oracleCastCandidates(const Grid grid, Vec2 start, Vec2 ray, Hit *hits, int capacity);
+
+/* Part 2, stage height: WALL_SIZE * distFromViewplane / MAKE_NONZERO(rayLength), by similar triangles. */
+double oracleWallHeight(double rayLength, double distFromViewplane);
+/* The hit vector's length along playerDir: |hit . playerDir|. */
+double oracleUndistortedLength(Vec2 hit, Vec2 playerDir);
+
+/* shadeColor as 373gfx.h states it: R, G and B each times the illumination (clamped to 0..1), truncated;
+   alpha 0xFF. */
+uint32_t oracleShade(uint32_t abgr, double illumination);
+
+/* Part 2, stage textured: the texture row, unrounded, that screen row y shows: (y - top) * TEXTURE_SIZE / length. */
+double oracleTextureRow(double y, double top, double length);
+
+/* Part 2, stage texcol: how far along the face it hit the hit point lies, in [0, WALL_SIZE):
+   its y within the cell for a VERTICAL hit, its x for a HORIZONTAL one. */
+double oracleFaceOffset(Vec2 hitPoint, RayType type);
+/* TRUE where the column is counted from the other end: a VERTICAL ray pointing west, a HORIZONTAL one south. */
+int oracleColumnFlipped(Vec2 ray, RayType type);
 
 #endif

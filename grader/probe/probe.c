@@ -25,6 +25,7 @@
 #include "player.h"
 #include "protocol.h"
 #include "raycaster.h"
+#include "renderer.h"
 #include "seccomp.h"
 
 #define MAX_LIBRARIES 8
@@ -106,6 +107,8 @@ static void setState(const ProbeCase *input, FunctionId function)
             rays[n].intersectionType = (RayType)-1;
         }
     }
+    if (isDrawingFunction(function))
+        prepareCanvas(&input->draw);
 }
 
 static void collectState(const ProbeCase *input, ProbeResult *result)
@@ -127,6 +130,11 @@ typedef void (*MatrixAndVector)(Matrix3f *, Vector3f *);
 typedef void (*MatrixOnly)(Matrix3f *);
 typedef void (*NoArguments)(void);
 typedef Ray (*RayAndStartToRay)(Ray, Vector3f);
+typedef float (*ScalarToScalar)(float);
+typedef float (*RayToScalar)(Ray);
+typedef int (*RayAndStartToInt)(Ray, Vector3f);
+typedef void (*UntexturedColumn)(int, float, float, Uint32, float);
+typedef void (*TexturedColumn)(int, float, float, Uint32 *, int, float);
 
 /* Calls the function under test as the case says; fills the returned values in *result. */
 static void callFunction(FunctionId function, void *code, const ProbeCase *input, ProbeResult *result)
@@ -134,6 +142,7 @@ static void callFunction(FunctionId function, void *code, const ProbeCase *input
     Matrix3f matrix;
     memcpy(matrix, input->m, sizeof matrix);
     Vector3f vector = input->v2;
+    const DrawCase *draw = &input->draw;
     int repeat = input->repeat > 0 ? input->repeat : 1;
     switch (function) {
     case FN_SUBTRACT: case FN_PROJECTION: case FN_RECIPROCAL:
@@ -162,6 +171,22 @@ static void callFunction(FunctionId function, void *code, const ProbeCase *input
     case FN_RAYCAST:
         result->ray = ((RayAndStartToRay)code)(input->ray, input->v2);
         break;
+    case FN_WALL_HEIGHT:
+        result->scalar = ((ScalarToScalar)code)(input->s);
+        break;
+    case FN_UNDISTORTED_LENGTH:
+        result->scalar = ((RayToScalar)code)(input->ray);
+        break;
+    case FN_UNTEXTURED_COLUMN:
+        ((UntexturedColumn)code)(draw->x, draw->top, draw->length, draw->color, draw->illumination);
+        break;
+    case FN_TEXTURED_COLUMN:
+        ((TexturedColumn)code)(draw->x, draw->top, draw->length, canvasTexture(), draw->textureCol,
+                               draw->illumination);
+        break;
+    case FN_TEXTURE_COLUMN:
+        result->scalar = (float)((RayAndStartToInt)code)(input->ray, input->v2);
+        break;
     default:
         break;
     }
@@ -177,6 +202,9 @@ int main(int argc, char **argv)
         request.function >= FUNCTION_COUNT)
         sendFailure("the probe was started wrongly", "");
 
+    /* The drawing functions' screen, mapped while mapping is all the probe does. */
+    if (isDrawingFunction((FunctionId)request.function) && openCanvas() != 0)
+        sendFailure("cannot map the probe's screen: ", strerror(errno));
     void *handles[MAX_LIBRARIES] = {0};
     const char *loadError = loadLibraries(argc - 1, argv + 1, handles);
     /* Looking a name up can run code (an indirect function's resolver), so lock down first. */
@@ -203,9 +231,13 @@ int main(int argc, char **argv)
         /* The student's own prints, written now rather than lost at _exit. */
         fflush(NULL);
         collectState(&input, &result);
-        int withRays = function == FN_RAY_DIRECTIONS;
-        sendRecord(RECORD_RESULT, index, &result, sizeof result, withRays ? (const void *)rays : NULL,
-                   withRays ? (uint32_t)sizeof rays : 0);
+        ColumnPixels pixels;
+        const void *extra = function == FN_RAY_DIRECTIONS ? (const void *)rays : NULL;
+        if (isDrawingFunction(function)) {
+            readCanvas(&input.draw, &pixels);
+            extra = &pixels;
+        }
+        sendRecord(RECORD_RESULT, index, &result, sizeof result, extra, resultExtraBytes(function));
     }
     sendRecord(RECORD_DONE, 0, NULL, 0, NULL, 0);
     _exit(0);

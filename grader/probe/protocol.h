@@ -12,11 +12,13 @@
 #define GRADER_PROTOCOL_H
 
 #include <stdint.h>
+#include "canvas.h"
+#include "functions.h"
 #include "linalg.h"
 #include "raycaster.h"
 
 #define PROBE_MAGIC 0x52435052u /* "RCPR" */
-#define PROBE_VERSION 1u
+#define PROBE_VERSION 2u
 #define PROBE_RESULT_FD 3
 #define PROBE_MESSAGE_LIMIT 512
 
@@ -34,10 +36,11 @@ typedef struct {
     Matrix3f clockwiseRotation, counterClockwiseRotation;
     short grid[WORLD_GRID_ROWS][WORLD_GRID_COLUMNS];
     Vector3f v1, v2;     /* vector arguments (rayVec, rayStart for the ray functions) */
-    float s;             /* the scalar argument */
+    float s;             /* the scalar argument (calculateWallColumnHeight's rayLength) */
     Matrix3f m;          /* the matrix argument */
-    Ray ray;             /* raycast's ray */
+    Ray ray;             /* the ray of raycast, getUndistortedRayLength and getTextureColumnNumberForRay */
     int32_t repeat;      /* how many times to call (rotatePlayer's full turn); 0 means 1 */
+    DrawCase draw;       /* the drawing functions' arguments and canvas (canvas.h) */
 } ProbeCase;
 
 /* What one call left behind: the globals and arguments after it, and its return value. */
@@ -48,7 +51,7 @@ typedef struct {
     Vector3f v2;         /* matrixVectorMultiply's *v after the call */
     Matrix3f m;          /* the matrix argument after the call */
     Vector3f vec;        /* a returned vector */
-    float scalar;        /* a returned float */
+    float scalar;        /* a returned float (or int: getTextureColumnNumberForRay's column) */
     Ray ray;             /* raycast's returned ray */
     int32_t gridChanged; /* TRUE if WORLD_GRID differs from the case's grid after the call */
 } ProbeResult;
@@ -56,7 +59,7 @@ typedef struct {
 typedef enum {
     RECORD_READY = 1,     /* loaded; the function is there; the sandbox is on */
     RECORD_LOAD_FAILED,   /* payload: a message (text, not trusted) */
-    RECORD_RESULT,        /* payload: ProbeResult, then rays[] for initializeRayDirections */
+    RECORD_RESULT,        /* payload: ProbeResult, then resultExtraBytes() more */
     RECORD_DONE           /* every case answered */
 } RecordKind;
 
@@ -66,5 +69,14 @@ typedef struct {
     uint32_t caseIndex;   /* for RECORD_RESULT */
     uint32_t length;      /* bytes of payload that follow */
 } RecordHeader;
+
+/* The bytes a result carries after its ProbeResult: rays[] for initializeRayDirections, the column
+   (ColumnPixels) for the drawing functions, none for the others. */
+static inline uint32_t resultExtraBytes(FunctionId function)
+{
+    return function == FN_RAY_DIRECTIONS ? (uint32_t)(sizeof(Ray) * VIEWPLANE_LENGTH)
+         : isDrawingFunction(function)   ? (uint32_t)sizeof(ColumnPixels)
+                                         : 0;
+}
 
 #endif

@@ -15,9 +15,9 @@ int writeReportFolder(const GradeResult *result, const char *dir, char *error, s
         return -1;
     }
     char hint[4400];
-    formatText(hint, sizeof hint, "build/grade --compare %s --out compare-out, then open compare-out/diff-scene.png, "
+    formatText(hint, sizeof hint, "build/grade --compare %s%s --out compare-out, then open compare-out/diff-scene.png, "
                                   "compare-out/diff-map.png and compare-out/rays.csv",
-               result->submission);
+               result->submission, result->parts == PART_2 ? " --part 2" : result->parts == PARTS_ALL ? " --part all" : "");
     TextReportOptions plain = {0, 0, 0, hint};
     static const char *const names[] = {"report.txt", "result.json", "results.json", "marks.txt"};
     for (int i = 0; i < 4; i++) {

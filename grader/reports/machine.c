@@ -20,9 +20,11 @@ void writeJsonReport(const GradeResult *result, Text *out)
     textAppend(out, ", \"max_score\": ");
     jsonNumber(out, result->maxScore);
     textAppend(out, ",\n \"stages\": [");
-    for (int s = 0; s < STAGE_COUNT; s++) {
+    for (int s = 0, listed = 0; s < STAGE_COUNT; s++) {
         const StageResult *stage = &result->stages[s];
-        textAppend(out, s ? ",\n  {\"id\": " : "\n  {\"id\": ");
+        if (!stageGraded(result, s))
+            continue;
+        textAppend(out, listed++ ? ",\n  {\"id\": " : "\n  {\"id\": ");
         jsonString(out, STAGES[s].id);
         textAppend(out, ", \"title\": ");
         jsonString(out, STAGES[s].title);
@@ -140,7 +142,8 @@ void writeMarksRecord(const GradeResult *result, Text *out)
 {
     textPrintf(out, "status %s\n", statusName(result->status));
     for (int s = 0; s < STAGE_COUNT; s++)
-        textPrintf(out, "score %s %.2f %.2f\n", STAGES[s].id, result->stages[s].score, result->stages[s].maxScore);
+        if (stageGraded(result, s))
+            textPrintf(out, "score %s %.2f %.2f\n", STAGES[s].id, result->stages[s].score, result->stages[s].maxScore);
     textPrintf(out, "total %.2f %.2f\n", result->score, result->maxScore);
     for (int s = 0; s < STAGE_COUNT; s++)
         for (int c = 0; c < result->stages[s].checkCount; c++)

@@ -1,7 +1,8 @@
 #!/bin/sh
 # Grading benchmark: the median wall time of grading the correct solution end
-# to end (five runs), and where it goes; then a hostile submission's time.
-# Target: at most 0.5 s for the correct one, at most 10 s for a hostile one.
+# to end (five runs), and where it goes, for Part 1 and for both parts (the
+# reference's four files, --part all); then a hostile submission's time.
+# Target: at most 0.5 s for the correct one (either way), at most 10 s for a hostile one.
 cd "$(dirname "$0")/../.." || exit 1
 median() { sort -n | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
 runs=5
@@ -15,6 +16,19 @@ for part in compile link runs total; do
     value=$(sed -n "s/.* $part \([0-9.]*\) s.*/\1/p" "$log" | median)
     printf '  %-8s median %s\n' "$part" "$value"
 done
+# Both parts: the reference's four files, graded with --part all.
+full=build/bench-full-submission
+rm -rf "$full" && mkdir -p "$full" && cp reference/linalg.c reference/player.c reference/raycaster.c reference/renderer.c "$full/"
+log=build/bench-grader-all.log
+: >"$log"
+for i in $(seq $runs); do
+    build/grade --part all --timings --format json "$full" 2>>"$log" >/dev/null || exit 1
+done
+echo "grading all four files with --part all (20 stages' worth: Part 1 and Part 2), $runs runs (seconds):"
+for part in compile link runs total; do
+    value=$(sed -n "s/.* $part \([0-9.]*\) s.*/\1/p" "$log" | median)
+    printf '  %-8s median %s\n' "$part" "$value"
+done
 echo "hostile submissions (seconds, one run each):"
 for dir in tests/submissions/hostile-infinite-loop tests/submissions/hostile-ignore-signals \
            tests/submissions/hostile-output-flood tests/submissions/hostile-memory-hog; do
@@ -22,6 +36,12 @@ for dir in tests/submissions/hostile-infinite-loop tests/submissions/hostile-ign
     build/grade --format json "$dir" >/dev/null || exit 1
     end=$(date +%s.%N)
     printf '  %-40s %.2f\n' "$(basename "$dir")" "$(awk "BEGIN { print $end - $start }")"
+done
+for dir in tests/submissions-part2/hostile-textured-loops tests/submissions-part2/hostile-untextured-writes-off-screen; do
+    start=$(date +%s.%N)
+    build/grade --part 2 --format json "$dir" >/dev/null || exit 1
+    end=$(date +%s.%N)
+    printf '  %-40s %.2f (--part 2)\n' "$(basename "$dir")" "$(awk "BEGIN { print $end - $start }")"
 done
 echo "the student kit's self-check of the reference's files (seconds, median of 5; target well under 2):"
 kit=build/bench-kit

@@ -67,10 +67,10 @@ cp reference/linalg.c reference/player.c reference/raycaster.c reference/rendere
 start=$(date +%s.%N)
 (cd "$kit" && ./check --format json >"$work/check.json") || fail "./check --format json failed"
 end=$(date +%s.%N)
-python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["score"] == 10, d["score"]; assert [s["id"] for s in d["stages"]] == ["linalg","setup","rotation","rayinit","steps","raycast"]' "$work/check.json" ||
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["score"] == 20, d["score"]; assert [s["id"] for s in d["stages"]] == ["linalg","setup","rotation","rayinit","steps","raycast","height","untextured","textured","texcol"]' "$work/check.json" ||
     fail "the reference does not get full marks in the self-check"
 seconds=$(awk "BEGIN { print $end - $start }")
-ok "the reference's files get 10/10 in ./check --format json, in $seconds s"
+ok "the reference's four files get 20/20 in ./check --format json (Part 2 joins once renderer.c is started), in $seconds s"
 
 (cd "$kit" && ./check --stage nosuch >/dev/null 2>&1)
 [ $? -eq 2 ] || fail "./check --stage nosuch did not exit 2"

@@ -1,0 +1,75 @@
+/*
+ * textured.c - the checks of Part 2's stage textured: drawTexturedWallColumn
+ * stretches one column of a texture over the wall's rows, shaded, and
+ * changes nothing else (drawing.h for the rules). The texture is the test
+ * texture (canvas.h), whose every texel says which it is.
+ */
+#include <math.h>
+#include "drawing.h"
+
+typedef enum { SHAPE_MAGNIFIED, SHAPE_MINIFIED, SHAPE_TALL, SHAPE_EDGE } Shape;
+
+static void placeColumn(Random *random, TestCase *test, Shape shape, int i)
+{
+    int x = randomInt(random, 0, WINDOW_WIDTH - 1);
+    double length, shift = uniform(random, -0.5, 0.5);
+    switch (shape) {
+    case SHAPE_MINIFIED:
+        length = uniform(random, 4, TEXTURE_SIZE);
+        break;
+    case SHAPE_TALL:
+        length = pow(10, uniform(random, log10(WINDOW_HEIGHT + 2.0), log10(4000.0)));
+        break;
+    case SHAPE_EDGE:
+        x = i % 2 ? WINDOW_WIDTH - 1 : 0;
+        length = i < 2 ? uniform(random, WINDOW_HEIGHT + 10, 2500) : uniform(random, 40, 400);
+        break;
+    default:
+        length = uniform(random, TEXTURE_SIZE, WINDOW_HEIGHT - 10);
+        if (i % 3 == 2)
+            shift = uniform(random, -(length / 2 - 3), length / 2 - 3);
+        break;
+    }
+    startColumnCase(test, x, centredTop(length, shift), length);
+}
+
+static void addColumnCheck(Generator *g, const char *id, const char *name, Shape shape, int anyColumn,
+                           int randomIllumination, double weight, const char *dependsOn, int cases, int publicCases)
+{
+    Check *check = beginCheck(g, id, name, FN_TEXTURED_COLUMN, ASPECT_TEXTURED_COLUMN, weight, dependsOn,
+                              "row y of the wall shows shadeColor(texture[r * TEXTURE_SIZE + textureCol], illumination) "
+                              "with r = (y - wallYStart) * TEXTURE_SIZE / length, rows clipped to 0..WINDOW_HEIGHT-1 "
+                              "(a crash here is almost always a write outside screenBuffer, or a read outside the "
+                              "texture: keep r within 0..TEXTURE_SIZE-1)",
+                              cases, publicCases);
+    for (int i = 0; i < check->caseCount; i++) {
+        TestCase *test = &check->cases[i];
+        placeColumn(&g->random, test, shape, i);
+        int textureCol = randomInt(&g->random, 1, TEXTURE_SIZE - 2);
+        if (anyColumn && i < 2)
+            textureCol = i == 0 ? 0 : TEXTURE_SIZE - 1;
+        double illumination = i % 2 ? 1.0 : 0.5;
+        pickTextureColumn(&g->random, &test->input.draw, textureCol, illumination, randomIllumination);
+        finishColumnCase(g->set->arena, test, 1);
+    }
+}
+
+void addTexturedChecks(Generator *g)
+{
+    addColumnCheck(g, "textured.magnified",
+                   "drawTexturedWallColumn stretches the texture column over a wall taller than the texture",
+                   SHAPE_MAGNIFIED, 0, 0, 2, NULL, 10, 3);
+    addColumnCheck(g, "textured.minified",
+                   "drawTexturedWallColumn shrinks the texture column onto a wall shorter than the texture",
+                   SHAPE_MINIFIED, 0, 0, 1, "textured.magnified", 8, 2);
+    addColumnCheck(g, "textured.tall", "drawTexturedWallColumn clips a wall taller than the screen", SHAPE_TALL, 0,
+                   0, 1, NULL, 6, 2);
+    addColumnCheck(g, "textured.columns", "drawTexturedWallColumn shows texture column textureCol, edges included",
+                   SHAPE_MAGNIFIED, 1, 0, 1, NULL, 6, 2);
+    addColumnCheck(g, "textured.illumination",
+                   "drawTexturedWallColumn shades every texel by any illumination (shadeColor)", SHAPE_MAGNIFIED, 0, 1,
+                   1, NULL, 6, 2);
+    addColumnCheck(g, "textured.screen-edges",
+                   "drawTexturedWallColumn stays in its column at the screen's left and right edges", SHAPE_EDGE, 0,
+                   0, 1, NULL, 4, 2);
+}

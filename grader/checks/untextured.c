@@ -1,0 +1,72 @@
+/*
+ * untextured.c - the checks of Part 2's stage untextured:
+ * drawUntexturedWallColumn paints the wall's rows of one screen column in
+ * its colour shaded, and nothing else (drawing.h for the rules).
+ */
+#include <math.h>
+#include "drawing.h"
+
+typedef enum { SHAPE_CENTRED, SHAPE_TALL, SHAPE_SHORT, SHAPE_EDGE } Shape;
+
+/* A wall of the given shape at a random column (or a screen edge), as renderProjectedScene draws them. */
+static void placeColumn(Random *random, TestCase *test, Shape shape, int i)
+{
+    int x = randomInt(random, 0, WINDOW_WIDTH - 1);
+    double length, shift = 0;
+    switch (shape) {
+    case SHAPE_TALL:
+        length = pow(10, uniform(random, log10(WINDOW_HEIGHT + 2.0), log10(4000.0)));
+        shift = uniform(random, -0.5, 0.5);
+        break;
+    case SHAPE_SHORT:
+        length = i == 0 ? uniform(random, 0.3, 0.9) : uniform(random, 1.5, 40);
+        shift = uniform(random, -0.5, 0.5);
+        break;
+    case SHAPE_EDGE:
+        x = i % 2 ? WINDOW_WIDTH - 1 : 0;
+        length = i < 2 ? uniform(random, WINDOW_HEIGHT + 10, 2500) : uniform(random, 40, 400);
+        break;
+    default:
+        length = uniform(random, 40, WINDOW_HEIGHT - 10);
+        /* Not always on the horizon, but always across it, where the ceiling and the floor meet. */
+        shift = i % 3 == 2 ? uniform(random, -(length / 2 - 3), length / 2 - 3) : uniform(random, -0.5, 0.5);
+        break;
+    }
+    startColumnCase(test, x, centredTop(length, shift), length);
+}
+
+static void addColumnCheck(Generator *g, const char *id, const char *name, Shape shape, int randomIllumination,
+                           double weight, const char *dependsOn, int cases, int publicCases)
+{
+    Check *check = beginCheck(g, id, name, FN_UNTEXTURED_COLUMN, ASPECT_WALL_COLUMN, weight, dependsOn,
+                              "column x becomes shadeColor(abgrColor, illumination) in rows wallYStart to "
+                              "wallYStart + length, clipped to 0..WINDOW_HEIGHT-1, and nothing else changes (a crash "
+                              "here is almost always a write outside screenBuffer)",
+                              cases, publicCases);
+    for (int i = 0; i < check->caseCount; i++) {
+        TestCase *test = &check->cases[i];
+        placeColumn(&g->random, test, shape, i);
+        /* The two lights renderProjectedScene uses, or any. */
+        double illumination = i % 2 ? 1.0 : 0.5;
+        if (randomIllumination && i < 2)
+            illumination = i == 0 ? 0.0 : 1.0;
+        pickFlatColour(&g->random, &test->input.draw, illumination, randomIllumination && i >= 2);
+        finishColumnCase(g->set->arena, test, 0);
+    }
+}
+
+void addUntexturedChecks(Generator *g)
+{
+    addColumnCheck(g, "untextured.wall", "drawUntexturedWallColumn paints the wall's rows of column x, shaded",
+                   SHAPE_CENTRED, 0, 2, NULL, 10, 3);
+    addColumnCheck(g, "untextured.tall", "drawUntexturedWallColumn clips a wall taller than the screen",
+                   SHAPE_TALL, 0, 1, NULL, 6, 2);
+    addColumnCheck(g, "untextured.short", "drawUntexturedWallColumn draws short walls, down to under a pixel",
+                   SHAPE_SHORT, 0, 1, "untextured.wall", 8, 2);
+    addColumnCheck(g, "untextured.illumination",
+                   "drawUntexturedWallColumn shades the colour by any illumination (shadeColor)", SHAPE_CENTRED, 1, 1,
+                   NULL, 8, 2);
+    addColumnCheck(g, "untextured.screen-edges",
+                   "drawUntexturedWallColumn stays in its column at the screen's left and right edges", SHAPE_EDGE, 0,
+                   1, NULL, 4, 2);
+}
