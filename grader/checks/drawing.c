@@ -37,8 +37,9 @@ void startColumnCase(TestCase *test, int x, double top, double length)
     draw->x = x;
     draw->top = (float)top;
     draw->length = (float)length;
-    /* Rows near the top are the ceiling's, from the first row that may not be: see pixels.h. */
-    double split = floor(draw->top) + 2;
+    /* The ceiling's colour down to the last row near the top, which may go either way, so that such a
+       row left alone shows what is right there; the floor's from the row after it. */
+    double split = floor(draw->top + END_ROW_SLACK) + 1;
     draw->split = split < 0 ? 0 : split > WINDOW_HEIGHT ? WINDOW_HEIGHT : (int32_t)split;
 }
 

@@ -85,7 +85,8 @@ for part, stages in (("2", part2), ("all", part1 + part2)):
         assert wanted and status == wanted[0], (part, name, status, wanted)
         total = float(row[-2])
         assert abs(sum(float(v) for v in row[1:-2]) - total) < 0.02, (part, row)
-    assert len(rows) - 1 == len(os.listdir(samples)), (part, len(rows))
+    folders = [f for f in os.listdir(samples) if os.path.isdir(os.path.join(samples, f))]
+    assert len(rows) - 1 == len(folders), (part, len(rows), len(folders))
 PY
 ok "--batch --part 2 and --part all: marks.csv's header is SPEC's, each sample has the status its EXPECT names"
 mkdir -p "$work/pair"
