@@ -1,8 +1,8 @@
 /*
  * main.c - build/grade, the instructor's grader.
  *
- *   grade [--format F] [--stage ID] [--seed N | --seed-file FILE] [--scheme FILE] [--show-output] DIR
- *   grade --batch DIR --out OUT [-j N] [--force] [--shard K/N] [--seed N] [--scheme FILE]
+ *   grade [--part 1|2|all] [--format F] [--stage ID] [--seed N | --seed-file FILE] [--scheme FILE] [--show-output] DIR
+ *   grade --batch DIR --out OUT [--part 1|2|all] [-j N] [--force] [--shard K/N] [--seed N] [--scheme FILE]
  *   grade --merge OUT1 OUT2 ... --out OUT
  *   grade --compare DIR --out OUT [--keys KEYS] [--map FILE]
  *   grade --similarity DIR... --out OUT [--similarity-threshold X]
@@ -29,20 +29,20 @@
 #define DEFAULT_SEED 373u
 #define PUBLIC_SEED 2015u
 
-#define USAGE "usage: grade [--format text|json|gradescope|prairielearn] [--stage ID] [--seed N]\n" \
-              "             [--scheme FILE] [--show-output] DIR\n" \
-              "       grade --batch DIR --out OUT [-j N] [--force] [--shard K/N] [--seed N] [--scheme FILE]\n" \
-              "                     [--frames] [--similarity [--similarity-threshold X]]\n" \
+#define USAGE "usage: grade [--part 1|2|all] [--format text|json|gradescope|prairielearn] [--stage ID]\n" \
+              "             [--seed N] [--scheme FILE] [--show-output] DIR\n" \
+              "       grade --batch DIR --out OUT [--part 1|2|all] [-j N] [--force] [--shard K/N] [--seed N]\n" \
+              "                     [--scheme FILE] [--frames] [--similarity [--similarity-threshold X]]\n" \
               "       grade --merge OUT1 OUT2 ... --out OUT\n" \
-              "       grade --compare DIR --out OUT [--keys KEYS] [--map FILE]\n" \
+              "       grade --compare DIR --out OUT [--part 1|2|all] [--keys KEYS] [--map FILE]\n" \
               "       grade --similarity DIR... --out OUT [--similarity-threshold X]\n" \
-              "       grade --list-checks | --help\n"
+              "       grade --list-checks [--part 1|2|all] | --help\n"
 
 static const char HELP[] =
     "grade - marks ray caster submissions, stage by stage.\n\n" USAGE
     "\n"
-    "DIR holds a student's linalg.c, player.c and raycaster.c (any of them; a missing\n"
-    "file counts as the unedited skeleton's), at its top, in a folder inside it, or in\n"
+    "DIR holds a student's linalg.c, player.c, raycaster.c and renderer.c (any of them;\n"
+    "a missing file counts as the unedited skeleton's), at its top, in a folder inside it, or in\n"
     "an archive in it; DIR may be an archive (.zip, .tar.gz, .tgz, .tar) itself. Each\n"
     "file is compiled on its own in a sandbox; each stage is checked against the\n"
     "reference's versions of everything else, in a time budget of its own, so a bug\n"
@@ -50,14 +50,19 @@ static const char HELP[] =
     "submission and seed always give the same marks.\n"
     "\n"
     "Options:\n"
+    "  --part P         which part to grade: 1 (the default: linalg setup rotation rayinit\n"
+    "                   steps raycast), 2 (renderer.c: height untextured textured texcol)\n"
+    "                   or all (both, Part 1's stages first); --batch, --compare, --stage,\n"
+    "                   --scheme and --list-checks follow it\n"
     "  --format F       text (default: a report to act on), json (one object, as the\n"
     "                   kit's SPEC says), gradescope or prairielearn (their results.json,\n"
     "                   which students read: hidden cases' inputs and answers left out)\n"
-    "  --stage ID       check one stage only: linalg setup rotation rayinit steps raycast\n"
+    "  --stage ID       check one stage only (of the part; a Part 2 stage alone implies --part 2)\n"
     "  --seed N         the seed of the hidden cases (default 373); use your own\n"
     "  --seed-file FILE the seed, from a file of its own (spaces, CRLF, a BOM are fine)\n"
     "  --scheme FILE    stage marks and check weights (see --list-checks; the default\n"
-    "                   is linalg 2, setup 1, rotation 1, rayinit 2, steps 2, raycast 2)\n"
+    "                   is linalg 2, setup 1, rotation 1, rayinit 2, steps 2, raycast 2 for\n"
+    "                   Part 1, and height 3, untextured 2, textured 3, texcol 2 for Part 2)\n"
     "  --reveal-hidden  let the platforms' formats show the hidden cases to students too\n"
     "  --public-cases   grade on the student kit's public cases instead of hidden ones\n"
     "  --show-output    show (escaped) what the student's code printed\n"
@@ -89,7 +94,9 @@ static const char HELP[] =
     "  --merge OUT...   join the shards' output folders into --out OUT's marks.csv and\n"
     "                   summary.txt, as one batch would have written them\n"
     "  --compare DIR    render the student's build and the reference with the same key\n"
-    "                   script, write both frames, a diff and rays.csv into --out OUT\n"
+    "                   script, write both frames, a diff and rays.csv into --out OUT;\n"
+    "                   --part 1 draws the student's rays with the reference's renderer,\n"
+    "                   2 the reference's rays with the student's, all the student's own\n"
     "  --list-checks    every check's id, stage and weight, for mark schemes\n"
     "  --timings        also print where the time went (compile, link, runs, each stage)\n"
     "                   on stderr\n"
@@ -102,6 +109,7 @@ typedef enum { FORMAT_TEXT, FORMAT_JSON, FORMAT_GRADESCOPE, FORMAT_PRAIRIELEARN 
 typedef struct {
     Format format;
     int stage;
+    int parts, partGiven;
     unsigned long long seed;
     const char *schemePath;
     int showOutput;
@@ -179,6 +187,7 @@ static int parseOptions(int argc, char **argv, Options *options)
     memset(options, 0, sizeof *options);
     options->mergeDirs = argc > 1 ? calloc((size_t)argc, sizeof *options->mergeDirs) : noDirs;
     options->stage = -1;
+    options->parts = PART_1;
     options->seed = DEFAULT_SEED;
     options->similarityThreshold = SIMILARITY_THRESHOLD;
     options->dirs = calloc((size_t)argc + 1, sizeof *options->dirs);
@@ -234,7 +243,7 @@ static int parseOptions(int argc, char **argv, Options *options)
             options->dirs[options->dirCount++] = arg;
             continue;
         }
-        static const char *const valued[] = {"--format", "--stage", "--seed", "--scheme", "--batch", "--out", "-j",
+        static const char *const valued[] = {"--format", "--stage", "--part", "--seed", "--scheme", "--batch", "--out", "-j",
                                              "--compare", "--keys", "--map", "--write-public-vectors",
                                              "--report-dir", "--write-compare-fixtures", "--seed-file", "--shard",
                                              "--similarity-threshold"};
@@ -251,8 +260,17 @@ static int parseOptions(int argc, char **argv, Options *options)
             if (parseFormat(value, &options->format) != 0)
                 return usage("--format takes text, json, gradescope or prairielearn, not ", value);
         } else if (strcmp(arg, "--stage") == 0) {
-            if ((options->stage = findStage(value)) < 0)
-                return usage("--stage takes linalg, setup, rotation, rayinit, steps or raycast, not ", value);
+            if ((options->stage = findStage(value)) < 0) {
+                char ids[200];
+                stageIdsOfParts(PARTS_ALL, ids, sizeof ids);
+                fprintf(stderr, "grade: --stage takes one of %s, not %s\n%sTry 'grade --help' for more.\n", ids, value,
+                        USAGE);
+                return 2;
+            }
+        } else if (strcmp(arg, "--part") == 0) {
+            if ((options->parts = parsePart(value)) < 0)
+                return usage("--part takes 1, 2 or all, not ", value);
+            options->partGiven = 1;
         } else if (strcmp(arg, "--seed") == 0) {
             if (parseWhole(value, &options->seed) != 0)
                 return usage("--seed takes a whole number, not ", value);
@@ -336,6 +354,10 @@ static int parseOptions(int argc, char **argv, Options *options)
     if (options->seedFile && readSeedFile(options->seedFile, &options->seed) != 0)
         return 2;
     /* A submission or a class may come as an archive; shards' outputs are folders. */
+    if (options->stage >= 0 && !options->partGiven)
+        options->parts = stagePart(options->stage);
+    if (options->stage >= 0 && !stageInParts(options->stage, options->parts))
+        return usage("--stage names a stage of the other part: ", STAGES[options->stage].id);
     const char *dir = options->dir ? options->dir : options->batchDir ? options->batchDir : options->compareDir;
     struct stat status;
     int archive = dir && stat(dir, &status) == 0 && S_ISREG(status.st_mode) && isArchiveName(dir);
@@ -370,9 +392,9 @@ static int writeResult(const GradeResult *result, const Options *options)
     Text out = {0};
     TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), options->showOutput, 0, NULL};
     char hint[2400];
-    formatText(hint, sizeof hint, "build/grade --compare %s --out compare-out, then open compare-out/diff-scene.png, "
+    formatText(hint, sizeof hint, "build/grade --compare %s%s --out compare-out, then open compare-out/diff-scene.png, "
                                   "compare-out/diff-map.png and compare-out/rays.csv",
-               options->dir);
+               options->dir, options->parts == PART_2 ? " --part 2" : options->parts == PARTS_ALL ? " --part all" : "");
     text.compareHint = hint;
     switch (options->format) {
     case FORMAT_TEXT: writeTextReport(result, &text, &out); break;
@@ -447,14 +469,19 @@ int main(int argc, char **argv)
         return 1;
     }
 
+    /* Every check of both parts; a scheme may name any of them, and the part asked for is graded. */
     Arena arena = {0};
-    CheckSet set;
+    CheckSet all, set;
+    initCheckSet(&all, &arena);
     initCheckSet(&set, &arena);
     /* The kit's public cases, for its vectors file or when asked for; else the instructor's hidden ones. */
     int publicCases = options.vectorsPath != NULL || options.publicCases;
     if (options.publicCases)
         options.seed = PUBLIC_SEED;
-    generateChecks(&set, publicCases ? PUBLIC_SEED : options.seed, publicCases);
+    generateChecks(&all, publicCases ? PUBLIC_SEED : options.seed, publicCases);
+    if (options.vectorsPath)
+        options.parts = PARTS_ALL;
+    keepChecksOfParts(&all, options.parts, &set);
     if (options.listChecks) {
         listChecks(&set);
         arenaFree(&arena);
@@ -463,7 +490,7 @@ int main(int argc, char **argv)
     MarkScheme scheme;
     defaultMarkScheme(&scheme);
     char error[1024];
-    if (options.schemePath && readMarkScheme(options.schemePath, &set, &scheme, error, sizeof error) != 0) {
+    if (options.schemePath && readMarkScheme(options.schemePath, &all, &scheme, error, sizeof error) != 0) {
         fprintf(stderr, "grade: %s\n", error);
         return 2;
     }
@@ -477,6 +504,8 @@ int main(int argc, char **argv)
     grade.isolated = 1;
     grade.scheme = &scheme;
     grade.onlyStage = options.stage;
+    grade.parts = options.parts;
+    grade.build.withRenderer = (options.parts & PART_2) != 0;
 
     int status = 0;
     char scratch[1200] = "";
@@ -504,7 +533,8 @@ int main(int argc, char **argv)
         } else {
             if (located.note[0])
                 fprintf(stderr, "grade: %s: %s\n", options.compareDir, located.note);
-            CompareOptions compare = {located.dir, options.outDir, options.keys, options.mapPath, here};
+            CompareOptions compare = {located.dir, options.outDir, options.keys, options.mapPath, here,
+                                      options.parts};
             status = runComparison(&compare, &grade.build, error, sizeof error);
         }
     } else {

@@ -404,26 +404,34 @@ static void csvField(Text *out, const char *value)
     textAppendCsvField(out, value);
 }
 
+/* TRUE for the stages of the parts being graded (--part), the columns of marks.csv. */
+static int stageInBatch(const Batch *batch, int stage)
+{
+    return stageInParts(stage, batch->grade->parts ? batch->grade->parts : PART_1);
+}
+
 static int writeMarksTable(Batch *batch, char *error, size_t errorSize)
 {
     Text csv = {0};
     textAppend(&csv, "submission");
     for (int s = 0; s < STAGE_COUNT; s++)
-        textPrintf(&csv, ",%s", STAGES[s].id);
+        if (stageInBatch(batch, s))
+            textPrintf(&csv, ",%s", STAGES[s].id);
     /* SPEC fixes the columns up to total; who the student is comes after the status. */
     textAppend(&csv, ",total,status,student_id,student_name\n");
     for (int i = 0; i < batch->count; i++) {
         Entry *entry = &batch->entries[i];
         csvField(&csv, entry->name);
-        if (entry->haveMarks) {
-            for (int s = 0; s < STAGE_COUNT; s++)
+        for (int s = 0; s < STAGE_COUNT; s++) {
+            if (stageInBatch(batch, s) && entry->haveMarks)
                 textPrintf(&csv, ",%.2f", entry->scores[s]);
-            textPrintf(&csv, ",%.2f,%s,", entry->total, entry->status);
-        } else {
-            for (int s = 0; s <= STAGE_COUNT; s++)
+            else if (stageInBatch(batch, s))
                 textAppend(&csv, ",");
-            textAppend(&csv, ",grader-error,");
         }
+        if (entry->haveMarks)
+            textPrintf(&csv, ",%.2f,%s,", entry->total, entry->status);
+        else
+            textAppend(&csv, ",,grader-error,");
         csvField(&csv, entry->studentId);
         textAppend(&csv, ",");
         csvField(&csv, entry->studentName);
@@ -531,6 +539,7 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     ClassMember *members = classMembers(&batch);
     ClassSummary numbers;
     summarizeClass(members, members ? batch.count : 0, options->dir, options->seed, batch.upToDate, &numbers);
+    numbers.parts = grade->parts ? grade->parts : PART_1;
     writeSummaryText(&numbers, &summary);
     char path[4200];
     formatText(path, sizeof path, "%s/summary.txt", options->outDir);

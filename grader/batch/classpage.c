@@ -44,6 +44,8 @@ static void writeStages(Text *out, const ClassSummary *summary)
     textAppend(out, "<h2>Stages</h2>\n<table id=\"stages\">\n<tr><th>stage</th><th></th><th class=\"number\">mean</th>"
                     "<th class=\"number\">of</th><th class=\"number\">full marks</th></tr>\n");
     for (int s = 0; s < STAGE_COUNT; s++) {
+        if (!stageInParts(s, summary->parts))
+            continue;
         textPrintf(out, "<tr><td>%s</td><td>", STAGES[s].id);
         htmlText(out, STAGES[s].title);
         textPrintf(out, "</td><td class=\"number\">%.2f</td><td class=\"number\">%.2f</td>"
@@ -180,7 +182,8 @@ static void writeStudents(Text *out, const ClassSummary *summary, int withFrames
 {
     textAppend(out, "<h2>Submissions</h2>\n<table id=\"students\">\n<tr><th>submission</th>");
     for (int s = 0; s < STAGE_COUNT; s++)
-        textPrintf(out, "<th class=\"number\">%s</th>", STAGES[s].id);
+        if (stageInParts(s, summary->parts))
+            textPrintf(out, "<th class=\"number\">%s</th>", STAGES[s].id);
     textAppend(out, "<th class=\"number\">total</th><th>status</th><th>student id</th><th>student name</th>"
                     "<th>reports</th>");
     textAppend(out, withFrames ? "<th>their frame and the reference's</th></tr>\n" : "</tr>\n");
@@ -190,11 +193,14 @@ static void writeStudents(Text *out, const ClassSummary *summary, int withFrames
         textAppend(out, "<tr><td>");
         htmlText(out, member->name);
         textAppend(out, "</td>");
-        for (int s = 0; s < STAGE_COUNT; s++)
+        for (int s = 0; s < STAGE_COUNT; s++) {
+            if (!stageInParts(s, summary->parts))
+                continue;
             if (member->haveMarks)
                 textPrintf(out, "<td class=\"number\">%.2f</td>", member->scores[s]);
             else
                 textAppend(out, "<td></td>");
+        }
         if (member->haveMarks) {
             textPrintf(out, "<td class=\"number\">%.2f</td><td>", member->total);
             htmlText(out, member->status);

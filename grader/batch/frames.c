@@ -63,7 +63,8 @@ static void renderInChild(const ClassMember *member, const BuildOptions *build, 
     unlink(stale);
     formatText(stale, sizeof stale, "%s/%s", dir, FRAMES_ERROR_FILE);
     unlink(stale);
-    CompareOptions compare = {member->source, dir, NULL, NULL, programDir};
+    /* The frame of the student's rays, drawn by the reference's renderer (Part 1's view). */
+    CompareOptions compare = {member->source, dir, NULL, NULL, programDir, PART_1};
     int status = runComparison(&compare, build, error, sizeof error);
     if (status != 0) {
         char note[1100];

@@ -165,8 +165,9 @@ void writeSummaryText(const ClassSummary *summary, Text *out)
     textAppend(out, "\n\n");
     textPrintf(out, "%-10s  %9s  %6s  %15s\n", "stage", "mean mark", "out of", "with full marks");
     for (int s = 0; s < STAGE_COUNT; s++)
-        textPrintf(out, "%-10s  %9.2f  %6.2f  %14.0f%%\n", STAGES[s].id, summary->stageMean[s],
-                   summary->stageMax[s], summary->stageFullPercent[s]);
+        if (stageInParts(s, summary->parts))
+            textPrintf(out, "%-10s  %9.2f  %6.2f  %14.0f%%\n", STAGES[s].id, summary->stageMean[s],
+                       summary->stageMax[s], summary->stageFullPercent[s]);
     textPrintf(out, "%-10s  %9.2f  %6.2f\n", "total", summary->totalMean, summary->max);
     textPrintf(out, "\nStatus of the %d submission%s\n", summary->count, summary->count == 1 ? "" : "s");
     for (int k = 0; k < STATUS_KINDS; k++)

@@ -44,6 +44,7 @@ typedef struct {
 typedef struct {
     const char *dir;              /* the class's folder */
     unsigned long long seed;
+    int parts;                    /* the parts graded (PART_ flags): only their stages are shown */
     const ClassMember *members;
     int count, graded, upToDate;
     double max;                   /* the most marks a submission can get */

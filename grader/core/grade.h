@@ -37,6 +37,7 @@ typedef struct {
     int onlyStage;             /* -1 for all; the others count for nothing (maximum 0). In the self-check
                                   the functions that stage calls run too, unreported, so that "fix X
                                   first" rests on X's own checks */
+    int parts;                 /* the parts graded (PART_ flags); 0 means PART_1 */
     double caseSeconds;
 } GradeOptions;
 
@@ -88,6 +89,7 @@ typedef struct {
     /* Set by the caller, for the reports: */
     const char *note;                /* where the files were found when not plainly, or why none was; or NULL */
     const char *studentId, *studentName; /* who the platform says the student is; NULL or "" if unknown */
+    int parts;                       /* the parts graded: only their stages are in the result */
     double buildSeconds, runSeconds, totalSeconds;
 } GradeResult;
 
@@ -101,6 +103,9 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
 void freeGradeResult(GradeResult *result);
 
 const char *statusName(SubmissionStatus status);
+
+/* TRUE when the stage is one the result grades (its part was asked for). */
+int stageGraded(const GradeResult *result, int stage);
 
 /* Rounds a mark to hundredths, as every report shows it. */
 double roundMarks(double marks);
