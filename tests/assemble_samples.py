@@ -554,7 +554,7 @@ def self_test():
             failures += 1
             print(f"self-test FAILED: {what}: {problem}")
     # Whole samples: missing, pad, a copy of the reference refused, the output folder replaced.
-    expect_head = "# a sample\n" + "".join(f"{stage} full\n" for stage in check_expectations.STAGES)
+    expect_head = "# a sample\n" + "".join(f"{stage} full\n" for stage in check_expectations.PART_STAGES["1"])
     with tempfile.TemporaryDirectory() as scratch:
         reference_dir = os.path.join(scratch, "reference")
         os.mkdir(reference_dir)

@@ -49,6 +49,7 @@ static const Prerequisites PREREQUISITES[FUNCTION_COUNT] = {
     [FN_VERTICAL_STEP] = {1, {FN_RECIPROCAL}},
     [FN_HORIZONTAL_STEP] = {1, {FN_RECIPROCAL}},
     [FN_RAYCAST] = {4, {FN_INITIAL_VERTICAL, FN_INITIAL_HORIZONTAL, FN_VERTICAL_STEP, FN_HORIZONTAL_STEP}},
+    [FN_UNDISTORTED_LENGTH] = {1, {FN_DOT}},
 };
 
 int functionPrerequisites(FunctionId function, FunctionId *prerequisites, int capacity)

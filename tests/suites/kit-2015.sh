@@ -12,7 +12,7 @@
 #     as SPEC pins a correct renderer: each pixel is the reference's, or the
 #     reference's one row up or down (a texel either way, or a wall's end row
 #     going either way);
-#   - `make check` gives 10.00 / 10.00, and `./check --format json` score 10.
+#   - `make check` gives 20.00 / 20.00 (both parts), and `./check --format json` score 20.
 # Last, `build/grade --batch` on the assembled 2015 samples gives the correct
 # and the Part-1-complete ones 10.00.
 . tests/suites/lib.sh
@@ -85,16 +85,17 @@ PY
 
     (cd "$kit" && env -u MAKELEVEL -u MAKEFLAGS make check >"$work/$sample-check.txt" 2>&1) ||
         fail "$sample: make check failed: $(tail -5 "$work/$sample-check.txt")"
-    grep -q "^Total .* 10.00 / 10.00" "$work/$sample-check.txt" ||
-        fail "$sample: make check did not give 10.00 / 10.00: $(grep "^Total" "$work/$sample-check.txt")"
+    # Both parts: the kit checks Part 2 too, and these files carry a complete renderer.c.
+    grep -q "^Total .* 20.00 / 20.00" "$work/$sample-check.txt" ||
+        fail "$sample: make check did not give 20.00 / 20.00: $(grep "^Total" "$work/$sample-check.txt")"
     (cd "$kit" && ./check --format json >"$work/$sample-check.json") || fail "$sample: ./check --format json failed"
     python3 -c '
 import json, sys
 result = json.load(open(sys.argv[1]))
-assert result["score"] == 10 and result["max_score"] == 10, (result["score"], result["max_score"])
-assert [stage["score"] for stage in result["stages"]] == [2, 1, 1, 2, 2, 2], [s["score"] for s in result["stages"]]
-' "$work/$sample-check.json" || fail "$sample: ./check --format json is not 10 / 10"
-    ok "$sample: make check gives 10.00 / 10.00, and ./check --format json score 10"
+assert result["score"] == 20 and result["max_score"] == 20, (result["score"], result["max_score"])
+assert [stage["score"] for stage in result["stages"]] == [2, 1, 1, 2, 2, 2, 3, 2, 3, 2], [s["score"] for s in result["stages"]]
+' "$work/$sample-check.json" || fail "$sample: ./check --format json is not 20 / 20"
+    ok "$sample: make check gives 20.00 / 20.00 (both parts), and ./check --format json score 20"
 done
 
 # The grader's batch, on the assembled samples written against the 2015 kit.

@@ -1,6 +1,6 @@
 #!/bin/sh
-# part2: Part 2 (renderer.c) is graded as Part 1 is. Every sample of
-# tests/submissions-part2/ (a complete renderer.c and its EXPECT) is graded
+# part2: Part 2 (renderer.c) is graded as Part 1 is. Every Part 2 sample of
+# tests/submissions/ (its EXPECT says "part 2"; its renderer.c is assembled) is graded
 # beside the reference's linalg.c, player.c and raycaster.c, with --part 2
 # (its EXPECT as it is) and with --part all (Part 1's stages full, then its
 # EXPECT's), and in a batch of each part (marks.csv's columns and statuses).
@@ -13,7 +13,13 @@ grade=build/grade
 checker=tests/check_expectations.py
 [ -x "$grade" ] || fail "no $grade; run make first"
 work=$(cd "$(scratch part2)" && pwd)
-samples=tests/submissions-part2
+# Part 2's samples: those of tests/submissions whose EXPECT says "part 2", as make samples assembles them.
+all_samples=$(assembled_samples)
+samples=$work/part2-samples
+rm -rf "$samples" && mkdir -p "$samples" || fail "cannot make $samples"
+for expect in "$all_samples"/*/EXPECT; do
+    grep -q '^part 2$' "$expect" && { cp -R "$(dirname "$expect")" "$samples/" || fail "cannot copy $expect's sample"; }
+done
 
 # --- The samples, assembled: each renderer.c with the reference's other three files --------------
 mkdir -p "$work/class"
@@ -78,8 +84,10 @@ part2 = ["height", "untextured", "textured", "texcol"]
 for part, stages in (("2", part2), ("all", part1 + part2)):
     with open(os.path.join(work, "batch-" + part, "marks.csv")) as f:
         rows = list(csv.reader(f))
-    assert rows[0] == ["submission"] + stages + ["total", "status"], (part, rows[0])
+    # SPEC fixes the header's start; who the student is follows the status.
+    assert rows[0] == ["submission"] + stages + ["total", "status", "student_id", "student_name"], (part, rows[0])
     for row in rows[1:]:
+        row = row[:-2]
         name, status = row[0], row[-1]
         wanted = [l.split()[1] for l in open(os.path.join(samples, name, "EXPECT")) if l.startswith("status ")]
         assert wanted and status == wanted[0], (part, name, status, wanted)
@@ -96,7 +104,7 @@ expect_status 0 $grade --batch "$work/pair" --out "$work/batch-pair" --part 2
 expect_output "2 of them unchanged since the last run"
 expect_status 0 $grade --batch "$work/pair" --out "$work/batch-pair" --part all
 printf '%s' "$OUT" | grep -q "unchanged since the last run" && fail "a batch rerun with another --part was not regraded"
-head -1 "$work/batch-pair/marks.csv" | grep -qx "submission,linalg,setup,rotation,rayinit,steps,raycast,height,untextured,textured,texcol,total,status" ||
+head -1 "$work/batch-pair/marks.csv" | grep -qx "submission,linalg,setup,rotation,rayinit,steps,raycast,height,untextured,textured,texcol,total,status,student_id,student_name" ||
     fail "the regraded batch's marks.csv is not --part all's"
 ok "a batch rerun skips what it graded, but not when --part changes"
 
@@ -161,7 +169,9 @@ gs, pl, spec = (json.load(open(p)) for p in sys.argv[1:])
 assert abs(gs["score"] - spec["score"]) < 1e-9 and abs(sum(t["score"] for t in gs["tests"]) - gs["score"]) < 1e-6
 assert {t["tags"][0] for t in gs["tests"]} == {"height", "untextured", "textured", "texcol"}
 assert abs(pl["score"] - spec["score"] / spec["max_score"]) < 1e-9
-assert len(pl["tests"]) == len(gs["tests"]) == sum(len(s["checks"]) for s in spec["stages"])
+# Gradescope also gets a 0-mark test for instructors ("hidden") beside each failed hidden check.
+students = [t for t in gs["tests"] if t.get("visibility") != "hidden"]
+assert len(pl["tests"]) == len(students) == sum(len(s["checks"]) for s in spec["stages"])
 PY
     fail "--part 2's Gradescope or PrairieLearn results are wrong"
 ok "--format gradescope and prairielearn follow --part 2"

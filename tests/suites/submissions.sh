@@ -35,7 +35,8 @@ count=$(wc -l <"$list" | tr -d ' ')
 start=$(date +%s)
 tr '\n' '\0' <"$list" | xargs -0 -n 1 -P 2 sh -c '
     name=$(basename "$3")
-    "$1" --format json "$3" >"$2/$name.json" 2>"$2/$name.err"
+    part=$(sed -n "s/^part \(.*\)$/\1/p" "$3/EXPECT")
+    "$1" --format json --part "${part:-1}" "$3" >"$2/$name.json" 2>"$2/$name.err"
     echo $? >"$2/$name.status"
 ' grade-one "$grade" "$scratchdir" ||
     fail "xargs could not run the grader on every folder"

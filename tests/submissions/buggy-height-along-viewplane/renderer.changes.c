@@ -1,0 +1,13 @@
+/* buggy-height-along-viewplane: what it changes in the reference's renderer.c. */
+
+/*
+ * getUndistortedRayLength - Part 2.
+ * Takes a cast ray. Returns its length measured along playerDir rather than
+ * along the ray: the distance to the viewplane's parallel through the hit.
+ * Using it in place of the ray's length removes the fisheye effect.
+ */
+float getUndistortedRayLength(Ray ray)
+{
+    /* The mistake of this sample: the wrong camera axis. */
+    return fabsf(homogeneousVectorDotProduct(ray.vec, viewplaneDir));
+}

@@ -1,0 +1,13 @@
+/* buggy-height-divides-by-zero: what it changes in the reference's renderer.c. */
+
+/*
+ * calculateWallColumnHeight - Part 2.
+ * Takes the distance to a wall. Returns the height on screen, in pixels, of a
+ * wall WALL_SIZE tall at that distance: by similar triangles,
+ * WALL_SIZE * distFromViewplane / rayLength.
+ */
+float calculateWallColumnHeight(float rayLength)
+{
+    /* The mistake of this sample: nothing keeps a length of 0 from dividing by zero. */
+    return WALL_SIZE * distFromViewplane / rayLength;
+}

@@ -1,0 +1,21 @@
+/* buggy-untextured-no-shading: what it changes in the reference's renderer.c. */
+
+/*
+ * drawUntexturedWallColumn - Part 2.
+ * Takes a screen column x, the wall's top and length on screen, a colour and
+ * an illumination. Changes the visible pixels of that wall column to the
+ * colour shaded by the illumination.
+ */
+void drawUntexturedWallColumn(int x, float wallYStart, float length, Uint32 abgrColor,
+                              float illumination)
+{
+    if (x < 0 || x >= WINDOW_WIDTH || !(length > 0))
+        return;
+    /* The mistake of this sample: the illumination is ignored. */
+    uint32_t color = abgrColor;
+    (void)illumination;
+    int first, end;
+    visibleRows(wallYStart, length, &first, &end);
+    for (int y = first; y < end; y++)
+        screenBuffer[y * WINDOW_WIDTH + x] = color;
+}
