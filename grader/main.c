@@ -272,14 +272,15 @@ int main(int argc, char **argv)
         return 1;
     }
 
-    /* Every check of both parts; a scheme may name any of them, and the part asked for is graded. */
+    /* The checks of the part asked for, and with a scheme (which may name the checks of either part) all. */
     Arena arena = {0};
     CheckSet all, set;
     initCheckSet(&all, &arena);
     initCheckSet(&set, &arena);
-    generateChecks(&all, options.vectorsPath ? PUBLIC_SEED : options.seed, options.vectorsPath != NULL);
     if (options.vectorsPath)
         options.parts = PARTS_ALL;
+    generateChecks(&all, options.vectorsPath ? PUBLIC_SEED : options.seed, options.vectorsPath != NULL,
+                   options.schemePath ? PARTS_ALL : options.parts);
     keepChecksOfParts(&all, options.parts, &set);
     if (options.listChecks) {
         listChecks(&set);

@@ -143,19 +143,35 @@ static void texelRange(const DrawCase *draw, TextureRow row, int y, int *low, in
     *high = most < 0 ? 0 : most > TEXTURE_SIZE - 1 ? TEXTURE_SIZE - 1 : (int)floor(most);
 }
 
-/* The codes a right wall row y shows: the palette's first match of each accepted texel (pixels.h). */
-static Interval wallCodes(const DrawCase *draw, int textured, int y)
+/* The codes of a set of texel rows [low, high], from each row's code (pixels.h): one range, or any value
+   when they are not all of one kind. */
+static Interval codesOfRows(const double *codes, int low, int high)
 {
-    if (!textured)
-        return exactly(PIXEL_FIRST_WALL);
-    int low, high;
-    texelRange(draw, formulaRow, y, &low, &high);
-    return between(pixelCode(draw, draw->palette[PIXEL_FIRST_WALL + low]),
-                   pixelCode(draw, draw->palette[PIXEL_FIRST_WALL + high]));
+    double least = INFINITY, most = -INFINITY;
+    for (int r = low; r <= high; r++) {
+        least = fmin(least, codes[r]);
+        most = fmax(most, codes[r]);
+    }
+    return least < 0 && most >= 0 ? anything() : between(least, most);
+}
+
+/* Fills codes[y] with what a right wall row y shows: the palette's first match of each accepted texel. */
+static void wallCodesOfRows(const DrawCase *draw, int textured, Interval *codes)
+{
+    double texelCodes[TEXTURE_SIZE];
+    for (int r = 0; r < TEXTURE_SIZE; r++)
+        texelCodes[r] = pixelCode(draw, draw->palette[PIXEL_FIRST_WALL + r]);
+    for (int y = 0; y < WINDOW_HEIGHT; y++) {
+        int low, high;
+        texelRange(draw, formulaRow, y, &low, &high);
+        codes[y] = textured ? codesOfRows(texelCodes, low, high) : exactly(PIXEL_FIRST_WALL);
+    }
 }
 
 static Interval *expectedColumn(Arena *arena, const DrawCase *draw, int textured)
 {
+    Interval walls[WINDOW_HEIGHT];
+    wallCodesOfRows(draw, textured, walls);
     Interval *values = newIntervals(arena, COLUMN_VALUES);
     values[0] = exactly(0);
     values[1] = values[2] = anything();
@@ -167,7 +183,7 @@ static Interval *expectedColumn(Arena *arena, const DrawCase *draw, int textured
         }
         double top = draw->top, bottom = (double)draw->top + draw->length;
         int nearTop = fabs(y - top) <= END_ROW_SLACK, nearBottom = fabs(y - bottom) <= END_ROW_SLACK;
-        Interval wall = wallCodes(draw, textured, y);
+        Interval wall = walls[y];
         switch (rowKind(draw, y)) {
         case ROW_ABOVE: *value = exactly(PIXEL_CEILING); break;
         case ROW_BELOW: *value = exactly(PIXEL_FLOOR); break;
@@ -188,18 +204,6 @@ static Interval *freeColumn(Arena *arena)
     for (int i = 0; i < COLUMN_VALUES; i++)
         values[i] = anything();
     return values;
-}
-
-/* The codes of a set of colours as one range, or any value when they are not one kind (pixels.h). */
-static Interval codesOf(const DrawCase *draw, const uint32_t *colors, int count)
-{
-    double low = INFINITY, high = -INFINITY;
-    for (int i = 0; i < count; i++) {
-        double code = pixelCode(draw, colors[i]);
-        low = fmin(low, code);
-        high = fmax(high, code);
-    }
-    return low < 0 && high >= 0 ? anything() : between(low, high);
 }
 
 /* A textured wall drawn wrongly: texel rows from another formula, or texels from the wrong place. */
@@ -228,20 +232,20 @@ static double rowWithoutTop(const DrawCase *draw, double y)
 
 static Interval *textureMistake(Arena *arena, const DrawCase *draw, const TextureMistake *mistake)
 {
+    /* The code of the colour each texel row gives this mistake, worked out once for all the rows. */
+    double codes[TEXTURE_SIZE];
+    for (int r = 0; r < TEXTURE_SIZE; r++) {
+        int col = mistake->columnZero ? 0 : draw->textureCol;
+        uint32_t texel = mistake->transposed ? canvasTexel(col, r) : canvasTexel(r, col);
+        codes[r] = pixelCode(draw, mistake->unshaded ? texel : oracleShade(texel, draw->illumination));
+    }
     Interval *values = freeColumn(arena);
     for (int y = 0; y < WINDOW_HEIGHT; y++) {
         if (rowKind(draw, y) != ROW_WALL)
             continue;
         int low, high;
         texelRange(draw, mistake->row, y, &low, &high);
-        uint32_t colors[TEXTURE_SIZE];
-        int count = 0;
-        for (int r = low; r <= high; r++) {
-            int col = mistake->columnZero ? 0 : draw->textureCol;
-            uint32_t texel = mistake->transposed ? canvasTexel(col, r) : canvasTexel(r, col);
-            colors[count++] = mistake->unshaded ? texel : oracleShade(texel, draw->illumination);
-        }
-        values[COLUMN_ROW_VALUE(y)] = codesOf(draw, colors, count);
+        values[COLUMN_ROW_VALUE(y)] = codesOfRows(codes, low, high);
     }
     return values;
 }
@@ -249,10 +253,10 @@ static Interval *textureMistake(Arena *arena, const DrawCase *draw, const Textur
 /* A flat wall in the wrong colour, every wall row. */
 static Interval *flatMistake(Arena *arena, const DrawCase *draw, uint32_t color)
 {
-    Interval *values = freeColumn(arena);
+    Interval *values = freeColumn(arena), code = exactly(pixelCode(draw, color));
     for (int y = 0; y < WINDOW_HEIGHT; y++)
         if (rowKind(draw, y) == ROW_WALL)
-            values[COLUMN_ROW_VALUE(y)] = codesOf(draw, &color, 1);
+            values[COLUMN_ROW_VALUE(y)] = code;
     return values;
 }
 

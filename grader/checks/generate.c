@@ -162,21 +162,25 @@ double floatTolerance(double magnitude)
     return 2e-5 * magnitude + 1e-6;
 }
 
-void generateChecks(CheckSet *set, uint64_t seed, int publicOnly)
+void generateChecks(CheckSet *set, uint64_t seed, int publicOnly, int parts)
 {
     Generator generator;
     memset(&generator, 0, sizeof generator);
     generator.set = set;
     generator.seed = seed;
     generator.publicOnly = publicOnly;
-    addLinalgChecks(&generator);
-    addSetupChecks(&generator);
-    addRotationChecks(&generator);
-    addRayDirectionChecks(&generator);
-    addStepChecks(&generator);
-    addRaycastChecks(&generator);
-    addHeightChecks(&generator);
-    addUntexturedChecks(&generator);
-    addTexturedChecks(&generator);
-    addTextureColumnChecks(&generator);
+    if (parts & PART_1) {
+        addLinalgChecks(&generator);
+        addSetupChecks(&generator);
+        addRotationChecks(&generator);
+        addRayDirectionChecks(&generator);
+        addStepChecks(&generator);
+        addRaycastChecks(&generator);
+    }
+    if (parts & PART_2) {
+        addHeightChecks(&generator);
+        addUntexturedChecks(&generator);
+        addTexturedChecks(&generator);
+        addTextureColumnChecks(&generator);
+    }
 }

@@ -75,7 +75,8 @@ void addUntexturedChecks(Generator *generator);
 void addTexturedChecks(Generator *generator);
 void addTextureColumnChecks(Generator *generator);
 
-/* Every check of every stage of both parts, in report order (CheckSet's keepChecksOfParts picks a part's). */
-void generateChecks(CheckSet *set, uint64_t seed, int publicOnly);
+/* Every check of every stage of the parts (PART_ flags), in report order. Each check's cases depend only on
+   the seed and its own id, so the checks of one part are the same whether the other's are made or not. */
+void generateChecks(CheckSet *set, uint64_t seed, int publicOnly, int parts);
 
 #endif
