@@ -21,14 +21,20 @@ full=build/bench-full-submission
 rm -rf "$full" && mkdir -p "$full" && cp reference/linalg.c reference/player.c reference/raycaster.c reference/renderer.c "$full/"
 log=build/bench-grader-all.log
 : >"$log"
+walls=build/bench-grader-all.walls
+: >"$walls"
 for i in $(seq $runs); do
+    start=$(date +%s.%N)
     build/grade --part all --timings --format json "$full" 2>>"$log" >/dev/null || exit 1
+    end=$(date +%s.%N)
+    awk "BEGIN { print $end - $start }" >>"$walls"
 done
-echo "grading all four files with --part all (20 stages' worth: Part 1 and Part 2), $runs runs (seconds):"
+echo "grading all four files with --part all (Part 1 and Part 2, 20 marks), $runs runs (seconds):"
 for part in compile link runs total; do
     value=$(sed -n "s/.* $part \([0-9.]*\) s.*/\1/p" "$log" | median)
     printf '  %-8s median %s\n' "$part" "$value"
 done
+printf '  %-8s median %s (the whole command: making the checks, grading, the report)\n' wall "$(median <"$walls")"
 echo "hostile submissions (seconds, one run each):"
 for dir in tests/submissions/hostile-infinite-loop tests/submissions/hostile-ignore-signals \
            tests/submissions/hostile-output-flood tests/submissions/hostile-memory-hog; do
