@@ -469,7 +469,7 @@ int main(int argc, char **argv)
         return 1;
     }
 
-    /* Every check of both parts; a scheme may name any of them, and the part asked for is graded. */
+    /* The checks of the part asked for, and with a scheme (which may name the checks of either part) all. */
     Arena arena = {0};
     CheckSet all, set;
     initCheckSet(&all, &arena);
@@ -478,9 +478,10 @@ int main(int argc, char **argv)
     int publicCases = options.vectorsPath != NULL || options.publicCases;
     if (options.publicCases)
         options.seed = PUBLIC_SEED;
-    generateChecks(&all, publicCases ? PUBLIC_SEED : options.seed, publicCases);
     if (options.vectorsPath)
         options.parts = PARTS_ALL;
+    generateChecks(&all, publicCases ? PUBLIC_SEED : options.seed, publicCases,
+                   options.schemePath ? PARTS_ALL : options.parts);
     keepChecksOfParts(&all, options.parts, &set);
     if (options.listChecks) {
         listChecks(&set);
