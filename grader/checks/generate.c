@@ -2,6 +2,8 @@
  * generate.c - random sources, common inputs, and the list of stages.
  */
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "generate.h"
 
@@ -167,6 +169,30 @@ double floatTolerance(double magnitude)
     return 2e-5 * magnitude + 1e-6;
 }
 
+/*
+ * A check that needs another names it by id, matched as text when the
+ * checks are judged: a misspelt id would silently drop the dependency. So
+ * every dependency must name an earlier check of the same stage, or the
+ * grader stops here, before it marks anything.
+ */
+static void requireKnownDependencies(const CheckSet *set)
+{
+    for (int i = 0; i < set->count; i++) {
+        const Check *check = &set->checks[i];
+        if (!check->dependsOn)
+            continue;
+        int found = 0;
+        for (int j = 0; j < i && !found; j++)
+            found = strcmp(set->checks[j].id, check->dependsOn) == 0 &&
+                    STUDENT_FUNCTIONS[set->checks[j].function].stage == STUDENT_FUNCTIONS[check->function].stage;
+        if (!found) {
+            fprintf(stderr, "grade: internal error: check %s depends on %s, which is no earlier check of its stage\n",
+                    check->id, check->dependsOn);
+            abort();
+        }
+    }
+}
+
 void generateChecks(CheckSet *set, uint64_t seed, int publicOnly, int parts)
 {
     Generator generator;
@@ -188,4 +214,5 @@ void generateChecks(CheckSet *set, uint64_t seed, int publicOnly, int parts)
         addTexturedChecks(&generator);
         addTextureColumnChecks(&generator);
     }
+    requireKnownDependencies(set);
 }
