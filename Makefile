@@ -49,15 +49,16 @@ $(BUILD)/%/raycaster: $(ENGINE_OBJECTS) $(STUDENT_FILES:%=$(BUILD)/\%/%.o)
 
 # --- The grader ---------------------------------------------------------------
 
-GRADER_INCLUDES := $(addprefix -Igrader/,core probe sandbox build oracle checks reports batch kit compare intake similarity) \
+# One folder of the grader's headers: every grader include names its folder ("core/grading.h").
+GRADER_INCLUDES := -Igrader \
                    $(KIT_INCLUDES)
 # Shared by the grader and the student kit's self-check.
 COMMON_SOURCES := $(wildcard grader/core/*.c grader/sandbox/*.c grader/reports/*.c) \
-                  grader/build/compile.c grader/build/objectfile.c grader/build/stubs.c grader/kit/vectors.c \
+                  grader/compile/compile.c grader/compile/objectfile.c grader/compile/stubs.c grader/kit/vectors.c \
                   skeleton/tools/linkage.c
 # The grader's alone: the oracle, the generators, batches, reading class downloads, comparisons.
 GRADER_SOURCES := $(COMMON_SOURCES) $(wildcard grader/oracle/*.c grader/checks/*.c grader/batch/*.c \
-                  grader/intake/*.c grader/compare/*.c grader/similarity/*.c) grader/kit/publish.c grader/main.c
+                  grader/intake/*.c grader/compare/*.c grader/similarity/*.c) grader/kit/publish.c grader/grade.c
 GRADER_OBJECTS := $(patsubst skeleton/tools/%.c,$(BUILD)/tools/%.o,$(GRADER_SOURCES:grader/%.c=$(BUILD)/grader/%.o))
 
 $(BUILD)/grader/%.o: grader/%.c
@@ -76,7 +77,7 @@ $(BUILD)/grade: $(filter-out $(BUILD)/grader/compare/render_probe.o,$(GRADER_OBJ
 # student function, exported so that the student's library binds to it, and F
 # itself undefined, so that every call to F reaches the student's.
 UNDEFINE := $(BUILD)/grader/tools/undefine
-$(UNDEFINE): $(BUILD)/grader/build/undefine.o $(BUILD)/grader/build/objectfile.o
+$(UNDEFINE): $(BUILD)/grader/compile/undefine.o $(BUILD)/grader/compile/objectfile.o
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -o $@ $^
 
@@ -153,9 +154,10 @@ grader: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES) $(RENDER_PROBE) $(REFEREN
 # the reference, the oracle or the generators.
 DIST := dist/raycaster-student
 SELFCHECK_FILES := $(wildcard grader/core/*.[ch] grader/sandbox/*.[ch] grader/reports/*.[ch]) \
-                   grader/build/compile.c grader/build/compile.h grader/build/objectfile.c grader/build/objectfile.h \
-                   grader/build/stubs.c grader/build/stubs.h grader/probe/canvas.c grader/probe/canvas.h \
-                   grader/kit/vectors.c grader/kit/vectors.h grader/kit/check.c grader/kit/compare_kit.c \
+                   grader/compile/compile.c grader/compile/compile.h grader/compile/objectfile.c \
+                   grader/compile/objectfile.h grader/compile/stubs.c grader/compile/stubs.h \
+                   grader/probe/canvas.c grader/probe/canvas.h \
+                   grader/kit/vectors.c grader/kit/vectors.h grader/kit/check.c grader/kit/compare.c \
                    grader/probe/probe.c grader/probe/protocol.h grader/probe/channel.c grader/probe/channel.h \
                    $(addprefix grader/compare/,render.c render.h render_probe.c diff.c diff.h stored.c stored.h \
                                                png_decode.c png_decode.h)
@@ -182,7 +184,7 @@ dist: grader
 
 PACKAGE_DIR ?= dist
 ZIPFOLDER := $(BUILD)/grader/tools/zipfolder
-$(ZIPFOLDER): grader/platforms/zipfolder.c $(addprefix $(BUILD)/grader/,intake/crc32.o core/files.o core/text.o)
+$(ZIPFOLDER): grader/platforms/zipfolder.c $(addprefix $(BUILD)/grader/,intake/crc32.o core/files.o core/text_buffer.o)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(GRADER_INCLUDES) -o $@ $^
 

@@ -23,14 +23,14 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
-#include "batch.h"
-#include "classlayout.h"
-#include "files.h"
-#include "insight.h"
-#include "reports.h"
-#include "shard.h"
-#include "summary.h"
-#include "text.h"
+#include "batch/batch.h"
+#include "intake/classlayout.h"
+#include "core/files.h"
+#include "batch/insight.h"
+#include "reports/reports.h"
+#include "batch/shard.h"
+#include "batch/summary.h"
+#include "core/text_buffer.h"
 
 #define WORKER_SECONDS 240.0 /* a worker is the grader itself; this only guards against a grader bug */
 #define RECORD_LIMIT MARKS_RECORD_LIMIT

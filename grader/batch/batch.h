@@ -6,8 +6,8 @@
 #ifndef GRADER_BATCH_H
 #define GRADER_BATCH_H
 
-#include "grade.h"
-#include "insight.h"
+#include "core/grading.h"
+#include "batch/insight.h"
 
 typedef struct {
     const char *dir;          /* holds one folder per submission */

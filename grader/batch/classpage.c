@@ -5,10 +5,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
-#include "classpage.h"
-#include "files.h"
-#include "frames.h"
-#include "html.h"
+#include "batch/classpage.h"
+#include "core/files.h"
+#include "batch/frames.h"
+#include "batch/html.h"
 
 #define HINTS_SHOWN 3       /* of one failing check: the ones given most */
 #define BAR_PIXELS 300      /* the histogram's longest bar */

@@ -7,8 +7,8 @@
 #define GRADER_BATCH_CLASSPAGE_H
 
 #include <stddef.h>
-#include "check.h"
-#include "summary.h"
+#include "core/check_set.h"
+#include "batch/summary.h"
 
 /*
  * Writes outDir/index.html: the marks histogram, each stage's and each

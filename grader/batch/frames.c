@@ -11,10 +11,10 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
-#include "compare.h"
-#include "files.h"
-#include "frames.h"
-#include "text.h"
+#include "compare/comparison.h"
+#include "core/files.h"
+#include "batch/frames.h"
+#include "core/text_buffer.h"
 
 #define FRAME_SECONDS 120.0 /* the comparison has its own limits; this only guards against a grader bug */
 

@@ -8,8 +8,8 @@
 #ifndef GRADER_BATCH_FRAMES_H
 #define GRADER_BATCH_FRAMES_H
 
-#include "compile.h"
-#include "summary.h"
+#include "compile/compile.h"
+#include "batch/summary.h"
 
 #define FRAMES_FOLDER "frames"
 #define FRAMES_ERROR_FILE "error.txt"   /* in FRAMES_FOLDER when the frame could not be made: why */

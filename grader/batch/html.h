@@ -8,7 +8,7 @@
 #define GRADER_HTML_H
 
 #include <stddef.h>
-#include "text.h"
+#include "core/text_buffer.h"
 
 /*
  * Appends bytes as HTML text (also fit for a quoted attribute): & < > " '

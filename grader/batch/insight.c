@@ -3,10 +3,10 @@
  */
 #include <stdio.h>
 #include <stdlib.h>
-#include "classpage.h"
-#include "frames.h"
-#include "insight.h"
-#include "similarity.h"
+#include "batch/classpage.h"
+#include "batch/frames.h"
+#include "batch/insight.h"
+#include "similarity/similarity.h"
 
 int writeClassInsight(const ClassSummary *summary, const CheckSet *set, const GradeOptions *grade,
                       const ClassInsightOptions *options, int jobs, const char *outDir, char *error,

@@ -7,8 +7,8 @@
 #define GRADER_BATCH_INSIGHT_H
 
 #include <stddef.h>
-#include "grade.h"
-#include "summary.h"
+#include "core/grading.h"
+#include "batch/summary.h"
 
 typedef struct {
     int frames;                 /* render each student's frame beside the reference's */

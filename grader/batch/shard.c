@@ -15,10 +15,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "classlayout.h"
-#include "files.h"
-#include "shard.h"
-#include "text.h"
+#include "intake/classlayout.h"
+#include "core/files.h"
+#include "batch/shard.h"
+#include "core/text_buffer.h"
 
 int parseShard(const char *text, int *index, int *count)
 {

@@ -4,8 +4,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "files.h"
-#include "summary.h"
+#include "core/files.h"
+#include "batch/summary.h"
 
 const char *const SUBMISSION_STATUSES[STATUS_KINDS] = {"graded", "no-files", "compile-error", "timeout", "crashed"};
 

@@ -8,8 +8,8 @@
 #ifndef GRADER_BATCH_SUMMARY_H
 #define GRADER_BATCH_SUMMARY_H
 
-#include "functions.h"
-#include "text.h"
+#include "core/functions.h"
+#include "core/text_buffer.h"
 
 #define STATUS_KINDS 5
 #define HISTOGRAM_BINS_LIMIT 20

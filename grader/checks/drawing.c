@@ -4,7 +4,7 @@
  */
 #include <math.h>
 #include <string.h>
-#include "drawing.h"
+#include "checks/drawing.h"
 
 /* "Within one pixel" of an end of the wall, with room for float rounding of top + length. */
 #define END_ROW_SLACK 1.001

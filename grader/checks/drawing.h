@@ -16,8 +16,8 @@
 #ifndef GRADER_DRAWING_H
 #define GRADER_DRAWING_H
 
-#include "generate.h"
-#include "pixels.h"
+#include "checks/generate.h"
+#include "core/pixels.h"
 
 /* Starts a case of a drawing function: the base state, the column's place and its split row. */
 void startColumnCase(TestCase *test, int x, double top, double length);

@@ -5,7 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "generate.h"
+#include "checks/generate.h"
 
 static uint64_t mix(uint64_t z)
 {

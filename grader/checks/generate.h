@@ -10,8 +10,8 @@
 #define GRADER_GENERATE_H
 
 #include <stdint.h>
-#include "check.h"
-#include "oracle.h"
+#include "core/check_set.h"
+#include "oracle/oracle.h"
 #include "world.h"
 
 typedef struct {

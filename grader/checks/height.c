@@ -11,7 +11,7 @@
  */
 #include <float.h>
 #include <math.h>
-#include "generate.h"
+#include "checks/generate.h"
 
 #define VIEW_HALF_ANGLE (33 * M_PI / 180) /* a little beyond the field of view's 30 degrees either side */
 

@@ -7,7 +7,7 @@
  * never earns them.
  */
 #include <math.h>
-#include "generate.h"
+#include "checks/generate.h"
 
 #define Z_HINT "every vector these functions return has z = 1, whatever the inputs' z"
 

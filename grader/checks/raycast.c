@@ -8,7 +8,7 @@
  */
 #include <math.h>
 #include <string.h>
-#include "generate.h"
+#include "checks/generate.h"
 
 #define MAX_CANDIDATES MAX_ACCEPTED
 #define UNSET_TYPE 7 /* what the ray's intersectionType holds before the call */

@@ -6,7 +6,7 @@
  * starts as NaN in the probe, so a ray left unset is seen.
  */
 #include <math.h>
-#include "generate.h"
+#include "checks/generate.h"
 
 typedef enum {
     RAYS_RIGHT,

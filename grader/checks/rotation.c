@@ -6,7 +6,7 @@
  * changes a unit vector by less than the tolerance.
  */
 #include <math.h>
-#include "generate.h"
+#include "checks/generate.h"
 
 static void applyMatrix(const Matrix3f m, Vec2 v, int transposed, Vec2 *out)
 {

@@ -5,7 +5,7 @@
  * from the globals as the program starts (startOfProgramGlobals).
  */
 #include <math.h>
-#include "generate.h"
+#include "checks/generate.h"
 
 #define DEGREES (M_PI / 180)
 

@@ -7,7 +7,7 @@
  * their own.
  */
 #include <math.h>
-#include "generate.h"
+#include "checks/generate.h"
 
 typedef struct {
     const char *prefix;          /* id prefix, e.g. "steps.initial-vertical" */

@@ -10,7 +10,7 @@
  */
 #include <math.h>
 #include <string.h>
-#include "generate.h"
+#include "checks/generate.h"
 
 #define CORNER_MARGIN 1e-3 /* an offset this near 0 or WALL_SIZE may be read from either end */
 #define LAST_COLUMN (TEXTURE_SIZE - 1)

@@ -5,7 +5,7 @@
  * texture (canvas.h), whose every texel says which it is.
  */
 #include <math.h>
-#include "drawing.h"
+#include "checks/drawing.h"
 
 typedef enum { SHAPE_MAGNIFIED, SHAPE_MINIFIED, SHAPE_TALL, SHAPE_EDGE } Shape;
 

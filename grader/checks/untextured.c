@@ -4,7 +4,7 @@
  * its colour shaded, and nothing else (drawing.h for the rules).
  */
 #include <math.h>
-#include "drawing.h"
+#include "checks/drawing.h"
 
 typedef enum { SHAPE_CENTRED, SHAPE_TALL, SHAPE_SHORT, SHAPE_EDGE } Shape;
 

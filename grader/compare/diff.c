@@ -10,8 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include "373assignment.h"
-#include "diff.h"
-#include "files.h"
+#include "compare/diff.h"
+#include "core/files.h"
 #include "png.h"
 
 #define DIRECTION_TOLERANCE 1e-4

@@ -6,8 +6,8 @@
 #ifndef GRADER_DIFF_H
 #define GRADER_DIFF_H
 
-#include "render.h"
-#include "text.h"
+#include "compare/render.h"
+#include "core/text_buffer.h"
 
 typedef struct {
     int agreeing;         /* rays whose hit matches the reference's */

@@ -13,7 +13,7 @@
  * (CRC-32, Adler-32, deflate's length and distance bases) are the formats'
  * own constants, written out in each.
  */
-#include "png_decode.h"
+#include "compare/png_decode.h"
 
 #include <errno.h>
 #include <stdarg.h>

@@ -8,11 +8,11 @@
 #include <string.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include "files.h"
-#include "protocol.h"
-#include "render.h"
-#include "sandbox.h"
-#include "text.h"
+#include "core/files.h"
+#include "probe/protocol.h"
+#include "compare/render.h"
+#include "sandbox/sandbox.h"
+#include "core/text_buffer.h"
 
 #define RECORD_SECONDS 5.0
 #define RUN_SECONDS 30.0

@@ -13,12 +13,12 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
-#include "channel.h"
+#include "probe/channel.h"
 #include "world.h"
-#include "protocol.h"
-#include "render.h"
+#include "probe/protocol.h"
+#include "compare/render.h"
 #include "renderer.h"
-#include "seccomp.h"
+#include "sandbox/seccomp.h"
 #include "session.h"
 
 static void sendRecord(RenderRecordKind kind, uint32_t index, const void *payload, uint32_t length)

@@ -5,11 +5,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "files.h"
+#include "core/files.h"
 #include "png.h"
-#include "png_decode.h"
-#include "stored.h"
-#include "text.h"
+#include "compare/png_decode.h"
+#include "compare/stored.h"
+#include "core/text_buffer.h"
 
 const StoredScript STORED_SCRIPTS[] = {
     {"start", "", "the start: facing south from the P cell"},

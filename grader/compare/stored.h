@@ -9,7 +9,7 @@
 #ifndef GRADER_STORED_H
 #define GRADER_STORED_H
 
-#include "render.h"
+#include "compare/render.h"
 
 /* The key scripts the kit compares with. */
 typedef struct {

@@ -5,7 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "arena.h"
+#include "core/arena.h"
 
 #define BLOCK_SIZE (256 * 1024)
 #define ALIGNMENT 8 /* doubles and pointers, the strictest types stored here */

@@ -5,9 +5,9 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include "expect.h"
-#include "pixels.h"
-#include "text.h"
+#include "core/expect.h"
+#include "core/pixels.h"
+#include "core/text_buffer.h"
 
 typedef struct {
     const char *name;

@@ -12,9 +12,9 @@
 #ifndef GRADER_EXPECT_H
 #define GRADER_EXPECT_H
 
-#include "arena.h"
-#include "functions.h"
-#include "protocol.h"
+#include "core/arena.h"
+#include "core/functions.h"
+#include "probe/protocol.h"
 
 #define MAX_ACCEPTED 16
 #define MAX_MISTAKES 12

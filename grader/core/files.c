@@ -8,8 +8,8 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include "files.h"
-#include "text.h"
+#include "core/files.h"
+#include "core/text_buffer.h"
 
 int writeFileAtomically(const char *path, const char *data, size_t length)
 {

@@ -2,7 +2,7 @@
  * functions.c - the tables of student functions, stages and files.
  */
 #include <string.h>
-#include "functions.h"
+#include "core/functions.h"
 
 const char *const STUDENT_FILE_NAMES[STUDENT_FILE_COUNT] = {"linalg.c", "player.c", "raycaster.c",
                                                             "renderer.c"};

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
-#include "json.h"
+#include "core/json.h"
 
 /* Decodes one UTF-8 character at text; returns its length (0 if it is not valid UTF-8). */
 static int decodeUtf8(const unsigned char *text, size_t available, uint32_t *codepoint)

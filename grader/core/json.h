@@ -5,7 +5,7 @@
 #ifndef GRADER_JSON_H
 #define GRADER_JSON_H
 
-#include "text.h"
+#include "core/text_buffer.h"
 
 /* Appends a JSON string literal: quotes, escapes, and U+FFFD for bytes that are not UTF-8. */
 void jsonString(Text *out, const char *value);

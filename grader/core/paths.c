@@ -6,8 +6,8 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include "paths.h"
-#include "text.h"
+#include "core/paths.h"
+#include "core/text_buffer.h"
 
 int programDirectory(const char *argv0, char *dir, size_t size)
 {

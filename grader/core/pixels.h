@@ -23,8 +23,8 @@
 #ifndef GRADER_PIXELS_H
 #define GRADER_PIXELS_H
 
-#include "expect.h"
-#include "text.h"
+#include "core/expect.h"
+#include "core/text_buffer.h"
 
 #define COLUMN_HEADER_VALUES 3
 #define COLUMN_VALUES (COLUMN_HEADER_VALUES + CANVAS_COLUMN_ROWS)

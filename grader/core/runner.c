@@ -9,8 +9,8 @@
 #include <string.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include "runner.h"
-#include "text.h"
+#include "core/runner.h"
+#include "core/text_buffer.h"
 
 #define START_SECONDS 5.0 /* loading the libraries, before the first case */
 

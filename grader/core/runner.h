@@ -11,8 +11,8 @@
 #ifndef GRADER_RUNNER_H
 #define GRADER_RUNNER_H
 
-#include "check.h"
-#include "sandbox.h"
+#include "core/check_set.h"
+#include "sandbox/sandbox.h"
 
 typedef enum {
     CASE_ANSWERED,

@@ -7,8 +7,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "scheme.h"
-#include "text.h"
+#include "core/scheme.h"
+#include "core/text_buffer.h"
 
 void defaultMarkScheme(MarkScheme *scheme)
 {

@@ -19,10 +19,10 @@
 #ifdef __linux__
 #include <sys/prctl.h>
 #endif
-#include "archive.h"
-#include "files.h"
-#include "landlock.h"
-#include "text.h"
+#include "intake/archive.h"
+#include "core/files.h"
+#include "sandbox/landlock.h"
+#include "core/text_buffer.h"
 
 #define ARCHIVE_LIMIT ((off_t)1 << 30) /* the largest archive read at all */
 #define UNPACK_SECONDS 60

@@ -13,7 +13,7 @@
 #define GRADER_ARCHIVE_H
 
 #include <stddef.h>
-#include "unpack.h"
+#include "intake/unpack.h"
 
 /* A class's download: many students, each with a few files. */
 extern const UnpackLimits CLASS_ARCHIVE_LIMITS;

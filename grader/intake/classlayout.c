@@ -13,11 +13,11 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include "archive.h"
-#include "classlayout.h"
-#include "files.h"
-#include "functions.h"
-#include "text.h"
+#include "intake/archive.h"
+#include "intake/classlayout.h"
+#include "core/files.h"
+#include "core/functions.h"
+#include "core/text_buffer.h"
 
 #define COPY_LIMIT (8u << 20)    /* a flat file larger than this is left out (the compiler takes 1 MiB) */
 #define METADATA_LIMIT (16u << 20)

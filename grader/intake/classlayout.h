@@ -19,7 +19,7 @@
 #define GRADER_CLASSLAYOUT_H
 
 #include <stddef.h>
-#include "locate.h"
+#include "intake/locate.h"
 
 typedef struct {
     char *name;                     /* marks.csv's first column: the folder's name, or the flat files' student */

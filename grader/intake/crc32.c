@@ -1,7 +1,7 @@
 /*
  * crc32.c - CRC-32 (polynomial 0xEDB88320, reflected), a table at a time.
  */
-#include "crc32.h"
+#include "intake/crc32.h"
 
 uint32_t crc32Update(uint32_t crc, const void *bytes, size_t count)
 {

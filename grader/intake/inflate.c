@@ -5,7 +5,7 @@
  * in pieces, so that memory stays small whatever the archive holds.
  */
 #include <string.h>
-#include "inflate.h"
+#include "intake/inflate.h"
 
 #define MAX_BITS 15
 #define WINDOW_SIZE 32768u

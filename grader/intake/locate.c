@@ -11,10 +11,10 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include "archive.h"
-#include "functions.h"
-#include "locate.h"
-#include "text.h"
+#include "intake/archive.h"
+#include "core/functions.h"
+#include "intake/locate.h"
+#include "core/text_buffer.h"
 
 #define SEARCH_DEPTH 3
 #define LISTED 4 /* folders or archives named in a note */

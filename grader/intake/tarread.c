@@ -8,9 +8,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "crc32.h"
-#include "inflate.h"
-#include "unpack.h"
+#include "intake/crc32.h"
+#include "intake/inflate.h"
+#include "intake/unpack.h"
 
 #define BLOCK 512
 #define META_LIMIT 65536 /* a long name or a pax header */

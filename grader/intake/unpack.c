@@ -10,8 +10,8 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include "text.h"
-#include "unpack.h"
+#include "core/text_buffer.h"
+#include "intake/unpack.h"
 
 #define MAX_DEPTH 32
 

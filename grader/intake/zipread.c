@@ -8,9 +8,9 @@
  */
 #include <string.h>
 #include <sys/stat.h>
-#include "crc32.h"
-#include "inflate.h"
-#include "unpack.h"
+#include "intake/crc32.h"
+#include "intake/inflate.h"
+#include "intake/unpack.h"
 
 #define END_SIGNATURE 0x06054b50u
 #define END64_SIGNATURE 0x06064b50u

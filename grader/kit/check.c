@@ -11,10 +11,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
-#include "paths.h"
-#include "reports.h"
-#include "stubs.h"
-#include "vectors.h"
+#include "core/paths.h"
+#include "reports/reports.h"
+#include "compile/stubs.h"
+#include "kit/vectors.h"
 
 #define USAGE "usage: ./check [--part 1|2|all] [--stage ID] [--format text|json] [--quiet-output] [--help]\n"
 

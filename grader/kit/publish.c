@@ -8,9 +8,9 @@
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
-#include "files.h"
-#include "publish.h"
-#include "vectors.h"
+#include "core/files.h"
+#include "kit/publish.h"
+#include "kit/vectors.h"
 
 /* Grades the reference against a set; returns 0 when it gets every check, else -1 with the first failure. */
 static int referencePasses(const CheckSet *set, const GradeOptions *grade, const char *reference, char *error,

@@ -6,8 +6,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "files.h"
-#include "vectors.h"
+#include "core/files.h"
+#include "kit/vectors.h"
 
 #define VECTORS_LIMIT (64u << 20)
 

@@ -14,8 +14,8 @@
 #ifndef GRADER_VECTORS_H
 #define GRADER_VECTORS_H
 
-#include "check.h"
-#include "text.h"
+#include "core/check_set.h"
+#include "core/text_buffer.h"
 
 /* Appends the set in the format above. */
 void formatPublicVectors(const CheckSet *set, Text *out);

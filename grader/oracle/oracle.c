@@ -4,7 +4,7 @@
 #include <math.h>
 #include <stddef.h>
 #include "linalg.h"
-#include "oracle.h"
+#include "oracle/oracle.h"
 #include "world.h"
 
 Vec2 vec2(double x, double y)

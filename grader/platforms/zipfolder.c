@@ -16,8 +16,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include "crc32.h"
-#include "files.h"
+#include "intake/crc32.h"
+#include "core/files.h"
 
 #define DOS_DATE ((0 << 9) | (1 << 5) | 1) /* 1980-01-01, the earliest a zip can say */
 #define MADE_BY_UNIX ((3 << 8) | 20)

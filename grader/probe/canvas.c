@@ -5,7 +5,7 @@
 #include <string.h>
 #include <sys/mman.h>
 #include <unistd.h>
-#include "canvas.h"
+#include "probe/canvas.h"
 
 #define CANVAS_ROWS (WINDOW_HEIGHT + 2 * CANVAS_GUARD_ROWS)
 #define CANVAS_PIXELS ((size_t)CANVAS_ROWS * WINDOW_WIDTH)

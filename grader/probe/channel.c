@@ -3,7 +3,7 @@
  */
 #include <errno.h>
 #include <unistd.h>
-#include "channel.h"
+#include "probe/channel.h"
 
 int writeAllTo(int fd, const void *data, size_t size)
 {

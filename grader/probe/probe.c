@@ -20,13 +20,13 @@
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
-#include "channel.h"
-#include "functions.h"
+#include "probe/channel.h"
+#include "core/functions.h"
 #include "player.h"
-#include "protocol.h"
+#include "probe/protocol.h"
 #include "raycaster.h"
 #include "renderer.h"
-#include "seccomp.h"
+#include "sandbox/seccomp.h"
 
 #define MAX_LIBRARIES 8
 

@@ -12,8 +12,8 @@
 #define GRADER_PROTOCOL_H
 
 #include <stdint.h>
-#include "canvas.h"
-#include "functions.h"
+#include "probe/canvas.h"
+#include "core/functions.h"
 #include "linalg.h"
 #include "raycaster.h"
 

@@ -5,8 +5,8 @@
  */
 #include <errno.h>
 #include <string.h>
-#include "files.h"
-#include "reports.h"
+#include "core/files.h"
+#include "reports/reports.h"
 
 int writeReportFolder(const GradeResult *result, const char *dir, int revealHidden, char *error, size_t errorSize)
 {

@@ -4,8 +4,8 @@
  * students read: hidden cases keep their inputs and answers to themselves).
  */
 #include <string.h>
-#include "json.h"
-#include "reports.h"
+#include "core/json.h"
+#include "reports/reports.h"
 
 static const char *messageOf(const CheckResult *check)
 {

@@ -13,8 +13,8 @@
 #ifndef GRADER_REPORTS_H
 #define GRADER_REPORTS_H
 
-#include "grade.h"
-#include "text.h"
+#include "core/grading.h"
+#include "core/text_buffer.h"
 
 typedef struct {
     int color;        /* ANSI colours for PASS and FAIL */

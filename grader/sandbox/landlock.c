@@ -3,7 +3,7 @@
  */
 #define _GNU_SOURCE
 #include <errno.h>
-#include "landlock.h"
+#include "sandbox/landlock.h"
 
 #if defined(__linux__) && __has_include(<linux/landlock.h>)
 #include <fcntl.h>

@@ -23,9 +23,9 @@
 #ifdef __linux__
 #include <sys/prctl.h>
 #endif
-#include "sandbox.h"
-#include "landlock.h"
-#include "seccomp.h"
+#include "sandbox/sandbox.h"
+#include "sandbox/landlock.h"
+#include "sandbox/seccomp.h"
 
 double monotonicSeconds(void)
 {

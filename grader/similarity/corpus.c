@@ -5,9 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include "corpus.h"
-#include "files.h"
-#include "reorder.h"
+#include "similarity/corpus.h"
+#include "core/files.h"
+#include "similarity/reorder.h"
 
 /* One function of a file, normalised: its tokens' kinds and lines in canonical order. */
 typedef struct {

@@ -16,10 +16,10 @@
 
 #include <stddef.h>
 #include <stdint.h>
-#include "functions.h"
-#include "split.h"
-#include "text.h"
-#include "winnow.h"
+#include "core/functions.h"
+#include "similarity/split.h"
+#include "core/text_buffer.h"
+#include "similarity/winnow.h"
 
 typedef struct {
     char name[FUNCTION_NAME_LIMIT];

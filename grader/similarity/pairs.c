@@ -3,7 +3,7 @@
  */
 #include <stdlib.h>
 #include <string.h>
-#include "pairs.h"
+#include "similarity/pairs.h"
 
 typedef struct {
     uint64_t hash;

@@ -25,8 +25,8 @@
 #ifndef GRADER_SIMILARITY_PAIRS_H
 #define GRADER_SIMILARITY_PAIRS_H
 
-#include "corpus.h"
-#include "similarity.h"
+#include "similarity/corpus.h"
+#include "similarity/similarity.h"
 
 #define COMMON_FRACTION 0.10
 #define COMMON_FLOOR 5

@@ -2,7 +2,7 @@
  * reorder.c - canonical statement order inside function bodies.
  */
 #include <stdlib.h>
-#include "reorder.h"
+#include "similarity/reorder.h"
 
 typedef struct {
     int open, close, openParen, closeParen, openBracket, closeBracket, semicolon, colon;

@@ -11,7 +11,7 @@
 #ifndef GRADER_SIMILARITY_REORDER_H
 #define GRADER_SIMILARITY_REORDER_H
 
-#include "tokens.h"
+#include "similarity/tokens.h"
 
 /*
  * Takes tokens[open..close], a function body from its opening brace to its

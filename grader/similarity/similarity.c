@@ -8,10 +8,10 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include "files.h"
-#include "pairs.h"
-#include "similarity.h"
-#include "writers.h"
+#include "core/files.h"
+#include "similarity/pairs.h"
+#include "similarity/similarity.h"
+#include "similarity/writers.h"
 
 int parseSimilarityThreshold(const char *text, double *threshold)
 {

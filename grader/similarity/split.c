@@ -3,7 +3,7 @@
  */
 #include <stdlib.h>
 #include <string.h>
-#include "split.h"
+#include "similarity/split.h"
 
 typedef struct {
     int open, close, openParen, closeParen, semicolon, assign;

@@ -8,7 +8,7 @@
 #ifndef GRADER_SIMILARITY_SPLIT_H
 #define GRADER_SIMILARITY_SPLIT_H
 
-#include "tokens.h"
+#include "similarity/tokens.h"
 
 #define FUNCTION_NAME_LIMIT 80
 

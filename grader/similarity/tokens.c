@@ -3,7 +3,7 @@
  */
 #include <stdlib.h>
 #include <string.h>
-#include "tokens.h"
+#include "similarity/tokens.h"
 
 /* Keywords, then punctuators longest first (the scanner takes the first that matches). */
 static const char *const SPELLINGS[] = {

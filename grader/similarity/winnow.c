@@ -1,7 +1,7 @@
 /*
  * winnow.c - k-gram hashes and winnowing.
  */
-#include "winnow.h"
+#include "similarity/winnow.h"
 
 /* splitmix64's finaliser: every input bit moves every output bit, so the window minimum is a fair sample. */
 static uint64_t mix(uint64_t x)

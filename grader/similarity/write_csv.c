@@ -4,8 +4,8 @@
  */
 #include <errno.h>
 #include <string.h>
-#include "files.h"
-#include "writers.h"
+#include "core/files.h"
+#include "similarity/writers.h"
 
 void describeMatches(const Corpus *corpus, const PairScore *pair, Text *out)
 {

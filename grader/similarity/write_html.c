@@ -6,9 +6,9 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
-#include "files.h"
-#include "html.h"
-#include "writers.h"
+#include "core/files.h"
+#include "batch/html.h"
+#include "similarity/writers.h"
 
 #define SHOWN_LINES 400       /* of one function; a longer one is cut, with a note */
 #define SHOWN_LINE_BYTES 300  /* of one line */

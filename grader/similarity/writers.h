@@ -5,8 +5,8 @@
 #define GRADER_SIMILARITY_WRITERS_H
 
 #include <stddef.h>
-#include "pairs.h"
-#include "text.h"
+#include "similarity/pairs.h"
+#include "core/text_buffer.h"
 
 /* The most pairs similarity.html shows in full; the rest are in similarity.csv. */
 #define HTML_PAIR_LIMIT 200

@@ -19,7 +19,7 @@
 #endif
 
 #include "png.h"
-#include "png_decode.h"
+#include "compare/png_decode.h"
 
 #include <stdio.h>
 #include <stdlib.h>

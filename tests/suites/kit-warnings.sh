@@ -10,11 +10,8 @@
 scratchdir=$(scratch kit-warnings)
 flags="-std=gnu99 -O2 -Wall -Wextra -Werror"
 kit_includes="-Iskeleton -Iskeleton/engine -Iskeleton/tools"
-grader_includes=""
-for folder in core probe sandbox build oracle checks reports batch kit compare intake similarity; do
-    grader_includes="$grader_includes -Igrader/$folder"
-done
-grader_includes="$grader_includes $kit_includes"
+# As the Makefile: every grader include names its folder ("core/grading.h").
+grader_includes="-Igrader $kit_includes"
 student_files="linalg player raycaster renderer"
 
 compilers=""

@@ -46,7 +46,7 @@ archive, into = sys.argv[1:]
 z = zipfile.ZipFile(archive)
 assert z.testzip() is None
 names = z.namelist()
-for required in ["setup.sh", "run_autograder", "SEED", "SCHEME", "raycaster/Makefile", "raycaster/grader/main.c",
+for required in ["setup.sh", "run_autograder", "SEED", "SCHEME", "raycaster/Makefile", "raycaster/grader/grade.c",
                  "raycaster/skeleton/linalg.h", "raycaster/reference/raycaster.c"]:
     assert required in names, (required, names[:10])
 assert all(n in ("setup.sh", "run_autograder", "SEED", "SCHEME") or n.startswith("raycaster/") for n in names), names

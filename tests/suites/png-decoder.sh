@@ -9,14 +9,14 @@ work=$(scratch png-decoder)
 CC=${CC:-cc}
 python3 tests/png_make_fixtures.py "$work/fixtures" >"$work/fixtures.log" 2>&1 || fail "making the fixtures failed: $(tail -3 "$work/fixtures.log")"
 ok "fixtures: $(ls "$work/fixtures" | grep -c '\.png$') PNGs made by python's zlib"
-$CC -std=gnu99 -O2 -Wall -Wextra -Werror -Iskeleton/engine -Igrader/compare tests/unit/png_decode_test.c \
+$CC -std=gnu99 -O2 -Wall -Wextra -Werror -Iskeleton/engine -Igrader tests/unit/png_decode_test.c \
     grader/compare/png_decode.c skeleton/engine/png.c -o "$work/png_decode_test" || fail "the decoder test does not build warning-free"
 "$work/png_decode_test" "$work/fixtures" >"$work/run.log" 2>&1 || fail "the decoder test failed: $(tail -5 "$work/run.log")"
 ok "round trips, fixtures and refusals: $(tail -1 "$work/run.log")"
 if $CC -fsanitize=address,undefined -x c -o "$work/probe-asan" - <<'C' 2>/dev/null && "$work/probe-asan"; then
 int main(void) { return 0; }
 C
-    $CC -std=gnu99 -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -Iskeleton/engine -Igrader/compare \
+    $CC -std=gnu99 -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -Iskeleton/engine -Igrader \
         tests/unit/png_decode_test.c grader/compare/png_decode.c skeleton/engine/png.c -o "$work/png_decode_asan" ||
         fail "the sanitizer build failed"
     ASAN_OPTIONS=detect_leaks=1 "$work/png_decode_asan" "$work/fixtures" -n 20000 >"$work/asan.log" 2>&1 ||

@@ -10,7 +10,7 @@
 work=$(scratch prerequisites)
 CC=${CC:-cc}
 
-$CC -std=gnu99 -Wall -Wextra -Werror -Igrader/core -Iskeleton/tools tests/unit/print_prerequisites.c grader/core/functions.c \
+$CC -std=gnu99 -Wall -Wextra -Werror -Igrader -Iskeleton/tools tests/unit/print_prerequisites.c grader/core/functions.c \
     -o "$work/print-prerequisites" || fail "tests/unit/print_prerequisites.c does not build"
 "$work/print-prerequisites" >"$work/table.txt" || fail "print-prerequisites failed"
 

@@ -33,7 +33,7 @@
 #endif
 
 #include "png.h"
-#include "png_decode.h"
+#include "compare/png_decode.h"
 
 #include <ctype.h>
 #include <dirent.h>

@@ -4,7 +4,7 @@
  * tests/suites/prerequisites.sh compares it with the calls of the compiled reference.
  */
 #include <stdio.h>
-#include "functions.h"
+#include "core/functions.h"
 
 int main(void)
 {

@@ -1,8 +1,8 @@
 /*
- * check.c - a growable list of checks in an arena.
+ * check_set.c - a growable list of checks in an arena.
  */
 #include <string.h>
-#include "check.h"
+#include "core/check_set.h"
 
 void initCheckSet(CheckSet *set, Arena *arena)
 {

@@ -1,11 +1,11 @@
 /*
- * compare.h - the student's ray caster beside the reference's, in pictures
+ * comparison.h - the student's ray caster beside the reference's, in pictures
  * and numbers.
  */
 #ifndef GRADER_COMPARE_H
 #define GRADER_COMPARE_H
 
-#include "compile.h"
+#include "compile/compile.h"
 
 typedef struct {
     const char *dir;          /* the student's files */

@@ -12,8 +12,8 @@
 #ifndef GRADER_COMPILE_H
 #define GRADER_COMPILE_H
 
-#include "objectfile.h"
-#include "functions.h"
+#include "compile/objectfile.h"
+#include "core/functions.h"
 
 #define BUILD_PATH_LIMIT 1024
 #define BUILD_REASON_LIMIT 600

@@ -7,7 +7,7 @@
  *   undefine IN.o OUT.o NAME
  */
 #include <stdio.h>
-#include "objectfile.h"
+#include "compile/objectfile.h"
 
 int main(int argc, char **argv)
 {

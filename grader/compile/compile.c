@@ -19,11 +19,11 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
-#include "compile.h"
-#include "text.h"
-#include "landlock.h"
+#include "compile/compile.h"
+#include "core/text_buffer.h"
+#include "sandbox/landlock.h"
 #include "linkage.h"
-#include "sandbox.h"
+#include "sandbox/sandbox.h"
 
 #define DIAGNOSTICS_LIMIT (48 * 1024)
 #define MAX_RENAMES 24

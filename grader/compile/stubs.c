@@ -3,8 +3,8 @@
  */
 #include <stdlib.h>
 #include <string.h>
-#include "files.h"
-#include "stubs.h"
+#include "core/files.h"
+#include "compile/stubs.h"
 
 #define SOURCE_LIMIT (4 << 20)
 

@@ -1,10 +1,10 @@
 /*
- * text.c - the growable buffer and bounded formatting of text.h.
+ * text_buffer.c - the growable buffer and bounded formatting of text_buffer.h.
  */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "text.h"
+#include "core/text_buffer.h"
 
 static void reserve(Text *text, size_t more)
 {

@@ -1,5 +1,5 @@
 /*
- * text.h - strings for messages and reports: a growable buffer, and a
+ * text_buffer.h - strings for messages and reports: a growable buffer, and a
  * bounded format that truncates quietly (a long path in a message is cut,
  * never overflowed).
  */

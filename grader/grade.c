@@ -1,5 +1,5 @@
 /*
- * main.c - build/grade, the instructor's grader.
+ * grade.c - build/grade, the instructor's grader.
  *
  *   grade [--part 1|2|all] [--format F] [--stage ID] [--seed N | --seed-file FILE] [--scheme FILE] [--show-output] DIR
  *   grade --batch DIR --out OUT [--part 1|2|all] [-j N] [--force] [--shard K/N] [--seed N] [--scheme FILE]
@@ -14,17 +14,17 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include "archive.h"
-#include "batch.h"
-#include "files.h"
-#include "compare.h"
-#include "generate.h"
-#include "locate.h"
-#include "paths.h"
-#include "reports.h"
-#include "publish.h"
-#include "shard.h"
-#include "similarity.h"
+#include "intake/archive.h"
+#include "batch/batch.h"
+#include "core/files.h"
+#include "compare/comparison.h"
+#include "checks/generate.h"
+#include "intake/locate.h"
+#include "core/paths.h"
+#include "reports/reports.h"
+#include "kit/publish.h"
+#include "batch/shard.h"
+#include "similarity/similarity.h"
 
 #define DEFAULT_SEED 373u
 #define PUBLIC_SEED 2015u

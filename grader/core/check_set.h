@@ -1,5 +1,5 @@
 /*
- * check.h - a check: one named thing a student function must do, with the
+ * check_set.h - a check: one named thing a student function must do, with the
  * cases that test it. The grader makes checks from its seeded generators and
  * oracle (grader/checks); the student kit reads the public ones from a file
  * (grader/kit). Both judge answers the same way (expect.h).
@@ -7,10 +7,10 @@
 #ifndef GRADER_CHECK_H
 #define GRADER_CHECK_H
 
-#include "arena.h"
-#include "expect.h"
-#include "functions.h"
-#include "protocol.h"
+#include "core/arena.h"
+#include "core/expect.h"
+#include "core/functions.h"
+#include "probe/protocol.h"
 
 typedef struct {
     ProbeCase input;

@@ -1,12 +1,12 @@
 /*
- * grade.c - build, run, judge, add up.
+ * grading.c - build, run, judge, add up.
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "grade.h"
-#include "text.h"
+#include "core/grading.h"
+#include "core/text_buffer.h"
 
 #define OUTPUT_KEPT 4096
 

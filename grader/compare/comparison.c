@@ -1,5 +1,5 @@
 /*
- * compare.c - build/grade --compare: the student's files and the reference,
+ * comparison.c - build/grade --compare: the student's files and the reference,
  * built into the same engine, play the same key script in the sandbox; the
  * two runs are compared in pictures and numbers (diff.h).
  */
@@ -8,12 +8,12 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
-#include "compare.h"
-#include "diff.h"
-#include "files.h"
-#include "stored.h"
-#include "stubs.h"
-#include "text.h"
+#include "compare/comparison.h"
+#include "compare/diff.h"
+#include "core/files.h"
+#include "compare/stored.h"
+#include "compile/stubs.h"
+#include "core/text_buffer.h"
 
 static RenderRun studentRun, referenceRun; /* 2.5 MB each: not for the stack */
 

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include "objectfile.h"
+#include "compile/objectfile.h"
 
 #define ELF_FILE_LIMIT (64u << 20)
 

@@ -1,17 +1,17 @@
 /*
- * compare_kit.c - the student kit's comparison (make compare): the student's
+ * compare.c - the student kit's comparison (make compare): the student's
  * build plays the key scripts whose reference runs ship with the kit, and
  * each run is compared with the stored one as the grader's --compare does.
  */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "compile.h"
-#include "diff.h"
-#include "paths.h"
-#include "stored.h"
-#include "stubs.h"
-#include "text.h"
+#include "compile/compile.h"
+#include "compare/diff.h"
+#include "core/paths.h"
+#include "compare/stored.h"
+#include "compile/stubs.h"
+#include "core/text_buffer.h"
 
 static RenderRun studentRun, referenceRun;
 

@@ -1,10 +1,10 @@
 /*
- * text.c - the text report, in the spirit of check50: a line per check, and
+ * text_report.c - the text report, in the spirit of check50: a line per check, and
  * under a failure the few lines that say what to fix.
  */
 #include <string.h>
-#include "json.h"
-#include "reports.h"
+#include "core/json.h"
+#include "reports/reports.h"
 
 #define DIAGNOSTIC_LINES 14
 #define OUTPUT_LINES 12

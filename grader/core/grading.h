@@ -1,5 +1,5 @@
 /*
- * grade.h - grading one submission: build it, run every check's cases in
+ * grading.h - grading one submission: build it, run every check's cases in
  * probes, judge the answers, and add up the marks.
  *
  * The same code serves the instructor's grader (hidden cases from the oracle,
@@ -11,10 +11,10 @@
 #define GRADER_GRADE_H
 
 #include <stdint.h>
-#include "check.h"
-#include "compile.h"
-#include "runner.h"
-#include "scheme.h"
+#include "core/check_set.h"
+#include "compile/compile.h"
+#include "core/runner.h"
+#include "core/scheme.h"
 
 /*
  * Each stage has a time budget of its own, so that a function that hangs or
