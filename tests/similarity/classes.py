@@ -32,8 +32,15 @@ DERIVED = {
 }
 
 
+def is_part2_sample(name):
+    """Part 2's samples are the reference with one renderer function changed: not independent solutions."""
+    with open(os.path.join(SAMPLES, name, "EXPECT"), encoding="utf-8") as f:
+        return any(line.strip() == "part 2" for line in f)
+
+
 def correct_samples():
-    return sorted(d for d in os.listdir(SAMPLES) if d.startswith("correct-") and d not in DERIVED)
+    return sorted(d for d in os.listdir(SAMPLES)
+                  if d.startswith("correct-") and d not in DERIVED and not is_part2_sample(d))
 
 
 def read(path):

@@ -67,9 +67,13 @@ expect_status 0 $grade --similarity build/samples --out "$work/samples"
 python3 - "$work/samples/similarity.csv" "$threshold" <<'PY' || fail "the sample submissions flag each other"
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1], encoding="utf-8")))
-# The 2015-layout samples are one file of one author's, changed for each sample: alike by construction.
-family = lambda name: name.endswith("-2015-kit") or "-2015-" in name
-high = [r for r in rows if float(r["score"]) >= float(sys.argv[2]) and not (family(r["a"]) and family(r["b"]))]
+# Two families of samples were written as variants of a few files, by one author each, so they are alike
+# by construction: the 2015-layout ones and Part 2's (the reference's renderer.c, one function rewritten).
+def family(name):
+    with open("build/samples/%s/EXPECT" % name, encoding="utf-8") as f:
+        part2 = any(line.strip() == "part 2" for line in f)
+    return "variants" if part2 or "-2015-" in name else name
+high = [r for r in rows if float(r["score"]) >= float(sys.argv[2]) and family(r["a"]) != family(r["b"])]
 assert not high, high
 assert not [r for r in rows if "correct-reference-copy" in (r["a"], r["b"])], "a reference copy matched"
 PY
