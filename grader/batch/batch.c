@@ -399,11 +399,6 @@ static void runWorkers(Batch *batch)
         fputs("\n", stderr);
 }
 
-static void csvField(Text *out, const char *value)
-{
-    textAppendCsvField(out, value);
-}
-
 /* TRUE for the stages of the parts being graded (--part), the columns of marks.csv. */
 static int stageInBatch(const Batch *batch, int stage)
 {
@@ -421,7 +416,7 @@ static int writeMarksTable(Batch *batch, char *error, size_t errorSize)
     textAppend(&csv, ",total,status,student_id,student_name\n");
     for (int i = 0; i < batch->count; i++) {
         Entry *entry = &batch->entries[i];
-        csvField(&csv, entry->name);
+        textAppendCsvField(&csv, entry->name);
         for (int s = 0; s < STAGE_COUNT; s++) {
             if (stageInBatch(batch, s) && entry->haveMarks)
                 textPrintf(&csv, ",%.2f", entry->scores[s]);
@@ -432,9 +427,9 @@ static int writeMarksTable(Batch *batch, char *error, size_t errorSize)
             textPrintf(&csv, ",%.2f,%s,", entry->total, entry->status);
         else
             textAppend(&csv, ",,grader-error,");
-        csvField(&csv, entry->studentId);
+        textAppendCsvField(&csv, entry->studentId);
         textAppend(&csv, ",");
-        csvField(&csv, entry->studentName);
+        textAppendCsvField(&csv, entry->studentName);
         textAppend(&csv, "\n");
     }
     char path[4200];
