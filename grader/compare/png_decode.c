@@ -4,16 +4,20 @@
  * The pipeline, one section each below:
  *   PNG chunks, each checked -> the IDAT data joined -> zlib stream inflated
  *   -> row filters undone -> pixels.
- * The formats are those of RFC 1950 (zlib), RFC 1951 (deflate) and the PNG
- * specification (ISO/IEC 15948).
+ * The formats are those of RFC 1950 (zlib) and the PNG specification
+ * (ISO/IEC 15948); the deflate data inside the zlib stream (RFC 1951) is
+ * inflated by the grader's one inflater, core/inflate.h, and the zlib
+ * header and Adler-32 around it are checked here.
  *
  * Why this is not beside the engine's encoder (skeleton/engine/png.c): only
  * the grader's comparison reads PNGs, so the student's engine holds just the
  * writer. The two share nothing but the formats; the few tables both need
  * (CRC-32, Adler-32, deflate's length and distance bases) are the formats'
- * own constants, written out in each.
+ * own constants, written out in the engine (which a student builds without
+ * the grader) and in the grader.
  */
 #include "compare/png_decode.h"
+#include "core/inflate.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -132,52 +136,6 @@ static unsigned char paethPredictor(int left, int above, int upperLeft)
     return (unsigned char)(toLeft <= toAbove && toLeft <= toUpperLeft ? left : nearer);
 }
 
-#define MAX_CODE_BITS 15          /* deflate's limit for literal/length and distance codes */
-#define LITLEN_SYMBOLS 286        /* 0-255 literals, 256 end of block, 257-285 lengths */
-#define DISTANCE_SYMBOLS 30
-#define CODE_LENGTH_SYMBOLS 19
-#define END_OF_BLOCK 256
-#define FIRST_LENGTH_SYMBOL 257
-
-static uint16_t reverseBits(unsigned code, int length)
-{
-    unsigned reversed = 0;
-
-    while (length-- > 0) {
-        reversed = (reversed << 1) | (code & 1);
-        code >>= 1;
-    }
-    return (uint16_t)reversed;
-}
-
-#define LENGTH_CODES 29
-
-static const uint16_t lengthBase[LENGTH_CODES] = {
-    3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 15, 17, 19, 23, 27, 31,
-    35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
-static const unsigned char lengthExtraBits[LENGTH_CODES] = {
-    0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2,
-    3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-static const uint16_t distanceBase[DISTANCE_SYMBOLS] = {
-    1, 2, 3, 4, 5, 7, 9, 13, 17, 25, 33, 49, 65, 97, 129, 193,
-    257, 385, 513, 769, 1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
-static const unsigned char distanceExtraBits[DISTANCE_SYMBOLS] = {
-    0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6,
-    7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
-
-#define REPEAT_PREVIOUS 16   /* the previous length 3-6 times (2 extra bits) */
-#define REPEAT_ZERO_SHORT 17 /* 3-10 zeros (3 extra bits) */
-#define REPEAT_ZERO_LONG 18  /* 11-138 zeros (7 extra bits) */
-
-/* The order in which the code-length code's own lengths are sent. */
-static const unsigned char codeLengthOrder[CODE_LENGTH_SYMBOLS] = {
-    16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
-
-static int runExtraBits(int symbol)
-{
-    return symbol == REPEAT_PREVIOUS ? 2 : symbol == REPEAT_ZERO_SHORT ? 3 : symbol == REPEAT_ZERO_LONG ? 7 : 0;
-}
-
 /* Every PNG file starts with these bytes. */
 static const unsigned char pngSignature[8] = {137, 'P', 'N', 'G', '\r', '\n', 26, '\n'};
 
@@ -231,453 +189,9 @@ static int runOutOfMemory(DecodeError *error)
     return -1;
 }
 
-static int refuseEarlyEnd(DecodeError *error)
-{
-    return refuse(error, "the compressed image data ends too soon (truncated)");
-}
-
 /* ------------------------------------------------------------------------ */
-/* Reading bits                                                             */
+/* The zlib stream around the deflate data (RFC 1950)                       */
 /* ------------------------------------------------------------------------ */
-
-/* Deflate fills each byte from its least significant bit. Up to 64 bits are held at a time. Past the end of the data the
-   reader offers zero bits, so a Huffman code can be looked up without
-   checking how much data is left; running out is caught in dropBits, which
-   will not consume bits the data never had. */
-typedef struct {
-    const unsigned char *next, *end;
-    uint64_t bits;
-    int bitCount;
-} BitReader;
-
-static void refillBits(BitReader *reader)
-{
-    while (reader->bitCount <= 56 && reader->next < reader->end) {
-        reader->bits |= (uint64_t)*reader->next++ << reader->bitCount;
-        reader->bitCount += 8;
-    }
-}
-
-/* The next count (at most 16) bits, first bit lowest, without consuming them. */
-static unsigned peekBits(BitReader *reader, int count)
-{
-    if (reader->bitCount < count)
-        refillBits(reader);
-    return (unsigned)(reader->bits & ((1u << count) - 1));
-}
-
-/* Returns 0, or -1 if fewer than count bits are left. */
-static int dropBits(BitReader *reader, int count)
-{
-    if (count > reader->bitCount)
-        return -1;
-    reader->bits >>= count;
-    reader->bitCount -= count;
-    return 0;
-}
-
-/* Reads count (at most 16) bits into *value, first bit lowest. Returns 0, or -1 if the data runs out. */
-static int readBits(BitReader *reader, int count, unsigned *value)
-{
-    *value = peekBits(reader, count);
-    return dropBits(reader, count);
-}
-
-/* Skips to the next byte boundary and hands back the whole bytes still held
-   (they are the last ones taken from the data), so that what follows can be
-   read straight from reader->next. */
-static void alignReaderToByte(BitReader *reader)
-{
-    reader->next -= reader->bitCount / 8;
-    reader->bits = 0;
-    reader->bitCount = 0;
-}
-
-/* ------------------------------------------------------------------------ */
-/* Huffman decoding tables                                                  */
-/* ------------------------------------------------------------------------ */
-
-/* A code of up to FAST_BITS bits is found with one look-up of the next
-   FAST_BITS bits; a longer one by trying each longer length in turn against
-   the canonical code. 2^10 entries cover almost every code in practice and
-   are still cheap to rebuild for every block. */
-#define FAST_BITS 10
-#define FAST_SIZE (1 << FAST_BITS)
-#define MAX_DECODE_SYMBOLS 288 /* the fixed literal/length code has 288, two of them never used */
-
-typedef struct {
-    uint16_t fast[FAST_SIZE];               /* by the next FAST_BITS bits: symbol << 4 | length, 0 if longer */
-    uint16_t count[MAX_CODE_BITS + 1];      /* how many codes have each length */
-    uint16_t firstCode[MAX_CODE_BITS + 1];  /* the numerically first code of each length */
-    uint16_t firstIndex[MAX_CODE_BITS + 1]; /* where that code's symbol is in symbols */
-    uint16_t symbols[MAX_DECODE_SYMBOLS];   /* every coded symbol, in code order */
-} HuffmanDecoder;
-
-/* A code that leaves part of the code space unused is accepted only where
-   zlib, which wrote most of the world's PNGs, accepts one: a literal/length
-   or distance code with a single one-bit code, or a distance code with no
-   codes at all (a block without matches). Every other gap means damage. */
-enum { CODE_MUST_BE_COMPLETE, CODE_MAY_BE_SPARSE };
-
-#define SYMBOL_INVALID (-1)  /* the next bits are no code's */
-#define SYMBOL_PAST_END (-2) /* the data ends inside a code */
-
-static int countCodeLengths(HuffmanDecoder *decoder, const unsigned char *lengths, int symbolCount, int rule,
-                            const char *name, DecodeError *error)
-{
-    int symbol, bits, total = 0;
-    long unusedCodes = 1; /* codes of the current length not yet taken, nor begun by a shorter code */
-
-    memset(decoder->count, 0, sizeof decoder->count);
-    for (symbol = 0; symbol < symbolCount; symbol++)
-        decoder->count[lengths[symbol]]++;
-    decoder->count[0] = 0;
-    for (bits = 1; bits <= MAX_CODE_BITS; bits++) {
-        unusedCodes = 2 * unusedCodes - decoder->count[bits];
-        if (unusedCodes < 0)
-            return refuse(error, "the %s code is over-subscribed (its lengths do not form a prefix code)", name);
-        total += decoder->count[bits];
-    }
-    if (unusedCodes > 0 && !(rule == CODE_MAY_BE_SPARSE && (total == 0 || (total == 1 && decoder->count[1] == 1))))
-        return refuse(error, "the %s code is incomplete", name);
-    return 0;
-}
-
-/* Every FAST_BITS-bit window that begins with this code (as read: first bit lowest) leads to the symbol. */
-static void addFastEntry(HuffmanDecoder *decoder, int symbol, int length, unsigned code)
-{
-    unsigned window;
-
-    for (window = reverseBits(code, length); window < FAST_SIZE; window += 1u << length)
-        decoder->fast[window] = (uint16_t)(symbol << 4 | length);
-}
-
-/* Builds the decoder of the canonical code with these lengths (0 for an unused symbol; none over
-   MAX_CODE_BITS). Returns 0, or -1 if the lengths are not a code that rule accepts. */
-static int buildHuffmanDecoder(HuffmanDecoder *decoder, const unsigned char *lengths, int symbolCount, int rule,
-                               const char *name, DecodeError *error)
-{
-    uint16_t nextIndex[MAX_CODE_BITS + 1];
-    unsigned code = 0, index = 0;
-    int bits, symbol;
-
-    if (countCodeLengths(decoder, lengths, symbolCount, rule, name, error) != 0)
-        return -1;
-    for (bits = 1; bits <= MAX_CODE_BITS; bits++) {
-        decoder->firstCode[bits] = (uint16_t)code;
-        decoder->firstIndex[bits] = nextIndex[bits] = (uint16_t)index;
-        code = (code + decoder->count[bits]) << 1;
-        index += decoder->count[bits];
-    }
-    memset(decoder->fast, 0, sizeof decoder->fast);
-    for (symbol = 0; symbol < symbolCount; symbol++) {
-        int length = lengths[symbol];
-        if (length > 0) {
-            unsigned position = nextIndex[length]++;
-            unsigned symbolCode = decoder->firstCode[length] + (position - decoder->firstIndex[length]);
-            decoder->symbols[position] = (uint16_t)symbol;
-            if (length <= FAST_BITS)
-                addFastEntry(decoder, symbol, length, symbolCode);
-        }
-    }
-    return 0;
-}
-
-/* The reason a SYMBOL_PAST_END or SYMBOL_INVALID came back. */
-static int refuseBadSymbol(DecodeError *error, int symbol, const char *name)
-{
-    if (symbol == SYMBOL_PAST_END)
-        return refuseEarlyEnd(error);
-    return refuse(error, "invalid %s code in the compressed image data", name);
-}
-
-/* Returns the next symbol, SYMBOL_INVALID, or SYMBOL_PAST_END. */
-static int decodeSymbol(BitReader *reader, const HuffmanDecoder *decoder)
-{
-    unsigned window = peekBits(reader, MAX_CODE_BITS);
-    unsigned entry = decoder->fast[window & (FAST_SIZE - 1)], code;
-    int bits;
-
-    if (entry != 0)
-        return dropBits(reader, (int)(entry & 15)) == 0 ? (int)(entry >> 4) : SYMBOL_PAST_END;
-    /* no code of FAST_BITS or fewer bits starts the window, so try the longer lengths */
-    code = reverseBits(window, MAX_CODE_BITS); /* first bit highest, as canonical codes are numbered */
-    for (bits = FAST_BITS + 1; bits <= MAX_CODE_BITS; bits++) {
-        unsigned offset = (code >> (MAX_CODE_BITS - bits)) - decoder->firstCode[bits]; /* wraps if below */
-        if (offset < decoder->count[bits]) {
-            int symbol = decoder->symbols[decoder->firstIndex[bits] + offset];
-            return dropBits(reader, bits) == 0 ? symbol : SYMBOL_PAST_END;
-        }
-    }
-    /* the zero bits offered past the end may be what matched no code */
-    return reader->bitCount < MAX_CODE_BITS ? SYMBOL_PAST_END : SYMBOL_INVALID;
-}
-
-/* ------------------------------------------------------------------------ */
-/* Inflating the zlib stream                                                */
-/* ------------------------------------------------------------------------ */
-
-/* The output grows as it is written, up to the size the image header calls
-   for, so a damaged file that claims a huge image costs only as much memory
-   as its data really inflates to. */
-typedef struct {
-    BitReader in;
-    unsigned char *out;
-    size_t length, capacity, limit;
-    DecodeError *error;
-    /* A stream can hold any number of fixed-code blocks, some only ten bits
-       long; building the fixed codes once keeps each of those cheap. */
-    int haveFixedCodes;
-    HuffmanDecoder fixedLiterals, fixedDistances;
-} Inflater;
-
-/* Makes room for count more bytes. Returns 0, or -1 past the limit or when memory runs out. */
-static int makeRoom(Inflater *inflater, size_t count)
-{
-    size_t capacity = inflater->capacity;
-    unsigned char *grown;
-
-    if (count > inflater->limit - inflater->length)
-        return refuse(inflater->error, "the compressed data inflates to more than the %zu bytes the image needs",
-                      inflater->limit);
-    if (count <= capacity - inflater->length)
-        return 0;
-    while (count > capacity - inflater->length)
-        capacity = capacity > inflater->limit / 2 ? inflater->limit : 2 * capacity;
-    grown = realloc(inflater->out, capacity);
-    if (!grown)
-        return runOutOfMemory(inflater->error);
-    inflater->out = grown;
-    inflater->capacity = capacity;
-    return 0;
-}
-
-static int putLiteral(Inflater *inflater, int byte)
-{
-    if (inflater->length == inflater->capacity && makeRoom(inflater, 1) != 0)
-        return -1;
-    inflater->out[inflater->length++] = (unsigned char)byte;
-    return 0;
-}
-
-/* Copies length bytes from distance back. The two may overlap: distance 1
-   repeats one byte length times, since deflate means each byte to be read
-   after the one before it is written. The bytes from `from` on then repeat
-   with period distance, so after `done` bytes (a multiple of distance) the
-   first done + distance of them can be copied in one memcpy without
-   overlapping; the pieces double, and a long run takes a few memcpy calls
-   rather than a loop over every byte, which flat rows are full of. A short
-   match is copied a byte at a time: that is cheaper than calling memcpy. */
-#define SHORT_MATCH 16
-
-static int copyMatch(Inflater *inflater, size_t length, size_t distance)
-{
-    unsigned char *to;
-    const unsigned char *from;
-    size_t done = 0;
-
-    if (distance > inflater->length)
-        return refuse(inflater->error, "invalid distance %zu at byte %zu: it reaches back before the data starts",
-                      distance, inflater->length);
-    if (makeRoom(inflater, length) != 0)
-        return -1;
-    to = inflater->out + inflater->length;
-    from = to - distance;
-    inflater->length += length;
-    if (length <= SHORT_MATCH) {
-        for (; done < length; done++)
-            to[done] = from[done];
-        return 0;
-    }
-    while (done < length) {
-        size_t piece = done + distance < length - done ? done + distance : length - done;
-        memcpy(to + done, from, piece);
-        done += piece;
-    }
-    return 0;
-}
-
-/* A length symbol has been read: reads the rest of the match and copies it. */
-static int inflateMatch(Inflater *inflater, int lengthSymbol, const HuffmanDecoder *distances)
-{
-    int lengthCode = lengthSymbol - FIRST_LENGTH_SYMBOL, distanceCode;
-    unsigned lengthExtra, distanceExtra;
-
-    if (lengthCode >= LENGTH_CODES)
-        return refuse(inflater->error, "invalid length symbol %d in the compressed image data", lengthSymbol);
-    if (readBits(&inflater->in, lengthExtraBits[lengthCode], &lengthExtra) != 0)
-        return refuseEarlyEnd(inflater->error);
-    distanceCode = decodeSymbol(&inflater->in, distances);
-    if (distanceCode < 0)
-        return refuseBadSymbol(inflater->error, distanceCode, "distance");
-    if (distanceCode >= DISTANCE_SYMBOLS)
-        return refuse(inflater->error, "invalid distance symbol %d in the compressed image data", distanceCode);
-    if (readBits(&inflater->in, distanceExtraBits[distanceCode], &distanceExtra) != 0)
-        return refuseEarlyEnd(inflater->error);
-    return copyMatch(inflater, lengthBase[lengthCode] + lengthExtra, distanceBase[distanceCode] + distanceExtra);
-}
-
-/* The symbols of a fixed or dynamic block, up to its end-of-block symbol. */
-static int inflateCodedBlock(Inflater *inflater, const HuffmanDecoder *literals, const HuffmanDecoder *distances)
-{
-    for (;;) {
-        int symbol = decodeSymbol(&inflater->in, literals);
-        if (symbol < 0)
-            return refuseBadSymbol(inflater->error, symbol, "literal/length");
-        if (symbol < END_OF_BLOCK) {
-            if (putLiteral(inflater, symbol) != 0)
-                return -1;
-        } else if (symbol == END_OF_BLOCK) {
-            return 0;
-        } else if (inflateMatch(inflater, symbol, distances) != 0) {
-            return -1;
-        }
-    }
-}
-
-static int inflateStoredBlock(Inflater *inflater)
-{
-    BitReader *in = &inflater->in;
-    size_t length, check;
-
-    alignReaderToByte(in);
-    if (in->end - in->next < 4)
-        return refuseEarlyEnd(inflater->error);
-    length = in->next[0] | (size_t)in->next[1] << 8;
-    check = in->next[2] | (size_t)in->next[3] << 8;
-    if (check != (~length & 0xFFFF))
-        return refuse(inflater->error, "a stored block's length check fails (LEN %zu, NLEN %zu)", length, check);
-    in->next += 4;
-    if (length > (size_t)(in->end - in->next))
-        return refuseEarlyEnd(inflater->error);
-    if (makeRoom(inflater, length) != 0)
-        return -1;
-    memcpy(inflater->out + inflater->length, in->next, length);
-    inflater->length += length;
-    in->next += length;
-    return 0;
-}
-
-/* The fixed codes of RFC 1951 section 3.2.6. The distance code is given all
-   32 of its five-bit codes, which makes it complete; 30 and 31 are refused
-   when they are read, as the two unused literal/length codes are. */
-static int buildFixedCodes(Inflater *inflater)
-{
-    unsigned char lengths[MAX_DECODE_SYMBOLS];
-
-    memset(lengths, 8, 144);
-    memset(lengths + 144, 9, 256 - 144);
-    memset(lengths + 256, 7, 280 - 256);
-    memset(lengths + 280, 8, MAX_DECODE_SYMBOLS - 280);
-    if (buildHuffmanDecoder(&inflater->fixedLiterals, lengths, MAX_DECODE_SYMBOLS, CODE_MUST_BE_COMPLETE,
-                            "fixed literal/length", inflater->error) != 0)
-        return -1;
-    memset(lengths, 5, 32);
-    if (buildHuffmanDecoder(&inflater->fixedDistances, lengths, 32, CODE_MUST_BE_COMPLETE, "fixed distance",
-                            inflater->error) != 0)
-        return -1;
-    inflater->haveFixedCodes = 1;
-    return 0;
-}
-
-static int inflateFixedBlock(Inflater *inflater)
-{
-    if (!inflater->haveFixedCodes && buildFixedCodes(inflater) != 0)
-        return -1;
-    return inflateCodedBlock(inflater, &inflater->fixedLiterals, &inflater->fixedDistances);
-}
-
-/* Reads total code lengths, themselves coded with the code-length code, into lengths. */
-static int readCodeLengths(Inflater *inflater, const HuffmanDecoder *codeLengthCode, unsigned char *lengths,
-                           int total)
-{
-    int i = 0;
-
-    while (i < total) {
-        int symbol = decodeSymbol(&inflater->in, codeLengthCode), value = 0, repeat;
-        unsigned extra;
-
-        if (symbol < 0)
-            return refuseBadSymbol(inflater->error, symbol, "code length");
-        if (symbol < REPEAT_PREVIOUS) {
-            lengths[i++] = (unsigned char)symbol;
-            continue;
-        }
-        if (symbol == REPEAT_PREVIOUS) {
-            if (i == 0)
-                return refuse(inflater->error, "a dynamic block repeats a code length before giving one");
-            value = lengths[i - 1];
-        }
-        if (readBits(&inflater->in, runExtraBits(symbol), &extra) != 0)
-            return refuseEarlyEnd(inflater->error);
-        repeat = (int)extra + (symbol == REPEAT_ZERO_LONG ? 11 : 3);
-        if (repeat > total - i)
-            return refuse(inflater->error, "a dynamic block's code lengths run past the %d it declared", total);
-        memset(lengths + i, value, (size_t)repeat);
-        i += repeat;
-    }
-    return 0;
-}
-
-/* The header of a dynamic block (RFC 1951 section 3.2.7), then its data. */
-static int inflateDynamicBlock(Inflater *inflater)
-{
-    BitReader *in = &inflater->in;
-    unsigned litLenCount, distanceCount, codeLengthCount, i;
-    unsigned char codeLengthLengths[CODE_LENGTH_SYMBOLS] = {0};
-    unsigned char lengths[LITLEN_SYMBOLS + DISTANCE_SYMBOLS];
-    HuffmanDecoder codeLengthCode, literals, distances;
-
-    if (readBits(in, 5, &litLenCount) != 0 || readBits(in, 5, &distanceCount) != 0
-        || readBits(in, 4, &codeLengthCount) != 0)
-        return refuseEarlyEnd(inflater->error);
-    litLenCount += FIRST_LENGTH_SYMBOL;
-    distanceCount += 1;
-    codeLengthCount += 4;
-    if (litLenCount > LITLEN_SYMBOLS || distanceCount > DISTANCE_SYMBOLS)
-        return refuse(inflater->error, "a dynamic block declares %u literal/length and %u distance codes"
-                      " (at most %d and %d)", litLenCount, distanceCount, LITLEN_SYMBOLS, DISTANCE_SYMBOLS);
-    for (i = 0; i < codeLengthCount; i++) {
-        unsigned length;
-        if (readBits(in, 3, &length) != 0)
-            return refuseEarlyEnd(inflater->error);
-        codeLengthLengths[codeLengthOrder[i]] = (unsigned char)length;
-    }
-    if (buildHuffmanDecoder(&codeLengthCode, codeLengthLengths, CODE_LENGTH_SYMBOLS, CODE_MUST_BE_COMPLETE,
-                            "code length", inflater->error) != 0
-        || readCodeLengths(inflater, &codeLengthCode, lengths, (int)(litLenCount + distanceCount)) != 0)
-        return -1;
-    if (lengths[END_OF_BLOCK] == 0)
-        return refuse(inflater->error, "a dynamic block has no end-of-block code");
-    if (buildHuffmanDecoder(&literals, lengths, (int)litLenCount, CODE_MAY_BE_SPARSE, "literal/length",
-                            inflater->error) != 0
-        || buildHuffmanDecoder(&distances, lengths + litLenCount, (int)distanceCount, CODE_MAY_BE_SPARSE, "distance",
-                               inflater->error) != 0)
-        return -1;
-    return inflateCodedBlock(inflater, &literals, &distances);
-}
-
-static int inflateBlocks(Inflater *inflater)
-{
-    unsigned final = 0, type;
-
-    while (!final) {
-        int status;
-        if (readBits(&inflater->in, 1, &final) != 0 || readBits(&inflater->in, 2, &type) != 0)
-            return refuseEarlyEnd(inflater->error);
-        if (type == 0)
-            status = inflateStoredBlock(inflater);
-        else if (type == 1)
-            status = inflateFixedBlock(inflater);
-        else if (type == 2)
-            status = inflateDynamicBlock(inflater);
-        else
-            return refuse(inflater->error, "a deflate block has the reserved block type 3");
-        if (status != 0)
-            return -1;
-    }
-    return 0;
-}
 
 static uint32_t loadBigEndian32(const unsigned char *in)
 {
@@ -704,67 +218,53 @@ static int checkZlibHeader(const unsigned char *data, size_t size, DecodeError *
     return 0;
 }
 
-/* After the last block comes the Adler-32 and then nothing: a byte more
-   means the data is not what was written, so it is refused too. */
-static int checkZlibTrailer(Inflater *inflater)
+/* After the deflate data comes the Adler-32 of what it inflates to, and then
+   nothing: a byte more means the data is not what was written, so it is
+   refused too. */
+static int checkZlibTrailer(const unsigned char *trailer, size_t size, const unsigned char *inflated,
+                            size_t inflatedSize, DecodeError *error)
 {
-    BitReader *in = &inflater->in;
     uint32_t stored, computed;
 
-    alignReaderToByte(in);
-    if (in->end - in->next < 4)
-        return refuse(inflater->error, "the zlib stream ends before its Adler-32 checksum (truncated)");
-    if (in->end - in->next > 4)
-        return refuse(inflater->error, "%ld unexpected bytes follow the end of the zlib stream",
-                      (long)(in->end - in->next - 4));
-    stored = loadBigEndian32(in->next);
-    computed = adler32(inflater->out, inflater->length);
+    if (size < 4)
+        return refuse(error, "the zlib stream ends before its Adler-32 checksum (truncated)");
+    if (size > 4)
+        return refuse(error, "%zu unexpected bytes follow the end of the zlib stream", size - 4);
+    stored = loadBigEndian32(trailer);
+    computed = adler32(inflated, inflatedSize);
     if (stored != computed)
-        return refuse(inflater->error, "bad Adler-32 checksum: the zlib stream says %08lx, its data gives %08lx",
+        return refuse(error, "bad Adler-32 checksum: the zlib stream says %08lx, its data gives %08lx",
                       (unsigned long)stored, (unsigned long)computed);
     return 0;
 }
 
-/* Where the output buffer starts: a frame's data seldom inflates to more
-   than 16 times its size, and the buffer grows if it does. */
-static size_t initialCapacity(size_t compressedSize, size_t expected)
-{
-    size_t guess = compressedSize < (SIZE_MAX - 65536) / 16 ? 16 * compressedSize + 65536 : SIZE_MAX;
-
-    return guess < expected ? guess : expected;
-}
-
-/* Inflates the zlib stream into *out, a new buffer of exactly expected bytes, which must be what it holds. */
+/* Inflates the zlib stream into *out, a new buffer of exactly expected bytes, which must be what it holds. The
+   inflater stops at expected bytes, so a damaged file costs no more memory than its image would. */
 static int inflateZlib(const unsigned char *data, size_t size, size_t expected, unsigned char **out,
                        DecodeError *error)
 {
-    Inflater inflater;
-    int status;
+    InflateResult result;
+    InflateStatus status;
+    int checked;
 
     if (checkZlibHeader(data, size, error) != 0)
         return -1;
-    inflater.in.next = data + 2;
-    inflater.in.end = data + size;
-    inflater.in.bits = 0;
-    inflater.in.bitCount = 0;
-    inflater.length = 0;
-    inflater.limit = expected;
-    inflater.capacity = initialCapacity(size, expected);
-    inflater.out = malloc(inflater.capacity);
-    inflater.error = error;
-    inflater.haveFixedCodes = 0;
-    if (!inflater.out)
+    status = inflateToBuffer(data + 2, size - 2, expected, out, &result);
+    if (status == INFLATE_TOO_BIG)
+        return refuse(error, "the compressed data inflates to more than the %zu bytes the image needs", expected);
+    if (status == INFLATE_NO_MEMORY)
         return runOutOfMemory(error);
-    status = inflateBlocks(&inflater) == 0 && checkZlibTrailer(&inflater) == 0 ? 0 : -1;
-    if (status == 0 && inflater.length < expected)
-        status = refuse(error, "the image data is too short: %zu bytes, where the image needs %zu", inflater.length,
-                        expected);
-    if (status != 0) {
-        free(inflater.out);
-        return -1;
+    if (status != INFLATE_OK)
+        return refuse(error, "%s", result.reason);
+    checked = checkZlibTrailer(data + 2 + result.consumed, size - 2 - result.consumed, *out, result.produced, error);
+    if (checked == 0 && result.produced < expected)
+        checked = refuse(error, "the image data is too short: %zu bytes, where the image needs %zu", result.produced,
+                         expected);
+    if (checked != 0) {
+        free(*out);
+        *out = NULL;
     }
-    *out = inflater.out;
-    return 0;
+    return checked;
 }
 
 /* ------------------------------------------------------------------------ */

@@ -4,10 +4,11 @@
  *
  * It reads back what the engine's encoder and a student's tools (image
  * editors, screenshot tools, Python's zlib) write: 8-bit grey, grey+alpha,
- * RGB or RGBA, not interlaced, not palette-based. The zlib stream is inflated
- * here as well. Everything in the file is checked (each chunk's CRC, the
- * Adler-32, every Huffman table and back-reference), so a damaged file is
- * refused with a one-line reason and is never read out of bounds.
+ * RGB or RGBA, not interlaced, not palette-based. The zlib stream's deflate
+ * data is inflated by the grader's one inflater (core/inflate.h). Everything
+ * in the file is checked (each chunk's CRC, the Adler-32, every Huffman table
+ * and back-reference), so a damaged file is refused with a one-line reason
+ * and is never read out of bounds.
  *
  * Pixel format: the engine's, width x height uint32_t pixels, row-major, so
  * pixel (x, y) is abgr[y * width + x], each ABGR:

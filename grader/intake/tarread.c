@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "intake/crc32.h"
-#include "intake/inflate.h"
+#include "core/inflate.h"
 #include "intake/unpack.h"
 
 #define BLOCK 512
@@ -308,16 +308,19 @@ int readGzipTarArchive(Unpack *unpack, const unsigned char *data, size_t size)
             break;
         }
         GzipSink sink = {&t, 0};
-        size_t consumed, produced;
+        InflateResult inflated;
         /* The total limit, with room for tar's headers. */
         size_t cap = (size_t)(unpack->limits->totalBytes + unpack->limits->totalBytes / 8 + (1u << 20));
         InflateStatus status = inflateStream(data + at + start, size - at - start, cap, feedFromGzip, &sink,
-                                             &consumed, &produced);
+                                             &inflated);
+        size_t consumed = inflated.consumed;
         if (status == INFLATE_SINK_STOPPED)
             failed = -1;
         else if (status == INFLATE_TOO_BIG)
             failed = unpackRefuse(unpack, "it unpacks to more than %llu MiB (a zip bomb?)",
                                   (unsigned long long)(unpack->limits->totalBytes >> 20));
+        else if (status == INFLATE_NO_MEMORY)
+            failed = unpackRefuse(unpack, "out of memory");
         else if (status != INFLATE_OK)
             failed = unpackRefuse(unpack, "it is damaged (bad compressed data)");
         else if (size - at - start - consumed < 8 ||

@@ -9,7 +9,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include "intake/crc32.h"
-#include "intake/inflate.h"
+#include "core/inflate.h"
 #include "intake/unpack.h"
 
 #define END_SIGNATURE 0x06054b50u
@@ -147,16 +147,18 @@ static int unpackFileData(Unpack *unpack, const unsigned char *data, size_t size
         if (writeToFile(&sink, data + start, (size_t)entry->size) != 0)
             return -1;
     } else {
-        size_t consumed, produced;
+        InflateResult inflated;
         /* One byte beyond the size it claims, so that a lie about the size is caught. */
         uint64_t room = entry->size + 1;
         InflateStatus status = inflateStream(data + start, (size_t)entry->compressedSize, (size_t)room, writeToFile,
-                                             &sink, &consumed, &produced);
+                                             &sink, &inflated);
         if (status == INFLATE_SINK_STOPPED)
             return -1;
-        if (status == INFLATE_TOO_BIG || (status == INFLATE_OK && produced != entry->size))
+        if (status == INFLATE_TOO_BIG || (status == INFLATE_OK && inflated.produced != entry->size))
             return unpackRefuse(unpack, "%s unpacks to a size other than the one it claims (a zip bomb?)",
                                 unpack->current);
+        if (status == INFLATE_NO_MEMORY)
+            return unpackRefuse(unpack, "out of memory");
         if (status != INFLATE_OK)
             return unpackRefuse(unpack, "the entry %s is damaged (bad compressed data)", unpack->current);
     }

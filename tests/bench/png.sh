@@ -15,7 +15,7 @@ cc=${CC:-cc}
 [ -x "$viewer" ] || { echo "bench png: no $viewer; run make first" >&2; exit 1; }
 rm -rf "$out" && mkdir -p "$out" || exit 1
 $cc -std=gnu99 -O2 -Wall -Wextra -Iskeleton/engine -Igrader tests/bench/png_encode.c \
-    skeleton/engine/png.c grader/compare/png_decode.c -o "$out/png_encode" ||
+    skeleton/engine/png.c grader/compare/png_decode.c grader/core/inflate.c -o "$out/png_encode" ||
     { echo "bench png: the benchmark does not build" >&2; exit 1; }
 "$viewer" --png "$out/textured-scene.png" --view scene || exit 1
 "$viewer" --png "$out/textured-both.png" --view both --keys wwwwwaaaaa || exit 1

@@ -11,8 +11,8 @@
  * machine disturbs less). Exits 1, with a message, if a file cannot be read
  * or encoded; 2 on bad usage.
  *
- * Build: cc -std=gnu99 -O2 -Iskeleton/engine -Igrader/compare tests/bench/png_encode.c \
- *            skeleton/engine/png.c grader/compare/png_decode.c -o png_encode
+ * Build: cc -std=gnu99 -O2 -Iskeleton/engine -Igrader tests/bench/png_encode.c \
+ *            skeleton/engine/png.c grader/compare/png_decode.c grader/core/inflate.c -o png_encode
  */
 #ifndef _POSIX_C_SOURCE
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */

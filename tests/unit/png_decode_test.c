@@ -25,8 +25,9 @@
  *
  * Exits non-zero, with a message, on any failure.
  *
- * Build: cc -std=gnu99 -Wall -Wextra -O2 -Iskeleton/engine -Igrader/compare tests/unit/png_decode_test.c \
- *            grader/compare/png_decode.c skeleton/engine/png.c -o png_decode_test
+ * Build: cc -std=gnu99 -Wall -Wextra -O2 -Iskeleton/engine -Igrader tests/unit/png_decode_test.c \
+ *            grader/compare/png_decode.c grader/core/inflate.c skeleton/engine/png.c \
+ *            -o png_decode_test
  */
 #ifndef _POSIX_C_SOURCE
 #define _POSIX_C_SOURCE 200809L /* clock_gettime, opendir, getpid */
