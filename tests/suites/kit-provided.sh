@@ -12,22 +12,7 @@
 scratchdir=$(scratch kit-provided)
 cc=${CC:-cc}
 includes="-Iskeleton -Iskeleton/engine -Iskeleton/tools"
-sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
-echo 'int main(void) { return 0; }' >"$scratchdir/probe.c"
-"$cc" $sanitize -o "$scratchdir/probe" "$scratchdir/probe.c" >/dev/null 2>&1 && "$scratchdir/probe" ||
-    { sanitize=""; ok "($cc has no working sanitizers: built without them)"; }
-
-# unit NAME SOURCES...: builds tests/unit/NAME.c with the sources and runs it; every check must pass.
-unit() {
-    name=$1
-    shift
-    # shellcheck disable=SC2086
-    "$cc" -std=gnu99 -g -Wall -Wextra -Werror $sanitize $includes -o "$scratchdir/$name" "tests/unit/$name.c" "$@" -lm \
-        >"$scratchdir/$name.build" 2>&1 || fail "tests/unit/$name.c did not build: $(head -n 20 "$scratchdir/$name.build")"
-    "$scratchdir/$name" >"$scratchdir/$name.log" 2>&1 || fail "$name: $(grep -v '^ok' "$scratchdir/$name.log" | head -n 20)"
-    grep -q '^0 failed$' "$scratchdir/$name.log" || fail "$name did not finish: $(tail -n 5 "$scratchdir/$name.log")"
-    ok "$name: $(grep -c '^ok' "$scratchdir/$name.log") checks pass"
-}
+pick_sanitizers "$scratchdir"
 
 unit gfx_test skeleton/engine/gfx.c
 unit provided_test skeleton/engine/grid.c skeleton/engine/globals.c skeleton/engine/player_given.c \

@@ -40,3 +40,28 @@ assembled_samples() {
     make -s samples >"$samples_log" 2>&1 || fail "make samples failed: $(tail -n 5 "$samples_log")"
     echo build/samples
 }
+
+# Sets $sanitize to the flags for AddressSanitizer and UBSan when $cc builds and runs a program with them, or to ""
+# (and says so) when it cannot; the probe is built in the folder given.
+pick_sanitizers() {
+    sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
+    echo 'int main(void) { return 0; }' >"$1/probe.c"
+    # shellcheck disable=SC2086
+    "$cc" $sanitize -o "$1/probe" "$1/probe.c" >/dev/null 2>&1 && "$1/probe" ||
+        { sanitize=""; ok "($cc has no working sanitizers: built without them)"; }
+}
+
+# unit NAME SOURCES...: builds tests/unit/NAME.c with the sources ($cc, $sanitize, $includes, into $scratchdir) and
+# runs it with the arguments in $unit_args; every check must pass (the program prints "ok ..." for each, then "0 failed").
+unit() {
+    name=$1
+    shift
+    # shellcheck disable=SC2086
+    "$cc" -std=gnu99 -g -Wall -Wextra -Werror $sanitize $includes -o "$scratchdir/$name" "tests/unit/$name.c" "$@" -lm \
+        >"$scratchdir/$name.build" 2>&1 || fail "tests/unit/$name.c did not build: $(head -n 20 "$scratchdir/$name.build")"
+    # shellcheck disable=SC2086
+    "$scratchdir/$name" $unit_args >"$scratchdir/$name.log" 2>&1 ||
+        fail "$name: $(grep -v '^ok' "$scratchdir/$name.log" | head -n 20)"
+    grep -q '^0 failed$' "$scratchdir/$name.log" || fail "$name did not finish: $(tail -n 5 "$scratchdir/$name.log")"
+    ok "$name: $(grep -c '^ok' "$scratchdir/$name.log") checks pass"
+}
