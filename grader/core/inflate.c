@@ -606,18 +606,12 @@ static int startInflater(Inflater *inflater, const unsigned char *input, size_t 
                          InflateResult *result)
 {
     memset(result, 0, sizeof *result);
+    memset(inflater, 0, sizeof *inflater); /* INFLATE_OK, no sink, nothing made, no fixed codes yet */
     inflater->in.start = inflater->in.next = input;
     inflater->in.end = input + length;
-    inflater->in.bits = 0;
-    inflater->in.bitCount = 0;
-    inflater->length = inflater->dropped = inflater->handedOn = 0;
     inflater->capacity = capacity;
     inflater->cap = cap;
-    inflater->sink = NULL;
-    inflater->context = NULL;
-    inflater->status = INFLATE_OK;
     inflater->result = result;
-    inflater->haveFixedCodes = 0;
     inflater->out = malloc(capacity > 0 ? capacity : 1);
     return inflater->out ? 0 : stop(inflater, INFLATE_NO_MEMORY, "out of memory");
 }
