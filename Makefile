@@ -77,7 +77,7 @@ $(BUILD)/grade: $(filter-out $(BUILD)/grader/compare/render_probe.o,$(GRADER_OBJ
 # student function, exported so that the student's library binds to it, and F
 # itself undefined, so that every call to F reaches the student's.
 UNDEFINE := $(BUILD)/grader/tools/undefine
-$(UNDEFINE): $(BUILD)/grader/compile/undefine.o $(BUILD)/grader/compile/objectfile.o
+$(UNDEFINE): $(BUILD)/grader/compile/undefine.o $(BUILD)/grader/compile/objectfile.o $(BUILD)/grader/core/memory.o
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -o $@ $^
 
@@ -184,7 +184,7 @@ dist: grader
 
 PACKAGE_DIR ?= dist
 ZIPFOLDER := $(BUILD)/grader/tools/zipfolder
-$(ZIPFOLDER): grader/platforms/zipfolder.c $(addprefix $(BUILD)/grader/,intake/crc32.o core/files.o core/text_buffer.o)
+$(ZIPFOLDER): grader/platforms/zipfolder.c $(addprefix $(BUILD)/grader/,intake/crc32.o core/files.o core/text_buffer.o core/memory.o)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(GRADER_INCLUDES) -o $@ $^
 

@@ -31,6 +31,7 @@
 #include "batch/shard.h"
 #include "batch/summary.h"
 #include "core/text_buffer.h"
+#include "core/memory.h"
 
 #define WORKER_SECONDS 240.0 /* a worker is the grader itself; this only guards against a grader bug */
 #define RECORD_LIMIT MARKS_RECORD_LIMIT
@@ -139,7 +140,7 @@ static Entry *addEntry(Batch *batch, const char *name, const char *reportsIn)
 {
     Entry *entry = &batch->entries[batch->count++];
     memset(entry, 0, sizeof *entry);
-    entry->name = strdup(name);
+    entry->name = copyText(name);
     formatText(entry->out, sizeof entry->out, "%s/%s%s", reportsIn, name, isReservedName(name) ? ".submission" : "");
     return entry;
 }
@@ -162,7 +163,7 @@ static int findSubmissions(Batch *batch, char *error, size_t errorSize)
         formatText(error, errorSize, "%s holds no submissions: a batch grades each folder inside it", options->dir);
         return 2;
     }
-    batch->entries = calloc((size_t)list->count + 1, sizeof(Entry));
+    batch->entries = allocateZeroed((size_t)list->count + 1, sizeof(Entry));
     for (int i = 0; i < list->count; i++) {
         const ClassSubmission *found = &list->items[i];
         if (options->shardCount > 1 && !inShard(found->name, options->shardIndex, options->shardCount))
@@ -195,12 +196,12 @@ static int findMergedSubmissions(Batch *batch, BatchOptions *merged, char *error
                        options->outDir);
             return -1;
         }
-    BatchInfo *shards = calloc((size_t)options->mergeCount, sizeof *shards);
+    BatchInfo *shards = allocateZeroed((size_t)options->mergeCount, sizeof *shards);
     if (readShards(options->mergeDirs, options->mergeCount, shards, error, errorSize) != 0) {
         free(shards);
         return -1;
     }
-    batch->entries = calloc((size_t)shards[0].classSize + 1, sizeof(Entry));
+    batch->entries = allocateZeroed((size_t)shards[0].classSize + 1, sizeof(Entry));
     for (int s = 0; s < options->mergeCount; s++)
         for (int i = 0; i < shards[s].nameCount; i++)
             addEntry(batch, shards[s].names[i], options->mergeDirs[s])->state = ENTRY_UP_TO_DATE;
@@ -444,8 +445,8 @@ static int writeMarksTable(Batch *batch, char *error, size_t errorSize)
 /* The class as summary.h reads it: each entry's marks and where its reports are. */
 static ClassMember *classMembers(const Batch *batch)
 {
-    ClassMember *members = calloc((size_t)batch->count + 1, sizeof *members);
-    for (int i = 0; members && i < batch->count; i++) {
+    ClassMember *members = allocateZeroed((size_t)batch->count + 1, sizeof *members);
+    for (int i = 0; i < batch->count; i++) {
         const Entry *entry = &batch->entries[i];
         ClassMember member = {entry->name, entry->source, entry->out, entry->status, entry->studentId,
                               entry->studentName, {0}, {0}, entry->total, entry->max, entry->haveMarks};
@@ -491,10 +492,10 @@ static int writeInfo(const Batch *batch, int merged, char *error, size_t errorSi
     info.count = options->shardCount > 1 && !merged ? options->shardCount : 1;
     info.classSize = merged ? batch->count : batch->classList.count;
     info.merged = merged;
-    info.names = malloc(sizeof *info.names * (size_t)(batch->count + 1));
-    for (int i = 0; info.names && i < batch->count; i++)
+    info.names = allocate(sizeof *info.names * (size_t)(batch->count + 1));
+    for (int i = 0; i < batch->count; i++)
         info.names[info.nameCount++] = batch->entries[i].name;
-    int failed = !info.names || writeBatchInfo(options->outDir, &info) != 0;
+    int failed = writeBatchInfo(options->outDir, &info) != 0;
     if (failed)
         formatText(error, errorSize, "cannot write %s/%s: %s", options->outDir, BATCH_INFO_FILE, strerror(errno));
     free(info.names);
@@ -533,7 +534,8 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     Text summary = {0};
     ClassMember *members = classMembers(&batch);
     ClassSummary numbers;
-    summarizeClass(members, members ? batch.count : 0, options->dir, options->seed, batch.upToDate, &numbers);
+    summarizeClass(members, batch.count, options->dir,
+ options->seed, batch.upToDate, &numbers);
     numbers.parts = grade->parts ? grade->parts : PART_1;
     writeSummaryText(&numbers, &summary);
     char path[4200];

@@ -14,6 +14,8 @@
 #include "compare/comparison.h"
 #include "core/files.h"
 #include "batch/frames.h"
+#include "core/memory.h"
+
 #include "core/text_buffer.h"
 
 #define FRAME_SECONDS 120.0 /* the comparison has its own limits; this only guards against a grader bug */
@@ -93,9 +95,7 @@ void writeClassFrames(const ClassSummary *summary, const BuildOptions *build, co
         jobs = (int)sysconf(_SC_NPROCESSORS_ONLN);
     if (jobs < 1)
         jobs = 1;
-    Running *running = calloc((size_t)jobs, sizeof *running);
-    if (!running)
-        return;
+    Running *running = allocateZeroed((size_t)jobs, sizeof *running);
     int next = 0, active = 0;
     while (next < summary->count || active > 0) {
         for (int slot = 0; slot < jobs; slot++) {

@@ -7,6 +7,7 @@
 #include "batch/frames.h"
 #include "batch/insight.h"
 #include "similarity/similarity.h"
+#include "core/memory.h"
 
 int writeClassInsight(const ClassSummary *summary, const CheckSet *set, const GradeOptions *grade,
                       const ClassInsightOptions *options, int jobs, const char *outDir, char *error,
@@ -16,11 +17,8 @@ int writeClassInsight(const ClassSummary *summary, const CheckSet *set, const Gr
         writeClassFrames(summary, &grade->build, options->programDir, jobs);
     int status = 0;
     if (options->similarity) {
-        SimilaritySubmission *submissions = calloc((size_t)summary->count + 1, sizeof *submissions);
-        if (!submissions) {
-            formatText(error, errorSize, "out of memory");
-            return -1;
-        }
+        SimilaritySubmission *submissions = allocateZeroed((size_t)summary->count + 1, sizeof *submissions);
+
         for (int i = 0; i < summary->count; i++)
             submissions[i] = (SimilaritySubmission){summary->members[i].name, summary->members[i].source};
         SimilarityOptions similarity = {grade->build.kitDir, outDir, options->similarityThreshold,

@@ -19,6 +19,7 @@
 #include "core/files.h"
 #include "batch/shard.h"
 #include "core/text_buffer.h"
+#include "core/memory.h"
 
 int parseShard(const char *text, int *index, int *count)
 {
@@ -58,8 +59,8 @@ static void appendEscaped(Text *out, const char *text)
 
 static char *unescape(const char *text)
 {
-    char *out = malloc(strlen(text) + 1), *at = out;
-    for (const char *c = text; out && *c; c++) {
+    char *out = allocate(strlen(text) + 1), *at = out;
+    for (const char *c = text; *c; c++) {
         if (*c == '\\' && c[1]) {
             c++;
             *at++ = *c == 'n' ? '\n' : *c == 'r' ? '\r' : *c == 't' ? '\t' : *c;
@@ -67,9 +68,9 @@ static char *unescape(const char *text)
             *at++ = *c;
         }
     }
-    if (out)
-        *at = '\0';
+    *at = '\0';
     return out;
+
 }
 
 int writeBatchInfo(const char *outDir, const BatchInfo *info)
@@ -116,8 +117,9 @@ int readBatchInfo(const char *outDir, BatchInfo *info, char *error, size_t error
             fields++;
         } else if (strncmp(line, "submission ", 11) == 0) {
             if (info->nameCount == capacity) {
-                capacity = capacity ? capacity * 2 : 64;
-                info->names = realloc(info->names, sizeof *info->names * (size_t)capacity);
+                capacity = GROW_CAPACITY(capacity, 64);
+                info->names = reallocate(info->names, (size_t)capacity, sizeof *info->names);
+
             }
             info->names[info->nameCount++] = unescape(line + 11);
         }

@@ -6,6 +6,7 @@
 #include <string.h>
 #include "core/files.h"
 #include "batch/summary.h"
+#include "core/memory.h"
 
 const char *const SUBMISSION_STATUSES[STATUS_KINDS] = {"graded", "no-files", "compile-error", "timeout", "crashed"};
 
@@ -28,10 +29,10 @@ static FailureCount *findFailure(FailureCount **counts, int *used, int *capacity
         if (strcmp((*counts)[k].name, name) == 0)
             return &(*counts)[k];
     if (*used == *capacity)
-        *counts = realloc(*counts, sizeof **counts * (size_t)(*capacity *= 2));
+        *counts = reallocate(*counts, (size_t)(*capacity = GROW_CAPACITY(*capacity, 64)), sizeof **counts);
     FailureCount *failure = &(*counts)[(*used)++];
     memset(failure, 0, sizeof *failure);
-    failure->name = strdup(name);
+    failure->name = copyText(name);
     return failure;
 }
 
@@ -42,8 +43,8 @@ static void countHint(FailureCount *failure, const char *hint)
             failure->hints[h].count++;
             return;
         }
-    failure->hints = realloc(failure->hints, sizeof *failure->hints * (size_t)(failure->hintCount + 1));
-    failure->hints[failure->hintCount].hint = strdup(hint);
+    failure->hints = reallocate(failure->hints, (size_t)failure->hintCount + 1, sizeof *failure->hints);
+    failure->hints[failure->hintCount].hint = copyText(hint);
     failure->hints[failure->hintCount++].count = 1;
 }
 
@@ -51,7 +52,8 @@ static void countHint(FailureCount *failure, const char *hint)
 static void countFailures(ClassSummary *summary)
 {
     int used = 0, capacity = 64;
-    FailureCount *counts = calloc((size_t)capacity, sizeof *counts);
+    FailureCount *counts = allocateZeroed((size_t)capacity, sizeof *counts);
+
     for (int i = 0; i < summary->count; i++) {
         char path[4200];
         formatText(path, sizeof path, "%s/marks.txt", summary->members[i].reportDir);

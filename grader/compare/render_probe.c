@@ -39,7 +39,9 @@ static void fail(const char *what, const char *detail)
 
 static char *readExactly(size_t length)
 {
+    /* Not memory.h's: this is the sandboxed probe, whose NULL main reports to the grader over the channel. */
     char *data = calloc(length + 1, 1);
+
     if (data && readAllFrom(0, data, length) != 0) {
         free(data);
         return NULL;

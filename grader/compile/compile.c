@@ -24,6 +24,7 @@
 #include "sandbox/landlock.h"
 #include "linkage.h"
 #include "sandbox/sandbox.h"
+#include "core/memory.h"
 
 #define DIAGNOSTICS_LIMIT (48 * 1024)
 #define MAX_RENAMES 24
@@ -192,11 +193,11 @@ static char *readLog(const char *path)
     FILE *file = fopen(path, "rb");
     if (!file)
         return NULL;
-    char *text = malloc(DIAGNOSTICS_LIMIT + 64);
-    size_t length = text ? fread(text, 1, DIAGNOSTICS_LIMIT, file) : 0;
+    char *text = allocate(DIAGNOSTICS_LIMIT + 64);
+    size_t length = fread(text, 1, DIAGNOSTICS_LIMIT, file);
     int more = fgetc(file) != EOF;
     fclose(file);
-    if (!text || length == 0) {
+    if (length == 0) {
         free(text);
         return NULL;
     }
@@ -227,8 +228,10 @@ static int giveCopyExternalLinkage(const char *path)
         return -1;
     char *text = NULL;
     long length = fseek(file, 0, SEEK_END) == 0 ? ftell(file) : -1;
-    if (length >= 0 && fseek(file, 0, SEEK_SET) == 0 && (text = malloc((size_t)length + 1)) != NULL &&
+    /* The copy is no larger than the source limit copySource checked. */
+    if (length >= 0 && fseek(file, 0, SEEK_SET) == 0 && (text = allocate((size_t)length + 1)) != NULL &&
         fread(text, 1, (size_t)length, file) == (size_t)length) {
+
         text[length] = '\0';
         if (giveKitNamesExternalLinkage(text, (size_t)length) > 0 &&
             (fseek(file, 0, SEEK_SET) != 0 || fwrite(text, 1, (size_t)length, file) != (size_t)length))

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include "compile/objectfile.h"
+#include "core/memory.h"
 
 #define ELF_FILE_LIMIT (64u << 20)
 
@@ -34,11 +35,7 @@ static int loadImage(const char *path, ElfImage *image, char *error, size_t erro
         fclose(file);
         return fail(error, errorSize, path, "empty, unreadable or too large to be an object file");
     }
-    image->bytes = malloc((size_t)status.st_size);
-    if (!image->bytes) {
-        fclose(file);
-        return fail(error, errorSize, path, "out of memory");
-    }
+    image->bytes = allocate((size_t)status.st_size); /* no more than ELF_FILE_LIMIT */
     image->size = fread(image->bytes, 1, (size_t)status.st_size, file);
     int damaged = ferror(file) || image->size != (size_t)status.st_size;
     fclose(file);
@@ -117,14 +114,15 @@ int readObjectSymbols(const char *path, SymbolTable *table, char *error, size_t 
         free(image.bytes);
         return fail(error, errorSize, path, "has no readable symbol table");
     }
-    table->symbols = calloc(count ? count : 1, sizeof *table->symbols);
-    for (size_t i = 1; table->symbols && i < count; i++) {
+    table->symbols = allocateZeroed(count, sizeof *table->symbols);
+    for (size_t i = 1; i < count; i++) {
         const char *name = stringAt(&image, strtab, symbols[i].st_name);
         unsigned type = ELF64_ST_TYPE(symbols[i].st_info), bind = ELF64_ST_BIND(symbols[i].st_info);
         if (!name || !*name || type == STT_SECTION || type == STT_FILE)
             continue;
         ObjectSymbol *symbol = &table->symbols[table->count++];
-        symbol->name = strdup(name);
+        symbol->name = copyText(name);
+
         symbol->defined = symbols[i].st_shndx != SHN_UNDEF;
         symbol->binding = bind == STB_LOCAL ? SYMBOL_LOCAL : bind == STB_WEAK ? SYMBOL_WEAK : SYMBOL_GLOBAL;
         symbol->kind = type == STT_FUNC ? SYMBOL_FUNCTION : type == STT_OBJECT ? SYMBOL_OBJECT : SYMBOL_OTHER;

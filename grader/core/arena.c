@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "core/arena.h"
+#include "core/memory.h"
 
 #define BLOCK_SIZE (256 * 1024)
 #define ALIGNMENT 8 /* doubles and pointers, the strictest types stored here */
@@ -22,11 +23,7 @@ void *arenaAlloc(Arena *arena, size_t size)
     ArenaBlock *block = arena->blocks;
     if (!block || block->size - block->used < size) {
         size_t capacity = size > BLOCK_SIZE ? size : BLOCK_SIZE;
-        block = malloc(sizeof *block + capacity);
-        if (!block) {
-            fputs("grader: out of memory\n", stderr);
-            exit(1);
-        }
+        block = allocate(sizeof *block + capacity);
         block->used = 0;
         block->size = capacity;
         block->next = arena->blocks;

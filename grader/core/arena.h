@@ -13,7 +13,7 @@ typedef struct {
     ArenaBlock *blocks;
 } Arena;
 
-/* Returns zeroed memory that lives until arenaFree; never NULL (exits when memory runs out). */
+/* Returns zeroed memory that lives until arenaFree; never NULL (memory.h: exits when memory runs out). */
 void *arenaAlloc(Arena *arena, size_t size);
 char *arenaStrdup(Arena *arena, const char *text);
 char *arenaPrintf(Arena *arena, const char *format, ...) __attribute__((format(printf, 2, 3)));

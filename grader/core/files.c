@@ -10,6 +10,7 @@
 #include <unistd.h>
 #include "core/files.h"
 #include "core/text_buffer.h"
+#include "core/memory.h"
 
 int writeFileAtomically(const char *path, const char *data, size_t length)
 {
@@ -48,9 +49,10 @@ char *readWholeFile(const char *path, size_t limit, size_t *length)
     FILE *file = fopen(path, "rb");
     if (!file)
         return NULL;
-    char *data = malloc(limit + 1);
-    size_t got = data ? fread(data, 1, limit, file) : 0;
-    int failed = !data || ferror(file) || fgetc(file) != EOF;
+    char *data = allocate(limit + 1);
+    size_t got = fread(data, 1, limit, file);
+    int failed = ferror(file) || fgetc(file) != EOF;
+
     fclose(file);
     if (failed) {
         free(data);

@@ -7,6 +7,7 @@
 #include <string.h>
 #include "core/grading.h"
 #include "core/text_buffer.h"
+#include "core/memory.h"
 
 #define OUTPUT_KEPT 4096
 
@@ -248,8 +249,9 @@ static void shareMarks(const MarkScheme *scheme, StageResult *stage, double mark
         totalWeight += stage->checks[c].weight = checkWeight(scheme, stage->checks[c].check);
     long given = 0;
     size_t count = stage->checkCount > 0 ? (size_t)stage->checkCount : 1;
-    double *remainders = calloc(count, sizeof(double));
-    long *parts = calloc(count, sizeof(long));
+    double *remainders = allocateZeroed(count, sizeof(double));
+    long *parts = allocateZeroed(count, sizeof(long));
+
     for (int c = 0; c < stage->checkCount && totalWeight > 0; c++) {
         double exact = hundredths * stage->checks[c].weight / totalWeight;
         parts[c] = (long)floor(exact);

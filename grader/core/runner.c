@@ -11,6 +11,7 @@
 #include <unistd.h>
 #include "core/runner.h"
 #include "core/text_buffer.h"
+#include "core/memory.h"
 
 #define START_SECONDS 5.0 /* loading the libraries, before the first case */
 
@@ -195,7 +196,8 @@ static int runProbeFrom(Run *run, int first, char *error, size_t errorSize)
     }
     size_t extraSize = resultExtraBytes(run->function);
     size_t payloadSize = sizeof(ProbeResult) + extraSize;
-    char *payload = malloc(payloadSize);
+    char *payload = allocate(payloadSize);
+
     int next = -1;
     for (int i = first; i < run->count; i++) {
         if (stageSecondsLeft(run) <= 0) {

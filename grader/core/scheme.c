@@ -9,6 +9,7 @@
 #include <string.h>
 #include "core/scheme.h"
 #include "core/text_buffer.h"
+#include "core/memory.h"
 
 void defaultMarkScheme(MarkScheme *scheme)
 {
@@ -77,7 +78,8 @@ int readMarkScheme(const char *path, const CheckSet *set, MarkScheme *scheme, ch
                 formatText(error, errorSize, "%s:%d: there is no check '%s'", path, number, id);
                 failed = 1;
             } else if (scheme->weightCount < MAX_CHECK_WEIGHTS) {
-                scheme->weightIds[scheme->weightCount] = strdup(id);
+                scheme->weightIds[scheme->weightCount] = copyText(id);
+
                 scheme->weights[scheme->weightCount++] = value;
             }
         } else {

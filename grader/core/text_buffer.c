@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "core/memory.h"
 #include "core/text_buffer.h"
 
 static void reserve(Text *text, size_t more)
@@ -13,12 +14,7 @@ static void reserve(Text *text, size_t more)
     size_t capacity = text->capacity ? text->capacity : 256;
     while (capacity < text->length + more + 1)
         capacity *= 2;
-    char *grown = realloc(text->data, capacity);
-    if (!grown) {
-        fputs("grader: out of memory\n", stderr);
-        exit(1);
-    }
-    text->data = grown;
+    text->data = reallocate(text->data, capacity, 1);
     text->capacity = capacity;
 }
 

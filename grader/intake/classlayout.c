@@ -18,6 +18,7 @@
 #include "core/files.h"
 #include "core/functions.h"
 #include "core/text_buffer.h"
+#include "core/memory.h"
 
 #define COPY_LIMIT (8u << 20)    /* a flat file larger than this is left out (the compiler takes 1 MiB) */
 #define METADATA_LIMIT (16u << 20)
@@ -78,8 +79,8 @@ static void readGradescopeMetadata(const char *path, Metadata *metadata)
     for (char *line = text ? strtok(text, "\n") : NULL; line; line = strtok(NULL, "\n")) {
         if (line[0] != ' ' && line[0] != '-' && line[0] != '#' && strchr(line, ':')) {
             if (metadata->count == capacity) {
-                capacity = capacity ? capacity * 2 : 64;
-                metadata->items = realloc(metadata->items, sizeof *metadata->items * (size_t)capacity);
+                capacity = GROW_CAPACITY(capacity, 64);
+                metadata->items = reallocate(metadata->items, (size_t)capacity, sizeof *metadata->items);
             }
             current = &metadata->items[metadata->count++];
             memset(current, 0, sizeof *current);
@@ -211,8 +212,8 @@ static FlatGroup *groupFor(FlatGroups *groups, const char *key)
         if (strcmp(groups->items[i].key, key) == 0)
             return &groups->items[i];
     if (groups->count == groups->capacity) {
-        groups->capacity = groups->capacity ? groups->capacity * 2 : 64;
-        groups->items = realloc(groups->items, sizeof *groups->items * (size_t)groups->capacity);
+        groups->capacity = GROW_CAPACITY(groups->capacity, 64);
+        groups->items = reallocate(groups->items, (size_t)groups->capacity, sizeof *groups->items);
     }
     FlatGroup *group = &groups->items[groups->count++];
     memset(group, 0, sizeof *group);
@@ -280,12 +281,12 @@ static ClassSubmission *addSubmission(Finder *finder, const char *name)
 {
     ClassList *list = finder->list;
     if (list->count == finder->capacity) {
-        finder->capacity = finder->capacity ? finder->capacity * 2 : 64;
-        list->items = realloc(list->items, sizeof *list->items * (size_t)finder->capacity);
+        finder->capacity = GROW_CAPACITY(finder->capacity, 64);
+        list->items = reallocate(list->items, (size_t)finder->capacity, sizeof *list->items);
     }
     ClassSubmission *item = &list->items[list->count++];
     memset(item, 0, sizeof *item);
-    item->name = strdup(name);
+    item->name = copyText(name);
     return item;
 }
 
@@ -434,7 +435,8 @@ static void makeNamesUnique(ClassList *list)
         run++;
         formatText(name, sizeof name, "%s (%d)", first, run);
         free(list->items[i].name);
-        list->items[i].name = strdup(name);
+        list->items[i].name = copyText(name);
+
         renamed = 1;
     }
     if (renamed)

@@ -241,7 +241,9 @@ static void startTar(TarReader *t, Unpack *unpack)
 {
     memset(t, 0, sizeof *t);
     t->unpack = unpack;
+    /* Not allocate(): this runs in the unpacking child, where running out fails this archive with a reason. */
     t->meta = malloc(META_LIMIT);
+
 }
 
 int readTarArchive(Unpack *unpack, const unsigned char *data, size_t size)

@@ -18,6 +18,7 @@
 #include <sys/stat.h>
 #include "intake/crc32.h"
 #include "core/files.h"
+#include "core/memory.h"
 
 #define DOS_DATE ((0 << 9) | (1 << 5) | 1) /* 1980-01-01, the earliest a zip can say */
 #define MADE_BY_UNIX ((3 << 8) | 20)
@@ -64,11 +65,11 @@ static int byName(const void *a, const void *b)
 static int addMember(Zip *zip, const char *name, uint32_t mode, const char *data, uint32_t size)
 {
     if (zip->count == zip->capacity) {
-        zip->capacity = zip->capacity ? zip->capacity * 2 : 128;
-        zip->members = realloc(zip->members, sizeof *zip->members * (size_t)zip->capacity);
+        zip->capacity = GROW_CAPACITY(zip->capacity, 128);
+        zip->members = reallocate(zip->members, (size_t)zip->capacity, sizeof *zip->members);
     }
     Member *member = &zip->members[zip->count++];
-    member->name = strdup(name);
+    member->name = copyText(name);
     member->mode = mode;
     member->size = size;
     member->crc = crc32Update(0, data, size);
@@ -105,8 +106,9 @@ static int addTree(Zip *zip, const char *folder, const char *relative)
         if (strcmp(item->d_name, ".") == 0 || strcmp(item->d_name, "..") == 0)
             continue;
         if (count == capacity)
-            names = realloc(names, sizeof *names * (size_t)(capacity = capacity ? capacity * 2 : 32));
-        names[count++] = strdup(item->d_name);
+            names = reallocate(names, (size_t)(capacity = GROW_CAPACITY(capacity, 32)), sizeof *names);
+        names[count++] = copyText(item->d_name);
+
     }
     closedir(dir);
     qsort(names, (size_t)count, sizeof *names, byName);

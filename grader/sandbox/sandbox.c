@@ -26,6 +26,7 @@
 #include "sandbox/sandbox.h"
 #include "sandbox/landlock.h"
 #include "sandbox/seccomp.h"
+#include "core/memory.h"
 
 double monotonicSeconds(void)
 {
@@ -36,12 +37,12 @@ double monotonicSeconds(void)
 
 void captureInit(Capture *capture, size_t limit)
 {
-    capture->text = malloc(limit + 1);
+    capture->text = allocate(limit + 1);
     capture->length = 0;
-    capture->limit = capture->text ? limit : 0;
+    capture->limit = limit;
     capture->total = 0;
-    if (capture->text)
-        capture->text[0] = '\0';
+    capture->text[0] = '\0';
+
 }
 
 void captureFree(Capture *capture)

@@ -8,6 +8,7 @@
 #include "similarity/corpus.h"
 #include "core/files.h"
 #include "similarity/reorder.h"
+#include "core/memory.h"
 
 /* One function of a file, normalised: its tokens' kinds and lines in canonical order. */
 typedef struct {
@@ -26,64 +27,41 @@ static void freeNormalised(NormalisedFunction *functions, int count)
     free(functions);
 }
 
-/* Splits a file's text into normalised functions. Returns them (malloc'd) and sets *count; NULL if none. */
-static NormalisedFunction *normaliseFile(const char *text, size_t length, int *count, int *outOfMemory)
+/* Splits a file's text into normalised functions. Returns them (allocated) and sets *count; NULL if none. */
+static NormalisedFunction *normaliseFile(const char *text, size_t length, int *count)
 {
     int tokenCount = 0, spanCount = 0;
-    *count = 0;
     Token *tokens = scanTokens(text, length, &tokenCount);
-    if (!tokens) {
-        *outOfMemory = 1;
-        return NULL;
-    }
     FunctionSpan *spans = splitFunctions(text, tokens, tokenCount, &spanCount);
-    NormalisedFunction *functions = spanCount ? calloc((size_t)spanCount, sizeof *functions) : NULL;
-    int *order = spanCount ? malloc(sizeof *order * (size_t)(tokenCount + 1)) : NULL;
-    if (spanCount && (!functions || !order)) {
-        *outOfMemory = 1;
-        spanCount = 0;
-    }
+    NormalisedFunction *functions = spanCount ? allocateZeroed((size_t)spanCount, sizeof *functions) : NULL;
+    int *order = spanCount ? allocate(sizeof *order * (size_t)(tokenCount + 1)) : NULL;
     for (int i = 0; i < spanCount; i++) {
         NormalisedFunction *f = &functions[i];
         f->span = spans[i];
         f->firstLine = tokens[spans[i].declaration].line;
         f->lastLine = tokens[spans[i].close].line;
         f->count = canonicalOrder(tokens, spans[i].open, spans[i].close, order);
-        f->kinds = malloc(sizeof *f->kinds * (size_t)(f->count + 1));
-        f->lines = malloc(sizeof *f->lines * (size_t)(f->count + 1));
-        if (!f->kinds || !f->lines) {
-            *outOfMemory = 1;
-            break;
-        }
+        f->kinds = allocate(sizeof *f->kinds * (size_t)(f->count + 1));
+        f->lines = allocate(sizeof *f->lines * (size_t)(f->count + 1));
         for (int t = 0; t < f->count; t++) {
             f->kinds[t] = tokens[order[t]].kind;
             f->lines[t] = tokens[order[t]].line;
         }
-        *count = i + 1;
     }
     free(order);
     free(spans);
     free(tokens);
-    if (*outOfMemory) {
-        freeNormalised(functions, spanCount);
-        *count = 0;
-        return NULL;
-    }
+    *count = spanCount;
     return functions;
 }
 
-static int hashSetAdd(HashSet *set, uint64_t hash)
+static void hashSetAdd(HashSet *set, uint64_t hash)
 {
     if (set->count == set->capacity) {
-        int capacity = set->capacity ? 2 * set->capacity : 256;
-        uint64_t *grown = realloc(set->hashes, sizeof *grown * (size_t)capacity);
-        if (!grown)
-            return -1;
-        set->hashes = grown;
-        set->capacity = capacity;
+        set->capacity = GROW_CAPACITY(set->capacity, 256);
+        set->hashes = reallocate(set->hashes, (size_t)set->capacity, sizeof *set->hashes);
     }
     set->hashes[set->count++] = hash;
-    return 0;
 }
 
 static int byHash(const void *a, const void *b)
@@ -144,51 +122,45 @@ static char *readStudentFile(const char *dir, const char *file, long limit, size
 }
 
 /* The kit's files: every k-gram into the base set, every whole body into bodies. */
-static int addBaseFile(Corpus *corpus, const char *dir, const char *file, HashSet *bodies)
+static void addBaseFile(Corpus *corpus, const char *dir, const char *file, HashSet *bodies)
 {
     size_t length = 0;
     const char *reason;
     char *text = readStudentFile(dir, file, corpus->sourceLimit, &length, &reason);
     if (!text)
-        return 0;
-    int count = 0, outOfMemory = 0, failed = 0;
-    NormalisedFunction *functions = normaliseFile(text, length, &count, &outOfMemory);
-    for (int i = 0; i < count && !failed; i++) {
-        uint64_t *hashes = malloc(sizeof *hashes * (size_t)(functions[i].count + 1));
-        int made = hashes ? kgramHashes(functions[i].kinds, functions[i].count, hashes) : 0;
-        failed = !hashes || hashSetAdd(bodies, sequenceHash(functions[i].kinds, functions[i].count)) != 0;
-        for (int h = 0; h < made && !failed; h++)
-            failed = hashSetAdd(&corpus->base, hashes[h]) != 0;
+        return;
+    int count = 0;
+    NormalisedFunction *functions = normaliseFile(text, length, &count);
+    for (int i = 0; i < count; i++) {
+        uint64_t *hashes = allocate(sizeof *hashes * (size_t)(functions[i].count + 1));
+        int made = kgramHashes(functions[i].kinds, functions[i].count, hashes);
+        hashSetAdd(bodies, sequenceHash(functions[i].kinds, functions[i].count));
+        for (int h = 0; h < made; h++)
+            hashSetAdd(&corpus->base, hashes[h]);
         free(hashes);
     }
     freeNormalised(functions, count);
     free(text);
-    return failed || outOfMemory ? -1 : 0;
 }
 
-int loadBaseCode(Corpus *corpus, const char *kitDir)
+void loadBaseCode(Corpus *corpus, const char *kitDir)
 {
     char reference[4200];
     formatText(reference, sizeof reference, "%s/../reference", kitDir);
-    int failed = 0;
-    for (int f = 0; f < STUDENT_FILE_COUNT && !failed; f++)
-        failed = addBaseFile(corpus, kitDir, STUDENT_FILE_NAMES[f], &corpus->skeletonBodies) != 0 ||
-                 addBaseFile(corpus, reference, STUDENT_FILE_NAMES[f], &corpus->referenceBodies) != 0;
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
+        addBaseFile(corpus, kitDir, STUDENT_FILE_NAMES[f], &corpus->skeletonBodies);
+        addBaseFile(corpus, reference, STUDENT_FILE_NAMES[f], &corpus->referenceBodies);
+    }
     corpus->base.count = sealHashes(corpus->base.hashes, corpus->base.count);
     corpus->skeletonBodies.count = sealHashes(corpus->skeletonBodies.hashes, corpus->skeletonBodies.count);
     corpus->referenceBodies.count = sealHashes(corpus->referenceBodies.hashes, corpus->referenceBodies.count);
-    return failed ? -1 : 0;
 }
 
 static CorpusFunction *newFunction(Corpus *corpus)
 {
     if (corpus->functionCount == corpus->functionCapacity) {
-        int capacity = corpus->functionCapacity ? 2 * corpus->functionCapacity : 1024;
-        CorpusFunction *grown = realloc(corpus->functions, sizeof *grown * (size_t)capacity);
-        if (!grown)
-            return NULL;
-        corpus->functions = grown;
-        corpus->functionCapacity = capacity;
+        corpus->functionCapacity = GROW_CAPACITY(corpus->functionCapacity, 1024);
+        corpus->functions = reallocate(corpus->functions, (size_t)corpus->functionCapacity, sizeof *corpus->functions);
     }
     CorpusFunction *function = &corpus->functions[corpus->functionCount++];
     memset(function, 0, sizeof *function);
@@ -196,20 +168,16 @@ static CorpusFunction *newFunction(Corpus *corpus)
 }
 
 /* Fingerprints one normalised function of a submission; the base code's fingerprints are left out. */
-static int fingerprintFunction(Corpus *corpus, CorpusFunction *function, NormalisedFunction *source)
+static void fingerprintFunction(Corpus *corpus, CorpusFunction *function, NormalisedFunction *source)
 {
     function->tokenCount = source->count;
     function->lines = source->lines;
     source->lines = NULL;
     if (function->isReference)
-        return 0;
-    uint64_t *hashes = malloc(sizeof *hashes * (size_t)(source->count + 1));
-    function->prints = malloc(sizeof *function->prints * (size_t)(source->count + 1));
-    function->hashes = malloc(sizeof *function->hashes * (size_t)(source->count + 1));
-    if (!hashes || !function->prints || !function->hashes) {
-        free(hashes);
-        return -1;
-    }
+        return;
+    uint64_t *hashes = allocate(sizeof *hashes * (size_t)(source->count + 1));
+    function->prints = allocate(sizeof *function->prints * (size_t)(source->count + 1));
+    function->hashes = allocate(sizeof *function->hashes * (size_t)(source->count + 1));
     int made = winnowHashes(hashes, kgramHashes(source->kinds, source->count, hashes), function->prints);
     for (int i = 0; i < made; i++)
         if (!hashSetHas(&corpus->base, function->prints[i].hash))
@@ -218,10 +186,9 @@ static int fingerprintFunction(Corpus *corpus, CorpusFunction *function, Normali
         function->hashes[i] = function->prints[i].hash;
     function->hashCount = sealHashes(function->hashes, function->printCount);
     free(hashes);
-    return 0;
 }
 
-static int addSubmissionFile(Corpus *corpus, CorpusSubmission *submission, int submissionIndex, int file)
+static void addSubmissionFile(Corpus *corpus, CorpusSubmission *submission, int submissionIndex, int file)
 {
     const char *reason;
     submission->text[file] = readStudentFile(submission->dir, STUDENT_FILE_NAMES[file], corpus->sourceLimit,
@@ -230,11 +197,10 @@ static int addSubmissionFile(Corpus *corpus, CorpusSubmission *submission, int s
         textPrintf(&submission->notes, "%s%s: %s", submission->notes.length ? "; " : "", STUDENT_FILE_NAMES[file],
                    reason);
     if (!submission->text[file])
-        return 0;
-    int count = 0, outOfMemory = 0, failed = 0;
-    NormalisedFunction *functions =
-        normaliseFile(submission->text[file], submission->length[file], &count, &outOfMemory);
-    for (int i = 0; i < count && !failed; i++) {
+        return;
+    int count = 0;
+    NormalisedFunction *functions = normaliseFile(submission->text[file], submission->length[file], &count);
+    for (int i = 0; i < count; i++) {
         NormalisedFunction *source = &functions[i];
         if (isProvidedName(source->span.name))
             continue;
@@ -242,32 +208,23 @@ static int addSubmissionFile(Corpus *corpus, CorpusSubmission *submission, int s
         if (hashSetHas(&corpus->skeletonBodies, body))
             continue; /* left as the skeleton had it */
         CorpusFunction *function = newFunction(corpus);
-        if (!function) {
-            failed = 1;
-            break;
-        }
         memcpy(function->name, source->span.name, sizeof function->name);
         function->submission = submissionIndex;
         function->file = file;
         function->firstLine = source->firstLine;
         function->lastLine = source->lastLine;
         function->isReference = hashSetHas(&corpus->referenceBodies, body);
-        failed = fingerprintFunction(corpus, function, source) != 0;
+        fingerprintFunction(corpus, function, source);
         submission->functionCount++;
     }
     freeNormalised(functions, count);
-    return failed || outOfMemory ? -1 : 0;
 }
 
-int addSubmission(Corpus *corpus, const char *name, const char *dir)
+void addSubmission(Corpus *corpus, const char *name, const char *dir)
 {
     if (corpus->count == corpus->capacity) {
-        int capacity = corpus->capacity ? 2 * corpus->capacity : 64;
-        CorpusSubmission *grown = realloc(corpus->submissions, sizeof *grown * (size_t)capacity);
-        if (!grown)
-            return -1;
-        corpus->submissions = grown;
-        corpus->capacity = capacity;
+        corpus->capacity = GROW_CAPACITY(corpus->capacity, 64);
+        corpus->submissions = reallocate(corpus->submissions, (size_t)corpus->capacity, sizeof *corpus->submissions);
     }
     int index = corpus->count++;
     CorpusSubmission *submission = &corpus->submissions[index];
@@ -276,10 +233,9 @@ int addSubmission(Corpus *corpus, const char *name, const char *dir)
     submission->dir = dir;
     submission->firstFunction = corpus->functionCount;
     for (int f = 0; f < STUDENT_FILE_COUNT; f++)
-        if (addSubmissionFile(corpus, &corpus->submissions[index], index, f) != 0)
-            return -1;
-    return 0;
+        addSubmissionFile(corpus, &corpus->submissions[index], index, f);
 }
+
 
 void freeCorpus(Corpus *corpus)
 {

@@ -63,12 +63,13 @@ typedef struct {
 /*
  * Reads the kit's base code: kitDir's student files (the skeleton) and those
  * of the reference beside it (kitDir/../reference). A missing folder or file
- * only leaves less to take out. Returns 0, or -1 when out of memory.
+ * only leaves less to take out.
  */
-int loadBaseCode(Corpus *corpus, const char *kitDir);
+void loadBaseCode(Corpus *corpus, const char *kitDir);
 
-/* Reads, splits and fingerprints one submission's files. Returns 0, or -1 when out of memory. */
-int addSubmission(Corpus *corpus, const char *name, const char *dir);
+/* Reads, splits and fingerprints one submission's files. */
+void addSubmission(Corpus *corpus, const char *name, const char *dir);
+
 
 void freeCorpus(Corpus *corpus);
 

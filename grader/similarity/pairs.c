@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "similarity/pairs.h"
+#include "core/memory.h"
 
 typedef struct {
     uint64_t hash;
@@ -40,23 +41,20 @@ static int byHash(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-static int buildIndex(const Corpus *corpus, PairTable *table, Index *index)
+static void buildIndex(const Corpus *corpus, PairTable *table, Index *index)
 {
     int functions = corpus->functionCount;
     long total = 0;
     for (int f = 0; f < functions; f++)
         total += corpus->functions[f].hashCount;
-    index->postings = malloc(sizeof *index->postings * (size_t)(total + 1));
-    index->groupStart = malloc(sizeof *index->groupStart * (size_t)(total + 1));
-    index->groupEnd = malloc(sizeof *index->groupEnd * (size_t)(total + 1));
-    index->functionGroups = malloc(sizeof *index->functionGroups * (size_t)(total + 1));
-    index->functionStart = malloc(sizeof *index->functionStart * (size_t)(functions + 1));
-    table->functionPrints = calloc((size_t)functions + 1, sizeof *table->functionPrints);
-    table->submissionPrints = calloc((size_t)corpus->count + 1, sizeof *table->submissionPrints);
-    table->commonHashes = malloc(sizeof *table->commonHashes * (size_t)(total + 1));
-    if (!index->postings || !index->groupStart || !index->groupEnd || !index->functionGroups || !index->functionStart ||
-        !table->functionPrints || !table->submissionPrints || !table->commonHashes)
-        return -1;
+    index->postings = reallocate(NULL, (size_t)total + 1, sizeof *index->postings);
+    index->groupStart = reallocate(NULL, (size_t)total + 1, sizeof *index->groupStart);
+    index->groupEnd = reallocate(NULL, (size_t)total + 1, sizeof *index->groupEnd);
+    index->functionGroups = reallocate(NULL, (size_t)total + 1, sizeof *index->functionGroups);
+    index->functionStart = reallocate(NULL, (size_t)functions + 1, sizeof *index->functionStart);
+    table->functionPrints = allocateZeroed((size_t)functions + 1, sizeof *table->functionPrints);
+    table->submissionPrints = allocateZeroed((size_t)corpus->count + 1, sizeof *table->submissionPrints);
+    table->commonHashes = reallocate(NULL, (size_t)total + 1, sizeof *table->commonHashes);
     int used = 0;
     for (int f = 0; f < functions; f++) {
         const CorpusFunction *function = &corpus->functions[f];
@@ -94,7 +92,6 @@ static int buildIndex(const Corpus *corpus, PairTable *table, Index *index)
     for (int f = 0; f < functions; f++)
         table->submissionPrints[corpus->functions[f].submission] += table->functionPrints[f];
     qsort(table->commonHashes, (size_t)table->commonPrints, sizeof *table->commonHashes, byHash);
-    return 0;
 }
 
 /* The first posting of [start, end) whose submission comes after a. */
@@ -141,8 +138,8 @@ typedef struct {
     FunctionMatch *matches;
 } Matcher;
 
-/* Scores submission a against the partner whose records are run[0..count). Returns -1 when out of memory. */
-static int scorePartner(const Corpus *corpus, PairTable *table, Matcher *m, int a, const Record *run, int count,
+/* Scores submission a against the partner whose records are run[0..count), adding the pair if it is similar. */
+static void scorePartner(const Corpus *corpus, PairTable *table, Matcher *m, int a, const Record *run, int count,
                         int *capacity)
 {
     int b = run[0].submission, matched = 0, matchCount = 0;
@@ -168,45 +165,35 @@ static int scorePartner(const Corpus *corpus, PairTable *table, Matcher *m, int 
     if (score > 1)
         score = 1;
     if (score < SIMILARITY_FLOOR || matchCount == 0)
-        return 0;
-    if (table->count == *capacity) {
-        int grown = *capacity ? 2 * *capacity : 256;
-        PairScore *pairs = realloc(table->pairs, sizeof *pairs * (size_t)grown);
-        if (!pairs)
-            return -1;
-        table->pairs = pairs;
-        *capacity = grown;
-    }
+        return;
+    if (table->count == *capacity)
+        table->pairs = reallocate(table->pairs, (size_t)(*capacity = GROW_CAPACITY(*capacity, 256)), sizeof *table->pairs);
     PairScore *pair = &table->pairs[table->count];
-    pair->matches = malloc(sizeof *pair->matches * (size_t)matchCount);
-    if (!pair->matches)
-        return -1;
+    pair->matches = reallocate(NULL, (size_t)matchCount, sizeof *pair->matches);
     memcpy(pair->matches, m->matches, sizeof *pair->matches * (size_t)matchCount);
     pair->a = a, pair->b = b, pair->score = score, pair->shared = matched, pair->matchCount = matchCount;
     table->count++;
     (void)corpus;
-    return 0;
 }
 
-int scorePairs(const Corpus *corpus, PairTable *table)
+void scorePairs(const Corpus *corpus, PairTable *table)
 {
     memset(table, 0, sizeof *table);
     Index index;
     memset(&index, 0, sizeof index);
-    int functions = corpus->functionCount, capacity = 0, status = buildIndex(corpus, table, &index);
+    buildIndex(corpus, table, &index);
+    int functions = corpus->functionCount, capacity = 0;
     table->comparedPairs = (long long)corpus->count * (corpus->count - 1) / 2;
-    int *counts = calloc((size_t)functions + 1, sizeof *counts), *touched = malloc(sizeof *touched * (size_t)(functions + 1));
-    Matcher m = {calloc((size_t)functions + 1, sizeof(int)), calloc((size_t)functions + 1, sizeof(int)), 0,
-                 malloc(sizeof(FunctionMatch) * (size_t)(functions + 1))};
+    int *counts = allocateZeroed((size_t)functions + 1, sizeof *counts);
+    int *touched = reallocate(NULL, (size_t)functions + 1, sizeof *touched);
+    Matcher m = {allocateZeroed((size_t)functions + 1, sizeof(int)), allocateZeroed((size_t)functions + 1, sizeof(int)),
+                 0, reallocate(NULL, (size_t)functions + 1, sizeof(FunctionMatch))};
     int recordCapacity = 1024, recordCount = 0;
-    Record *records = malloc(sizeof *records * (size_t)recordCapacity);
-    if (!counts || !touched || !m.stampF || !m.stampG || !m.matches || !records)
-        status = -1;
-    for (int a = 0; status == 0 && a < corpus->count; a++) {
+    Record *records = reallocate(NULL, (size_t)recordCapacity, sizeof *records);
+    for (int a = 0; a < corpus->count; a++) {
         const CorpusSubmission *submission = &corpus->submissions[a];
         recordCount = 0;
-        for (int f = submission->firstFunction; status == 0 && f < submission->firstFunction + submission->functionCount;
-             f++) {
+        for (int f = submission->firstFunction; f < submission->firstFunction + submission->functionCount; f++) {
             int touchedCount = 0;
             for (int k = 0; k < table->functionPrints[f]; k++) {
                 int g = index.functionGroups[index.functionStart[f] + k];
@@ -219,25 +206,20 @@ int scorePairs(const Corpus *corpus, PairTable *table)
             }
             for (int t = 0; t < touchedCount; t++) {
                 int g = touched[t];
-                if (recordCount == recordCapacity) {
-                    Record *grown = realloc(records, sizeof *records * (size_t)(recordCapacity *= 2));
-                    if (!grown) {
-                        status = -1;
-                        break;
-                    }
-                    records = grown;
-                }
+                if (recordCount == recordCapacity)
+                    records = reallocate(records, (size_t)(recordCapacity = GROW_CAPACITY(recordCapacity, 1024)),
+                                         sizeof *records);
                 records[recordCount++] = (Record){f, g, counts[g], corpus->functions[g].submission};
             }
             for (int t = 0; t < touchedCount; t++)
                 counts[touched[t]] = 0;
         }
         qsort(records, (size_t)recordCount, sizeof *records, byPartnerThenShared);
-        for (int r = 0; status == 0 && r < recordCount;) {
+        for (int r = 0; r < recordCount;) {
             int end = r;
             while (end < recordCount && records[end].submission == records[r].submission)
                 end++;
-            status = scorePartner(corpus, table, &m, a, records + r, end - r, &capacity);
+            scorePartner(corpus, table, &m, a, records + r, end - r, &capacity);
             r = end;
         }
     }
@@ -254,8 +236,8 @@ int scorePairs(const Corpus *corpus, PairTable *table)
     free(index.groupEnd);
     free(index.functionGroups);
     free(index.functionStart);
-    return status;
 }
+
 
 int isCommonHash(const PairTable *table, uint64_t hash)
 {

@@ -61,8 +61,8 @@ typedef struct {
     uint64_t *commonHashes; /* sorted; for marking lines */
 } PairTable;
 
-/* Scores the corpus's pairs into table. Returns 0, or -1 when out of memory. */
-int scorePairs(const Corpus *corpus, PairTable *table);
+/* Scores the corpus's pairs into table. */
+void scorePairs(const Corpus *corpus, PairTable *table);
 
 /* TRUE if the hash was left out as common. */
 int isCommonHash(const PairTable *table, uint64_t hash);

@@ -3,6 +3,7 @@
  */
 #include <stdlib.h>
 #include "similarity/reorder.h"
+#include "core/memory.h"
 
 typedef struct {
     int open, close, openParen, closeParen, openBracket, closeBracket, semicolon, colon;
@@ -163,13 +164,9 @@ static void orderRange(Writer *w, int from, int to)
         }
         if (item.to <= i)
             item.to = i + 1; /* a stray closing bracket: one token on its own */
-        if (item.movable && runLength == runCapacity) {
-            Item *grown = realloc(run, sizeof *run * (size_t)(runCapacity = runCapacity ? 2 * runCapacity : 8));
-            if (grown)
-                run = grown;
-            else
-                item.movable = 0, runCapacity = runLength; /* out of memory: this one stays where it is */
-        }
+        if (item.movable && runLength == runCapacity)
+            run = reallocate(run, (size_t)(runCapacity = GROW_CAPACITY(runCapacity, 8)), sizeof *run);
+
         if (item.movable) {
             run[runLength++] = item;
         } else {

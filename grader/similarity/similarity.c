@@ -12,6 +12,7 @@
 #include "similarity/pairs.h"
 #include "similarity/similarity.h"
 #include "similarity/writers.h"
+#include "core/memory.h"
 
 int parseSimilarityThreshold(const char *text, double *threshold)
 {
@@ -30,16 +31,13 @@ int findSimilarities(const SimilaritySubmission *submissions, int count, const S
     Corpus corpus;
     memset(&corpus, 0, sizeof corpus);
     corpus.sourceLimit = options->sourceLimit > 0 ? options->sourceLimit : 1 << 20;
-    int status = loadBaseCode(&corpus, options->kitDir);
-    for (int i = 0; status == 0 && i < count; i++)
-        status = addSubmission(&corpus, submissions[i].name, submissions[i].dir);
+    loadBaseCode(&corpus, options->kitDir);
+    for (int i = 0; i < count; i++)
+        addSubmission(&corpus, submissions[i].name, submissions[i].dir);
     PairTable table;
-    memset(&table, 0, sizeof table);
-    if (status == 0)
-        status = scorePairs(&corpus, &table);
-    if (status != 0)
-        formatText(error, errorSize, "similarity: out of memory");
-    if (status == 0 && makeDirectories(options->outDir) != 0) {
+    scorePairs(&corpus, &table);
+    int status = 0;
+    if (makeDirectories(options->outDir) != 0) {
         formatText(error, errorSize, "%s: cannot make the folder: %s", options->outDir, strerror(errno));
         status = -1;
     }
@@ -84,16 +82,11 @@ typedef struct {
 static void addToList(SubmissionList *list, const char *name, const char *dir)
 {
     if (list->count == list->capacity) {
-        list->capacity = list->capacity ? 2 * list->capacity : 64;
-        SimilaritySubmission *grown = realloc(list->items, sizeof *grown * (size_t)list->capacity);
-        if (!grown) {
-            fputs("grader: out of memory\n", stderr);
-            exit(1);
-        }
-        list->items = grown;
+        list->capacity = GROW_CAPACITY(list->capacity, 64);
+        list->items = reallocate(list->items, (size_t)list->capacity, sizeof *list->items);
     }
-    list->items[list->count].name = strdup(name);
-    list->items[list->count].dir = strdup(dir);
+    list->items[list->count].name = copyText(name);
+    list->items[list->count].dir = copyText(dir);
     list->count++;
 }
 
@@ -170,11 +163,12 @@ int runSimilarityCommand(const char *const *dirs, int count, const SimilarityOpt
     }
     /* Two submissions of the same name (from two classes) are told apart by their paths. */
     qsort(list.items, (size_t)list.count, sizeof *list.items, byName);
-    char *same = calloc((size_t)list.count + 1, 1);
-    for (int i = 0; same && i + 1 < list.count; i++)
+    char *same = allocateZeroed((size_t)list.count + 1, 1);
+    for (int i = 0; i + 1 < list.count; i++)
         if (strcmp(list.items[i].name, list.items[i + 1].name) == 0)
             same[i] = same[i + 1] = 1;
-    for (int i = 0; same && i < list.count; i++)
+    for (int i = 0; i < list.count; i++)
+
         if (same[i]) {
             free((char *)list.items[i].name);
             list.items[i].name = list.items[i].dir;

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "similarity/split.h"
+#include "core/memory.h"
 
 typedef struct {
     int open, close, openParen, closeParen, semicolon, assign;
@@ -64,9 +65,9 @@ FunctionSpan *splitFunctions(const char *text, const Token *tokens, int tokenCou
 {
     Kinds k = punctuatorKinds();
     int used = 0, capacity = 16;
-    FunctionSpan *spans = malloc(sizeof *spans * (size_t)capacity);
+    FunctionSpan *spans = allocate(sizeof *spans * (size_t)capacity);
     int declaration = 0, assigned = 0;
-    for (int i = 0; spans && i < tokenCount; i++) {
+    for (int i = 0; i < tokenCount; i++) {
         int kind = tokens[i].kind;
         if (kind == k.semicolon || kind == k.close) {
             declaration = i + 1, assigned = 0;
@@ -81,15 +82,8 @@ FunctionSpan *splitFunctions(const char *text, const Token *tokens, int tokenCou
                        ? declaredName(text, tokens, declaration, i, &k)
                        : -1;
         if (name >= 0) {
-            if (used == capacity) {
-                FunctionSpan *grown = realloc(spans, sizeof *spans * (size_t)(capacity *= 2));
-                if (!grown) {
-                    free(spans);
-                    spans = NULL;
-                    break;
-                }
-                spans = grown;
-            }
+            if (used == capacity)
+                spans = reallocate(spans, (size_t)(capacity = GROW_CAPACITY(capacity, 16)), sizeof *spans);
             FunctionSpan *span = &spans[used++];
             int length = tokens[name].length < FUNCTION_NAME_LIMIT - 1 ? tokens[name].length : FUNCTION_NAME_LIMIT - 1;
             memcpy(span->name, text + tokens[name].offset, (size_t)length);
@@ -103,8 +97,9 @@ FunctionSpan *splitFunctions(const char *text, const Token *tokens, int tokenCou
             declaration = close + 1, assigned = 0;
         i = close;
     }
-    *count = spans ? used : 0;
-    if (spans && used == 0) {
+    *count = used;
+    if (used == 0) {
+
         free(spans);
         spans = NULL;
     }

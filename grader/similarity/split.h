@@ -19,9 +19,10 @@ typedef struct {
 } FunctionSpan;
 
 /*
- * Takes a file's text and its tokens. Returns a malloc'd array of the
+ * Takes a file's text and its tokens. Returns an allocated array of the
  * functions it defines, in file order, and sets *count; NULL with *count 0
- * when there are none or memory ran out.
+ * when there are none.
+
  */
 FunctionSpan *splitFunctions(const char *text, const Token *tokens, int tokenCount, int *count);
 

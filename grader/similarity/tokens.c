@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "similarity/tokens.h"
+#include "core/memory.h"
 
 /* Keywords, then punctuators longest first (the scanner takes the first that matches). */
 static const char *const SPELLINGS[] = {
@@ -148,8 +149,8 @@ Token *scanTokens(const char *text, size_t length, int *count)
 {
     Scanner s = {text, length, 0, 1};
     int used = 0, capacity = 256, lineStart = 1;
-    Token *tokens = malloc(sizeof *tokens * (size_t)capacity);
-    while (tokens && s.at < s.length) {
+    Token *tokens = allocate(sizeof *tokens * (size_t)capacity);
+    while (s.at < s.length) {
         int c = peek(&s, 0);
         if (c == '\n') {
             lineStart = 1;
@@ -187,15 +188,9 @@ Token *scanTokens(const char *text, size_t length, int *count)
             advance(&s);
         }
         token.length = (int)(s.at > s.length ? s.length : s.at) - token.offset;
-        if (used == capacity) {
-            capacity *= 2;
-            Token *grown = realloc(tokens, sizeof *tokens * (size_t)capacity);
-            if (!grown) {
-                free(tokens);
-                return NULL;
-            }
-            tokens = grown;
-        }
+        if (used == capacity)
+            tokens = reallocate(tokens, (size_t)(capacity = GROW_CAPACITY(capacity, 256)), sizeof *tokens);
+
         tokens[used++] = token;
     }
     *count = used;

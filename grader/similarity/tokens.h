@@ -28,7 +28,8 @@ typedef struct {
 
 /*
  * Takes a file's text (any bytes; it need not end in a NUL). Returns a
- * malloc'd array of its tokens and sets *count, or NULL when out of memory.
+ * allocated array of its tokens (memory.h) and sets *count.
+
  */
 Token *scanTokens(const char *text, size_t length, int *count);
 

@@ -9,6 +9,7 @@
 #include "core/files.h"
 #include "batch/html.h"
 #include "similarity/writers.h"
+#include "core/memory.h"
 
 #define SHOWN_LINES 400       /* of one function; a longer one is cut, with a note */
 #define SHOWN_LINE_BYTES 300  /* of one line */
@@ -74,12 +75,11 @@ static void writeSideBySide(Text *out, const Corpus *corpus, const PairTable *ta
     textAppend(out, "</tr>\n<tr>");
     for (int side = 0; side < 2; side++) {
         const CorpusFunction *f = functions[side];
-        char *marks = calloc((size_t)(f->lastLine - f->firstLine + 1), 1);
-        if (marks)
-            markSharedLines(table, f, functions[1 - side], marks);
+        char *marks = allocateZeroed((size_t)(f->lastLine - f->firstLine + 1), 1);
+        markSharedLines(table, f, functions[1 - side], marks);
         textAppend(out, "<td>");
-        if (marks)
-            writeSource(out, owners[side], f, marks);
+        writeSource(out, owners[side], f, marks);
+
         textAppend(out, "</td>");
         free(marks);
     }

@@ -84,11 +84,11 @@ int main(void)
     check(destroyTexture(texture) == 0 && destroyTexture(NULL) == 0, "destroyTexture frees it (and ignores NULL)");
     check(createTexture(0, 5) == NULL, "createTexture refuses a zero size");
 
-    Uint32 *screen = calloc(WINDOW_WIDTH * WINDOW_HEIGHT, sizeof *screen);
+    static Uint32 screen[WINDOW_WIDTH * WINDOW_HEIGHT]; /* static: no allocation to check, and too big for a stack */
     screen[0] = RGBtoABGR(9, 9, 9);
     displayFullscreenTexture(screen);
     check(window[0] == RGBtoABGR(9, 9, 9), "a screen-sized buffer such as screenBuffer shows scaled to the window");
-    free(screen);
+
 
     check(shadeColor(RGBtoABGR(255, 101, 3), 0.5f) == RGBtoABGR(127, 50, 1),
           "shadeColor scales each channel and truncates, as the 2015 kit's did");
