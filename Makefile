@@ -184,7 +184,7 @@ dist: grader
 
 PACKAGE_DIR ?= dist
 ZIPFOLDER := $(BUILD)/grader/tools/zipfolder
-$(ZIPFOLDER): grader/platforms/zipfolder.c $(addprefix $(BUILD)/grader/,intake/crc32.o core/files.o core/text_buffer.o core/memory.o)
+$(ZIPFOLDER): grader/platforms/zipfolder.c $(addprefix $(BUILD)/grader/,intake/crc32.o core/files.o core/text_buffer.o core/memory.o core/paths.o)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(GRADER_INCLUDES) -o $@ $^
 

@@ -410,21 +410,26 @@ static int writeResult(const GradeResult *result, const Options *options)
 /*
  * Finds the student's files in what was handed in (locate.h), unpacking an
  * archive into a scratch folder of its own (which the caller removes).
- * Returns 0, or -1 with a message when no scratch folder can be made.
+ * Returns 0, or -1 with a message when what was handed in has too long a
+ * path or no scratch folder can be made.
  */
 static int locateInScratch(const char *handedIn, char *scratch, size_t scratchSize, LocatedSubmission *located,
                            char *error, size_t errorSize)
 {
+    if (checkPathRoom(handedIn, 0, error, errorSize) != 0) {
+        scratch[0] = '\0';
+        return -1;
+    }
     const char *tmp = getenv("TMPDIR");
-    formatText(scratch, scratchSize, "%s/raycaster-submission-XXXXXX", tmp && *tmp ? tmp : "/tmp");
-    if (!mkdtemp(scratch)) {
+    if (formatPath(scratch, scratchSize, "%s/raycaster-submission-XXXXXX", tmp && *tmp ? tmp : "/tmp") != 0 ||
+        !mkdtemp(scratch)) {
         formatText(error, errorSize, "cannot make a scratch folder in %s: %s", tmp && *tmp ? tmp : "/tmp",
                    strerror(errno));
         scratch[0] = '\0';
         return -1;
     }
-    char unpacked[1300];
-    formatText(unpacked, sizeof unpacked, "%s/unpacked", scratch);
+    char unpacked[PATH_LIMIT];
+    joinPath(unpacked, sizeof unpacked, scratch, "unpacked");
     locateSubmission(handedIn, unpacked, located);
     return 0;
 }
@@ -455,15 +460,15 @@ int main(int argc, char **argv)
         return parsed == 1 ? 0 : 2;
     }
 
-    char here[1024], root[1200], kit[1300], probes[1300], skeletons[1300];
+    char here[PATH_LIMIT], root[PATH_LIMIT], kit[PATH_LIMIT], probes[PATH_LIMIT], skeletons[PATH_LIMIT];
     if (programDirectory(argv[0], here, sizeof here) != 0) {
         fprintf(stderr, "grade: cannot find where the grader is installed\n");
         return 1;
     }
-    formatText(root, sizeof root, "%s/..", here);
-    formatText(kit, sizeof kit, "%s/skeleton", root);
-    formatText(probes, sizeof probes, "%s/grader/probes", here);
-    formatText(skeletons, sizeof skeletons, "%s/grader/skeleton", here);
+    formatPath(root, sizeof root, "%s/..", here);
+    formatPath(kit, sizeof kit, "%s/skeleton", root);
+    formatPath(probes, sizeof probes, "%s/grader/probes", here);
+    formatPath(skeletons, sizeof skeletons, "%s/grader/skeleton", here);
     if (!isDirectory(kit) || !isDirectory(probes)) {
         fprintf(stderr, "grade: the kit or the probes are missing beside %s: run make first\n", here);
         return 1;
@@ -509,7 +514,7 @@ int main(int argc, char **argv)
     grade.build.withRenderer = (options.parts & PART_2) != 0;
 
     int status = 0;
-    char scratch[1200] = "";
+    char scratch[PATH_LIMIT] = "";
     if (options.fixturesPath) {
         status = writeCompareFixtures(options.fixturesPath, here, &grade.build, error, sizeof error);
     } else if (options.vectorsPath) {

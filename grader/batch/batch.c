@@ -32,6 +32,7 @@
 #include "batch/summary.h"
 #include "core/text_buffer.h"
 #include "core/memory.h"
+#include "core/paths.h"
 
 #define WORKER_SECONDS 240.0 /* a worker is the grader itself; this only guards against a grader bug */
 #define RECORD_LIMIT MARKS_RECORD_LIMIT
@@ -40,9 +41,10 @@ typedef enum { ENTRY_PENDING, ENTRY_RUNNING, ENTRY_DONE, ENTRY_UP_TO_DATE, ENTRY
 
 typedef struct {
     char *name;
-    char source[4096], out[4096];
+    char source[PATH_LIMIT], out[PATH_LIMIT];
     char studentId[200], studentName[300]; /* from the platform's names or metadata */
     const char *note;                      /* how its files were found, or NULL */
+    char problem[300];                     /* why it cannot be graded at all, or "" */
     char fingerprint[17];
     EntryState state;
     pid_t pid;
@@ -60,7 +62,7 @@ typedef struct {
     int count;
     ClassList classList;      /* the whole class, as found */
     char grading[17];         /* fingerprintOfGrading, for batch.txt */
-    char mergedClass[4096];   /* a merge: the class its shards graded */
+    char mergedClass[PATH_LIMIT];   /* a merge: the class its shards graded */
     int running, finished, upToDate;
     double started;
     int progress;
@@ -114,8 +116,8 @@ static void fingerprint(uint64_t grading, Entry *entry)
     hash = fnv(hash, entry->studentName, strlen(entry->studentName) + 1);
     hash = entry->note ? fnv(hash, entry->note, strlen(entry->note)) : hash;
     for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
-        char path[4200];
-        formatText(path, sizeof path, "%s/%s", entry->source, STUDENT_FILE_NAMES[f]);
+        char path[PATH_LIMIT];
+        joinPath(path, sizeof path, entry->source, STUDENT_FILE_NAMES[f]);
         struct stat status;
         int link = lstat(path, &status) == 0 && S_ISLNK(status.st_mode);
         hash = fnv(hash, STUDENT_FILE_NAMES[f], strlen(STUDENT_FILE_NAMES[f]) + 1);
@@ -141,7 +143,9 @@ static Entry *addEntry(Batch *batch, const char *name, const char *reportsIn)
     Entry *entry = &batch->entries[batch->count++];
     memset(entry, 0, sizeof *entry);
     entry->name = copyText(name);
-    formatText(entry->out, sizeof entry->out, "%s/%s%s", reportsIn, name, isReservedName(name) ? ".submission" : "");
+    if (formatPath(entry->out, sizeof entry->out, "%s/%s%s", reportsIn, name,
+                   isReservedName(name) ? ".submission" : "") != 0)
+        checkPathRoom(reportsIn, 1 + strlen(name) + strlen(".submission"), entry->problem, sizeof entry->problem);
     return entry;
 }
 
@@ -154,8 +158,8 @@ static Entry *addEntry(Batch *batch, const char *name, const char *reportsIn)
 static int findSubmissions(Batch *batch, char *error, size_t errorSize)
 {
     const BatchOptions *options = batch->options;
-    char scratch[4200];
-    formatText(scratch, sizeof scratch, "%s/.unpacked", options->outDir);
+    char scratch[PATH_LIMIT];
+    formatPath(scratch, sizeof scratch, "%s/.unpacked", options->outDir);
     if (findClassSubmissions(options->dir, options->outDir, scratch, &batch->classList, error, errorSize) != 0)
         return -1;
     const ClassList *list = &batch->classList;
@@ -169,7 +173,9 @@ static int findSubmissions(Batch *batch, char *error, size_t errorSize)
         if (options->shardCount > 1 && !inShard(found->name, options->shardIndex, options->shardCount))
             continue;
         Entry *entry = addEntry(batch, found->name, options->outDir);
-        formatText(entry->source, sizeof entry->source, "%s", found->source);
+        if (!entry->problem[0])
+            formatText(entry->problem, sizeof entry->problem, "%s", found->problem);
+        formatPath(entry->source, sizeof entry->source, "%s", found->source);
         formatText(entry->studentId, sizeof entry->studentId, "%s", found->studentId);
         formatText(entry->studentName, sizeof entry->studentName, "%s", found->studentName);
         entry->note = found->note[0] ? found->note : NULL;
@@ -207,7 +213,7 @@ static int findMergedSubmissions(Batch *batch, BatchOptions *merged, char *error
             addEntry(batch, shards[s].names[i], options->mergeDirs[s])->state = ENTRY_UP_TO_DATE;
     qsort(batch->entries, (size_t)batch->count, sizeof(Entry), compareEntries);
     /* The summary names the class and seed the shards graded. */
-    formatText(batch->mergedClass, sizeof batch->mergedClass, "%s", shards[0].classPath);
+    formatPath(batch->mergedClass, sizeof batch->mergedClass, "%s", shards[0].classPath);
     *merged = *options;
     merged->dir = batch->mergedClass;
     merged->seed = shards[0].seed;
@@ -226,8 +232,8 @@ static void removeStrayPartials(const char *dir)
     struct dirent *item;
     while (folder && (item = readdir(folder)) != NULL) {
         if (strstr(item->d_name, ".partial-")) {
-            char path[4200];
-            formatText(path, sizeof path, "%s/%s", dir, item->d_name);
+            char path[PATH_LIMIT];
+            joinPath(path, sizeof path, dir, item->d_name);
             unlink(path);
         }
     }
@@ -237,10 +243,10 @@ static void removeStrayPartials(const char *dir)
 
 static int isUpToDate(const Entry *entry)
 {
-    char path[4200];
-    formatText(path, sizeof path, "%s/fingerprint", entry->out);
+    char path[PATH_LIMIT];
+    formatPath(path, sizeof path, "%s/fingerprint", entry->out);
     char *stored = readWholeFile(path, 64, NULL);
-    formatText(path, sizeof path, "%s/marks.txt", entry->out);
+    formatPath(path, sizeof path, "%s/marks.txt", entry->out);
     int current = stored && strncmp(stored, entry->fingerprint, 16) == 0 && access(path, R_OK) == 0;
     free(stored);
     return current;
@@ -269,8 +275,8 @@ static void gradeInWorker(Batch *batch, Entry *entry)
 
 static void startWorker(Batch *batch, Entry *entry)
 {
-    char log[4200];
-    formatText(log, sizeof log, "%s/.worker-errors", entry->out);
+    char log[PATH_LIMIT];
+    formatPath(log, sizeof log, "%s/.worker-errors", entry->out);
     fflush(NULL);
     pid_t pid = fork();
     if (pid == 0) {
@@ -294,8 +300,8 @@ static void startWorker(Batch *batch, Entry *entry)
 /* Reads a worker's marks.txt back into the entry. */
 static void readMarks(Entry *entry)
 {
-    char path[4200];
-    formatText(path, sizeof path, "%s/marks.txt", entry->out);
+    char path[PATH_LIMIT];
+    formatPath(path, sizeof path, "%s/marks.txt", entry->out);
     char *record = readWholeFile(path, RECORD_LIMIT, NULL);
     if (!record)
         return;
@@ -323,14 +329,14 @@ static void finishWorker(Batch *batch, Entry *entry, int status, int killed)
 {
     batch->running--;
     batch->finished++;
-    char path[4200];
-    formatText(path, sizeof path, "%s/.worker-errors", entry->out);
+    char path[PATH_LIMIT];
+    formatPath(path, sizeof path, "%s/.worker-errors", entry->out);
     size_t length = 0;
     char *errors = readWholeFile(path, 4096, &length);
     unlink(path);
     int ok = !killed && WIFEXITED(status) && WEXITSTATUS(status) == 0;
     if (ok) {
-        formatText(path, sizeof path, "%s/fingerprint", entry->out);
+        formatPath(path, sizeof path, "%s/fingerprint", entry->out);
         ok = writeFileAtomically(path, entry->fingerprint, 16) == 0;
     }
     entry->state = ok ? ENTRY_DONE : ENTRY_FAILED;
@@ -433,8 +439,8 @@ static int writeMarksTable(Batch *batch, char *error, size_t errorSize)
         textAppendCsvField(&csv, entry->studentName);
         textAppend(&csv, "\n");
     }
-    char path[4200];
-    formatText(path, sizeof path, "%s/marks.csv", batch->options->outDir);
+    char path[PATH_LIMIT];
+    formatPath(path, sizeof path, "%s/marks.csv", batch->options->outDir);
     int failed = writeFileAtomically(path, csv.data, csv.length);
     if (failed)
         formatText(error, errorSize, "cannot write %s: %s", path, strerror(errno));
@@ -465,6 +471,12 @@ static int prepareEntries(Batch *batch, char *error, size_t errorSize)
     snprintf(batch->grading, sizeof batch->grading, "%016llx", (unsigned long long)grading);
     for (int i = 0; i < batch->count; i++) {
         Entry *entry = &batch->entries[i];
+        if (entry->problem[0]) {
+            /* As a worker's failure is told; the others are graded all the same. */
+            fprintf(stderr, "grade: could not grade %s: %s\n", entry->name, entry->problem);
+            entry->state = ENTRY_FAILED;
+            continue;
+        }
         fingerprint(grading, entry);
         if (makeDirectories(entry->out) != 0) {
             formatText(error, errorSize, "%s: cannot make the folder: %s", entry->out, strerror(errno));
@@ -485,7 +497,7 @@ static int writeInfo(const Batch *batch, int merged, char *error, size_t errorSi
     const BatchOptions *options = batch->options;
     BatchInfo info;
     memset(&info, 0, sizeof info);
-    formatText(info.classPath, sizeof info.classPath, "%s", options->dir);
+    formatPath(info.classPath, sizeof info.classPath, "%s", options->dir);
     info.seed = options->seed;
     formatText(info.grading, sizeof info.grading, "%s", batch->grading);
     info.index = options->shardCount > 1 && !merged ? options->shardIndex : 1;
@@ -527,7 +539,8 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
         runWorkers(&batch);
     int failed = 0;
     for (int i = 0; i < batch.count; i++) {
-        readMarks(&batch.entries[i]);
+        if (!batch.entries[i].problem[0])
+            readMarks(&batch.entries[i]);
         failed += batch.entries[i].state == ENTRY_FAILED;
     }
     int status = writeMarksTable(&batch, error, errorSize);
@@ -538,8 +551,8 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
  options->seed, batch.upToDate, &numbers);
     numbers.parts = grade->parts ? grade->parts : PART_1;
     writeSummaryText(&numbers, &summary);
-    char path[4200];
-    formatText(path, sizeof path, "%s/summary.txt", options->outDir);
+    char path[PATH_LIMIT];
+    formatPath(path, sizeof path, "%s/summary.txt", options->outDir);
     if (status == 0 && writeFileAtomically(path, summary.data, summary.length) != 0) {
         formatText(error, errorSize, "cannot write %s: %s", path, strerror(errno));
         status = -1;

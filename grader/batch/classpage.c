@@ -9,6 +9,7 @@
 #include "core/files.h"
 #include "batch/frames.h"
 #include "batch/html.h"
+#include "core/paths.h"
 
 #define HINTS_SHOWN 3       /* of one failing check: the ones given most */
 #define BAR_PIXELS 300      /* the histogram's longest bar */
@@ -34,8 +35,8 @@ static void linkTo(Text *out, const char *folder, const char *file, const char *
 
 static int fileExists(const char *dir, const char *a, const char *b)
 {
-    char path[4200];
-    formatText(path, sizeof path, "%s/%s/%s", dir, a, b);
+    char path[PATH_LIMIT];
+    formatPath(path, sizeof path, "%s/%s/%s", dir, a, b);
     return access(path, R_OK) == 0;
 }
 
@@ -163,8 +164,8 @@ static void writeFrames(Text *out, const char *outDir, const ClassMember *member
         linkTo(out, folder, FRAMES_FOLDER, "summary.txt");
         textAppend(out, ">what differs</a>");
     } else {
-        char path[4200];
-        formatText(path, sizeof path, "%s/%s/%s", member->reportDir, FRAMES_FOLDER, FRAMES_ERROR_FILE);
+        char path[PATH_LIMIT];
+        formatPath(path, sizeof path, "%s/%s/%s", member->reportDir, FRAMES_FOLDER, FRAMES_ERROR_FILE);
         char *why = readWholeFile(path, 600, NULL);
         textAppend(out, "<span class=\"note\">no frame");
         if (why) {
@@ -239,8 +240,8 @@ int writeClassPage(const ClassSummary *summary, const CheckSet *set, int withFra
     if (summary->upToDate)
         textPrintf(&out, ", %d of them unchanged since the last run and not regraded", summary->upToDate);
     textAppend(&out, ".</p>\n<p><a href=\"marks.csv\">marks.csv</a> · <a href=\"summary.txt\">summary.txt</a>");
-    char path[4200];
-    formatText(path, sizeof path, "%s/similarity.html", outDir);
+    char path[PATH_LIMIT];
+    formatPath(path, sizeof path, "%s/similarity.html", outDir);
     if (access(path, R_OK) == 0)
         textPrintf(&out, " · <a href=\"similarity.html\">similar submissions</a>%s",
                    similarityNow ? "" : " <span class=\"note\">(from an earlier run)</span>");
@@ -251,7 +252,7 @@ int writeClassPage(const ClassSummary *summary, const CheckSet *set, int withFra
     writeChecks(&out, summary, set);
     writeStudents(&out, summary, withFrames, outDir);
     htmlPageEnd(&out);
-    formatText(path, sizeof path, "%s/index.html", outDir);
+    formatPath(path, sizeof path, "%s/index.html", outDir);
     int failed = writeFileAtomically(path, out.data, out.length);
     if (failed)
         formatText(error, errorSize, "cannot write %s: %s", path, strerror(errno));

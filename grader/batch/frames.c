@@ -17,6 +17,7 @@
 #include "core/memory.h"
 
 #include "core/text_buffer.h"
+#include "core/paths.h"
 
 #define FRAME_SECONDS 120.0 /* the comparison has its own limits; this only guards against a grader bug */
 
@@ -30,10 +31,10 @@ static double now(void)
 /* TRUE if the member's frames were made from the files its marks were (the batch's fingerprint). */
 static int framesAreCurrent(const ClassMember *member)
 {
-    char path[4200];
-    formatText(path, sizeof path, "%s/fingerprint", member->reportDir);
+    char path[PATH_LIMIT];
+    formatPath(path, sizeof path, "%s/fingerprint", member->reportDir);
     char *marks = readWholeFile(path, 64, NULL);
-    formatText(path, sizeof path, "%s/%s/fingerprint", member->reportDir, FRAMES_FOLDER);
+    formatPath(path, sizeof path, "%s/%s/fingerprint", member->reportDir, FRAMES_FOLDER);
     char *frames = readWholeFile(path, 64, NULL);
     int current = marks && frames && strcmp(marks, frames) == 0;
     free(marks);
@@ -43,8 +44,8 @@ static int framesAreCurrent(const ClassMember *member)
 
 static void writeNote(const char *dir, const char *name, const char *text)
 {
-    char path[4200];
-    formatText(path, sizeof path, "%s/%s", dir, name);
+    char path[PATH_LIMIT];
+    joinPath(path, sizeof path, dir, name);
     writeFileAtomically(path, text, strlen(text));
 }
 
@@ -57,13 +58,13 @@ static void renderInChild(const ClassMember *member, const BuildOptions *build, 
         dup2(nothing, 1);
         dup2(nothing, 2);
     }
-    char dir[4200], error[1024] = "";
-    formatText(dir, sizeof dir, "%s/%s", member->reportDir, FRAMES_FOLDER);
+    char dir[PATH_LIMIT], error[1024] = "";
+    joinPath(dir, sizeof dir, member->reportDir, FRAMES_FOLDER);
     makeDirectories(dir);
-    char stale[4300];
-    formatText(stale, sizeof stale, "%s/fingerprint", dir);
+    char stale[PATH_LIMIT];
+    formatPath(stale, sizeof stale, "%s/fingerprint", dir);
     unlink(stale);
-    formatText(stale, sizeof stale, "%s/%s", dir, FRAMES_ERROR_FILE);
+    joinPath(stale, sizeof stale, dir, FRAMES_ERROR_FILE);
     unlink(stale);
     /* The frame of the student's rays, drawn by the reference's renderer (Part 1's view). */
     CompareOptions compare = {member->source, dir, NULL, NULL, programDir, PART_1};
@@ -73,8 +74,8 @@ static void renderInChild(const ClassMember *member, const BuildOptions *build, 
         formatText(note, sizeof note, "%s\n", error[0] ? error : "the comparison could not be made");
         writeNote(dir, FRAMES_ERROR_FILE, note);
     } else {
-        char path[4200];
-        formatText(path, sizeof path, "%s/fingerprint", member->reportDir);
+        char path[PATH_LIMIT];
+        formatPath(path, sizeof path, "%s/fingerprint", member->reportDir);
         char *fingerprint = readWholeFile(path, 64, NULL);
         if (fingerprint)
             writeNote(dir, "fingerprint", fingerprint);
@@ -125,8 +126,8 @@ void writeClassFrames(const ClassSummary *summary, const BuildOptions *build, co
             if (late) {
                 kill(r->pid, SIGKILL);
                 waitpid(r->pid, &status, 0);
-                char dir[4200];
-                formatText(dir, sizeof dir, "%s/%s", r->member->reportDir, FRAMES_FOLDER);
+                char dir[PATH_LIMIT];
+                joinPath(dir, sizeof dir, r->member->reportDir, FRAMES_FOLDER);
                 writeNote(dir, FRAMES_ERROR_FILE, "rendering took too long\n");
             }
             if (late || r->pid == done) {

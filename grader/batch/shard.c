@@ -20,6 +20,7 @@
 #include "batch/shard.h"
 #include "core/text_buffer.h"
 #include "core/memory.h"
+#include "core/paths.h"
 
 int parseShard(const char *text, int *index, int *count)
 {
@@ -85,8 +86,8 @@ int writeBatchInfo(const char *outDir, const BatchInfo *info)
         appendEscaped(&text, info->names[i]);
         textAppend(&text, "\n");
     }
-    char path[4200];
-    formatText(path, sizeof path, "%s/%s", outDir, BATCH_INFO_FILE);
+    char path[PATH_LIMIT];
+    joinPath(path, sizeof path, outDir, BATCH_INFO_FILE);
     int failed = writeFileAtomically(path, text.data, text.length);
     textFree(&text);
     return failed;
@@ -95,8 +96,8 @@ int writeBatchInfo(const char *outDir, const BatchInfo *info)
 int readBatchInfo(const char *outDir, BatchInfo *info, char *error, size_t errorSize)
 {
     memset(info, 0, sizeof *info);
-    char path[4200];
-    formatText(path, sizeof path, "%s/%s", outDir, BATCH_INFO_FILE);
+    char path[PATH_LIMIT];
+    joinPath(path, sizeof path, outDir, BATCH_INFO_FILE);
     char *text = readWholeFile(path, 64u << 20, NULL);
     if (!text || strncmp(text, BATCH_INFO_MARK "\n", strlen(BATCH_INFO_MARK) + 1) != 0) {
         formatText(error, errorSize, "%s is not a batch's output folder (no %s from this grader)", outDir,
@@ -108,7 +109,7 @@ int readBatchInfo(const char *outDir, BatchInfo *info, char *error, size_t error
     for (char *line = strtok(text, "\n"); line; line = strtok(NULL, "\n")) {
         if (strncmp(line, "class ", 6) == 0) {
             char *value = unescape(line + 6);
-            formatText(info->classPath, sizeof info->classPath, "%s", value ? value : "");
+            formatPath(info->classPath, sizeof info->classPath, "%s", value ? value : "");
             free(value);
             fields++;
         } else if (sscanf(line, "seed %llu", &info->seed) == 1 || sscanf(line, "grading %16s", info->grading) == 1 ||

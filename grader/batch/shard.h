@@ -15,6 +15,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include "core/paths.h"
 
 #define SHARD_LIMIT 10000
 
@@ -25,7 +26,7 @@ int parseShard(const char *text, int *index, int *count);
 int inShard(const char *name, int index, int count);
 
 typedef struct {
-    char classPath[4096];
+    char classPath[PATH_LIMIT];
     unsigned long long seed;
     char grading[17];          /* the fingerprint of what marks depend on, but the files */
     int index, count;          /* the slice, 1/1 for a whole batch */

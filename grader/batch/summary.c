@@ -7,6 +7,7 @@
 #include "core/files.h"
 #include "batch/summary.h"
 #include "core/memory.h"
+#include "core/paths.h"
 
 const char *const SUBMISSION_STATUSES[STATUS_KINDS] = {"graded", "no-files", "compile-error", "timeout", "crashed"};
 
@@ -55,8 +56,8 @@ static void countFailures(ClassSummary *summary)
     FailureCount *counts = allocateZeroed((size_t)capacity, sizeof *counts);
 
     for (int i = 0; i < summary->count; i++) {
-        char path[4200];
-        formatText(path, sizeof path, "%s/marks.txt", summary->members[i].reportDir);
+        char path[PATH_LIMIT];
+        formatPath(path, sizeof path, "%s/marks.txt", summary->members[i].reportDir);
         char *record = readWholeFile(path, MARKS_RECORD_LIMIT, NULL);
         for (char *line = record ? strtok(record, "\n") : NULL; line; line = strtok(NULL, "\n")) {
             if (strncmp(line, "failed ", 7) == 0) {

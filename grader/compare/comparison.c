@@ -14,6 +14,7 @@
 #include "compare/stored.h"
 #include "compile/stubs.h"
 #include "core/text_buffer.h"
+#include "core/paths.h"
 
 static RenderRun studentRun, referenceRun; /* 2.5 MB each: not for the stack */
 
@@ -31,16 +32,16 @@ static int partOfFile(int file)
  * comparing, so with --part all the reference's draws in its place.
  */
 static int studentLibraries(const Build *build, const CompareOptions *options, const char *skeletonDir,
-                            const char *referenceDir, const char *kitDir, char paths[][4200], const char **list,
+                            const char *referenceDir, const char *kitDir, char paths[][PATH_LIMIT], const char **list,
                             Text *notes)
 {
     int count = 0;
     for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
         const FileBuild *file = &build->files[f];
-        char base[32], submitted[4200], skeleton[4200];
+        char base[32], submitted[PATH_LIMIT], skeleton[PATH_LIMIT];
         formatText(base, sizeof base, "%.*s", (int)strlen(STUDENT_FILE_NAMES[f]) - 2, STUDENT_FILE_NAMES[f]);
-        formatText(submitted, sizeof submitted, "%s/%s", options->dir, STUDENT_FILE_NAMES[f]);
-        formatText(skeleton, sizeof skeleton, "%s/%s", kitDir, STUDENT_FILE_NAMES[f]);
+        joinPath(submitted, sizeof submitted, options->dir, STUDENT_FILE_NAMES[f]);
+        joinPath(skeleton, sizeof skeleton, kitDir, STUDENT_FILE_NAMES[f]);
         int compared = (partOfFile(f) & options->parts) != 0;
         int stubs = f == FILE_RENDERER && file->outcome == FILE_COMPILED && options->parts == PARTS_ALL &&
                     !fileDiffersFromSkeleton(submitted, skeleton);
@@ -76,10 +77,10 @@ int runComparison(const CompareOptions *options, const BuildOptions *buildOption
         fprintf(stderr, "grade: --map %s: cannot read it: %s\n", options->mapPath, strerror(errno));
         return 2;
     }
-    char probe[4200], referenceDir[4200], skeletonDir[4200];
-    formatText(probe, sizeof probe, "%s/grader/render-probe", options->programDir);
-    formatText(referenceDir, sizeof referenceDir, "%s/grader/reference-libs", options->programDir);
-    formatText(skeletonDir, sizeof skeletonDir, "%s/grader/skeleton", options->programDir);
+    char probe[PATH_LIMIT], referenceDir[PATH_LIMIT], skeletonDir[PATH_LIMIT];
+    formatPath(probe, sizeof probe, "%s/grader/render-probe", options->programDir);
+    formatPath(referenceDir, sizeof referenceDir, "%s/grader/reference-libs", options->programDir);
+    formatPath(skeletonDir, sizeof skeletonDir, "%s/grader/skeleton", options->programDir);
 
     BuildOptions withRenderer = *buildOptions;
     withRenderer.withRenderer = 1;
@@ -88,13 +89,13 @@ int runComparison(const CompareOptions *options, const BuildOptions *buildOption
         free(mapText);
         return -1;
     }
-    char studentPaths[STUDENT_FILE_COUNT][4200], referencePaths[STUDENT_FILE_COUNT][4200];
+    char studentPaths[STUDENT_FILE_COUNT][PATH_LIMIT], referencePaths[STUDENT_FILE_COUNT][PATH_LIMIT];
     const char *studentList[STUDENT_FILE_COUNT], *referenceList[STUDENT_FILE_COUNT];
     Text notes = {0}, summary = {0};
     int studentCount = studentLibraries(&build, options, skeletonDir, referenceDir, buildOptions->kitDir, studentPaths,
                                         studentList, &notes);
     for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
-        formatText(referencePaths[f], sizeof referencePaths[f], "%s/%.*s.so", referenceDir,
+        formatPath(referencePaths[f], sizeof referencePaths[f], "%s/%.*s.so", referenceDir,
                    (int)strlen(STUDENT_FILE_NAMES[f]) - 2, STUDENT_FILE_NAMES[f]);
         referenceList[f] = referencePaths[f];
     }
@@ -122,8 +123,8 @@ int runComparison(const CompareOptions *options, const BuildOptions *buildOption
         textPrintf(&summary, "Written to %s: student-scene.png reference-scene.png diff-scene.png (the band on top: "
                              "red columns' rays differ), student-map.png reference-map.png diff-map.png, rays.csv\n",
                    options->outDir);
-        char path[4200];
-        formatText(path, sizeof path, "%s/summary.txt", options->outDir);
+        char path[PATH_LIMIT];
+        formatPath(path, sizeof path, "%s/summary.txt", options->outDir);
         if (writeFileAtomically(path, summary.data, summary.length) != 0) {
             formatText(error, errorSize, "cannot write %s: %s", path, strerror(errno));
             status = -1;
@@ -141,12 +142,12 @@ int runComparison(const CompareOptions *options, const BuildOptions *buildOption
 int writeCompareFixtures(const char *folder, const char *programDir, const BuildOptions *build, char *error,
                          size_t errorSize)
 {
-    char probe[4200], libraries[STUDENT_FILE_COUNT][4200], work[] = "/tmp/raycaster-fixtures-XXXXXX";
+    char probe[PATH_LIMIT], libraries[STUDENT_FILE_COUNT][PATH_LIMIT], work[] = "/tmp/raycaster-fixtures-XXXXXX";
     const char *list[STUDENT_FILE_COUNT];
     (void)build;
-    formatText(probe, sizeof probe, "%s/grader/render-probe", programDir);
+    formatPath(probe, sizeof probe, "%s/grader/render-probe", programDir);
     for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
-        formatText(libraries[f], sizeof libraries[f], "%s/grader/reference-libs/%.*s.so", programDir,
+        formatPath(libraries[f], sizeof libraries[f], "%s/grader/reference-libs/%.*s.so", programDir,
                    (int)strlen(STUDENT_FILE_NAMES[f]) - 2, STUDENT_FILE_NAMES[f]);
         list[f] = libraries[f];
     }
@@ -156,8 +157,8 @@ int writeCompareFixtures(const char *folder, const char *programDir, const Build
     }
     int status = 0;
     for (int s = 0; s < STORED_SCRIPT_COUNT && status == 0; s++) {
-        char out[4200];
-        formatText(out, sizeof out, "%s/%s", folder, STORED_SCRIPTS[s].name);
+        char out[PATH_LIMIT];
+        joinPath(out, sizeof out, folder, STORED_SCRIPTS[s].name);
         status = runRenderProbe(probe, list, STUDENT_FILE_COUNT, STORED_SCRIPTS[s].keys, NULL, NULL, work,
                                 &referenceRun, error, errorSize);
         if (status == 0 && !referenceRun.finished) {

@@ -13,6 +13,7 @@
 #include "compare/diff.h"
 #include "core/files.h"
 #include "png.h"
+#include "core/paths.h"
 
 #define DIRECTION_TOLERANCE 1e-4
 #define STRIP_HEIGHT 8 /* the band over the scene diff that marks each column's ray */
@@ -203,8 +204,8 @@ static void markColumns(uint32_t *diff, const unsigned char *agrees)
 
 static int writePicture(const char *dir, const char *name, const uint32_t *pixels, char *error, size_t errorSize)
 {
-    char path[4200];
-    formatText(path, sizeof path, "%s/%s", dir, name);
+    char path[PATH_LIMIT];
+    joinPath(path, sizeof path, dir, name);
     if (pngWrite(path, pixels, WINDOW_WIDTH, WINDOW_HEIGHT) != 0) {
         formatText(error, errorSize, "cannot write %s: %s", path, strerror(errno));
         return -1;
@@ -232,8 +233,8 @@ static int writeRayTable(const RenderRun *student, const RenderRun *reference, c
         else
             textAppend(&csv, ",,,,no\n");
     }
-    char path[4200];
-    formatText(path, sizeof path, "%s/rays.csv", dir);
+    char path[PATH_LIMIT];
+    formatPath(path, sizeof path, "%s/rays.csv", dir);
     int status = writeFileAtomically(path, csv.data, csv.length);
     if (status)
         formatText(error, errorSize, "cannot write %s: %s", path, strerror(errno));

@@ -13,6 +13,7 @@
 #include "compare/render.h"
 #include "sandbox/sandbox.h"
 #include "core/text_buffer.h"
+#include "core/paths.h"
 
 #define RECORD_SECONDS 5.0
 #define RUN_SECONDS 30.0
@@ -100,8 +101,8 @@ int runRenderProbe(const char *probePath, const char *const *libraries, int libr
                    size_t errorSize)
 {
     memset(run, 0, sizeof *run);
-    char request[4200];
-    formatText(request, sizeof request, "%s/render-request.bin", workDir);
+    char request[PATH_LIMIT];
+    formatPath(request, sizeof request, "%s/render-request.bin", workDir);
     const char *name = !mapText ? "" : mapName ? mapName : "the map";
     if (writeRequest(request, keys ? keys : "", mapText ? mapText : "", name) != 0) {
         formatText(error, errorSize, "cannot write %s: %s", request, strerror(errno));

@@ -10,6 +10,7 @@
 #include "compare/png_decode.h"
 #include "compare/stored.h"
 #include "core/text_buffer.h"
+#include "core/paths.h"
 
 const StoredScript STORED_SCRIPTS[] = {
     {"start", "", "the start: facing south from the P cell"},
@@ -48,11 +49,11 @@ int writeStoredRun(const char *folder, const char *keys, const RenderRun *run, c
         putVector(&text, run->hits[n].vec);
         textPrintf(&text, " %d\n", (int)run->hits[n].intersectionType);
     }
-    char path[4200];
+    char path[PATH_LIMIT];
     int status = 0;
     const char *names[] = {"reference-run.txt", "keys.txt", "reference-scene.png", "reference-map.png"};
     for (int i = 0; i < 4 && status == 0; i++) {
-        formatText(path, sizeof path, "%s/%s", folder, names[i]);
+        joinPath(path, sizeof path, folder, names[i]);
         if (i == 0)
             status = writeFileAtomically(path, text.data, text.length);
         else if (i == 1)
@@ -91,8 +92,8 @@ static char *readVector(char *text, Vector3f *v)
 
 static int readPicture(const char *folder, const char *name, uint32_t *pixels, char *error, size_t errorSize)
 {
-    char path[4200], why[200] = "";
-    formatText(path, sizeof path, "%s/%s", folder, name);
+    char path[PATH_LIMIT], why[200] = "";
+    joinPath(path, sizeof path, folder, name);
     int width, height;
     uint32_t *image = pngRead(path, &width, &height, why, sizeof why);
     if (!image || width != WINDOW_WIDTH || height != WINDOW_HEIGHT) {
@@ -108,10 +109,10 @@ static int readPicture(const char *folder, const char *name, uint32_t *pixels, c
 int readStoredRun(const char *folder, RenderRun *run, char **keys, char *error, size_t errorSize)
 {
     memset(run, 0, sizeof *run);
-    char path[4200];
-    formatText(path, sizeof path, "%s/keys.txt", folder);
+    char path[PATH_LIMIT];
+    formatPath(path, sizeof path, "%s/keys.txt", folder);
     *keys = readWholeFile(path, 1 << 16, NULL);
-    formatText(path, sizeof path, "%s/reference-run.txt", folder);
+    formatPath(path, sizeof path, "%s/reference-run.txt", folder);
     char *text = readWholeFile(path, 8 << 20, NULL);
     if (!*keys || !text) {
         formatText(error, errorSize, "%s: the stored reference run is missing or unreadable", folder);

@@ -48,11 +48,11 @@ typedef struct {
 typedef struct {
     const BuildOptions *options;
     Build *build;
-    char compiler[BUILD_PATH_LIMIT];
+    char compiler[PATH_LIMIT];
     const char *readable[24];
-    char resolved[24][PATH_MAX]; /* readable[], each resolved once (checking includes resolves a lot) */
+    char resolved[24][PATH_LIMIT]; /* readable[], each resolved once (checking includes resolves a lot) */
     int resolvedCount;
-    char environment[4][BUILD_PATH_LIMIT + 16];
+    char environment[4][PATH_LIMIT + 32]; /* NAME=, a path, and for PATH the system folders after it */
     char *envp[5];
 } Builder;
 
@@ -75,9 +75,9 @@ static int findProgram(const char *name, char *path, size_t size)
         search = "/usr/local/bin:/usr/bin:/bin";
     while (*search) {
         size_t length = strcspn(search, ":");
-        char candidate[BUILD_PATH_LIMIT];
-        formatText(candidate, sizeof candidate, "%.*s/%s", (int)length, search, name);
-        char resolved[PATH_MAX];
+        char candidate[PATH_LIMIT];
+        formatPath(candidate, sizeof candidate, "%.*s/%s", (int)length, search, name);
+        char resolved[PATH_LIMIT];
         if (length && access(candidate, X_OK) == 0 && realpath(candidate, resolved) &&
             strlen(resolved) < size) {
             strcpy(path, resolved);
@@ -86,11 +86,6 @@ static int findProgram(const char *name, char *path, size_t size)
         search += length + (search[length] == ':');
     }
     return -1;
-}
-
-static void joinPath(char *out, size_t size, const char *dir, const char *name, const char *ending)
-{
-    formatText(out, size, "%s/%s%s", dir, name, ending ? ending : "");
 }
 
 /* Takes "linalg.c"; writes "linalg" (the name every artefact of that file shares). */
@@ -149,7 +144,7 @@ static int findForbiddenInclude(const Builder *builder, const char *dependencies
     FILE *file = fopen(dependencies, "r");
     if (!file)
         return 0;
-    char token[PATH_MAX];
+    char token[PATH_LIMIT];
     size_t length = 0;
     int seenTarget = 0, found = 0, c;
     while (!found && (c = fgetc(file)) != EOF) {
@@ -171,13 +166,13 @@ static int findForbiddenInclude(const Builder *builder, const char *dependencies
             seenTarget = token[length - 1] == ':';
         } else if (length && strcmp(token, ":") != 0) {
             /* The compiler ran in the work folder: its relative paths are relative to that, not to us. */
-            char absolute[BUILD_PATH_LIMIT + PATH_MAX], resolved[PATH_MAX];
+            char absolute[PATH_LIMIT], resolved[PATH_LIMIT];
             if (token[0] == '/')
-                formatText(absolute, sizeof absolute, "%s", token);
+                formatPath(absolute, sizeof absolute, "%s", token);
             else
-                joinPath(absolute, sizeof absolute, builder->build->workDir, token, NULL);
+                joinPath(absolute, sizeof absolute, builder->build->workDir, token);
             if (realpath(absolute, resolved) && !readableByCompiler(builder, resolved)) {
-                formatText(offender, size, "%s", token);
+                formatPath(offender, size, "%s", token);
                 found = 1;
             }
         }
@@ -251,9 +246,11 @@ static int copySource(const char *dir, StudentFileId file, const Builder *builde
                       size_t size)
 {
     const char *name = STUDENT_FILE_NAMES[file];
-    char from[BUILD_PATH_LIMIT], to[BUILD_PATH_LIMIT];
-    joinPath(from, sizeof from, dir, name, NULL);
-    joinPath(to, sizeof to, builder->build->workDir, name, NULL);
+    char from[PATH_LIMIT], to[PATH_LIMIT];
+    if (joinPath(from, sizeof from, dir, name) != 0 || joinPath(to, sizeof to, builder->build->workDir, name) != 0) {
+        checkPathRoom(from[0] ? builder->build->workDir : dir, strlen(name) + 1, reason, size);
+        return -1;
+    }
     struct stat status;
     if (lstat(from, &status) != 0)
         return 1;
@@ -311,8 +308,8 @@ static int copySource(const char *dir, StudentFileId file, const Builder *builde
 
 static int startCompiler(Builder *builder, Job *job, char **argv, const char *logName)
 {
-    char log[BUILD_PATH_LIMIT], error[256];
-    joinPath(log, sizeof log, builder->build->workDir, logName, NULL);
+    char log[PATH_LIMIT], error[256];
+    joinPath(log, sizeof log, builder->build->workDir, logName);
     int output = open(log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
     if (output < 0)
         return -1;
@@ -346,7 +343,7 @@ static int writeRenamingPrelude(const Builder *builder, const Job *job, char *pa
 {
     char base[32];
     baseName(job->file, base, sizeof base);
-    formatText(path, size, "%s/%s-prelude.h", builder->build->workDir, base);
+    formatPath(path, size, "%s/%s-prelude.h", builder->build->workDir, base);
     FILE *file = fopen(path, "w");
     if (!file)
         return -1;
@@ -361,7 +358,7 @@ static int writeRenamingPrelude(const Builder *builder, const Job *job, char *pa
 
 static int startCompile(Builder *builder, Job *job)
 {
-    char base[32], source[40], object[40], dependencies[40], log[40], prelude[BUILD_PATH_LIMIT];
+    char base[32], source[40], object[40], dependencies[40], log[40], prelude[PATH_LIMIT];
     baseName(job->file, base, sizeof base);
     formatText(source, sizeof source, "%s.c", base);
     formatText(object, sizeof object, "%s.o", base);
@@ -380,8 +377,8 @@ static int startCompile(Builder *builder, Job *job)
     argv[argc++] = "-I";
     argv[argc++] = (char *)builder->options->kitDir;
     /* Stand-ins for SDL's headers, which files written against the 2015 kit include. */
-    char sdlStandIns[BUILD_PATH_LIMIT];
-    joinPath(sdlStandIns, sizeof sdlStandIns, builder->options->kitDir, "engine/sdl", NULL);
+    char sdlStandIns[PATH_LIMIT];
+    joinPath(sdlStandIns, sizeof sdlStandIns, builder->options->kitDir, "engine/sdl");
     argv[argc++] = "-I";
     argv[argc++] = sdlStandIns;
     if (job->renameCount) {
@@ -433,7 +430,7 @@ static int writeStandIns(Builder *builder, Job *job, char *path, size_t size)
     int count = 0;
     char base[32];
     baseName(job->file, base, sizeof base);
-    formatText(path, size, "%s/%s-stand-ins.c", builder->build->workDir, base);
+    formatPath(path, size, "%s/%s-stand-ins.c", builder->build->workDir, base);
     for (size_t i = 0; i < result->symbols.count; i++) {
         const ObjectSymbol *symbol = &result->symbols.symbols[i];
         const char *name = symbol->name;
@@ -463,7 +460,7 @@ static int startLink(Builder *builder, Job *job)
     formatText(log, sizeof log, "%s.link.log", base);
     /* No start files and no libraries of its own: nothing in it runs while it loads.
        libgcc's helpers are static and run nothing either. */
-    char standIns[BUILD_PATH_LIMIT];
+    char standIns[PATH_LIMIT];
     int withStandIns = writeStandIns(builder, job, standIns, sizeof standIns) > 0;
     char *argv[] = {(char *)builder->compiler, "-shared", "-nostdlib", "-fPIC", "-Wl,-z,noexecstack", "-o",
                     library, object, withStandIns ? standIns : "-lgcc", "-lgcc", NULL};
@@ -541,16 +538,16 @@ static void noteProvidedCopies(FileBuild *result)
 static void finishCompile(Builder *builder, Job *job, int timedOut)
 {
     FileBuild *result = &builder->build->files[job->file];
-    char base[32], path[BUILD_PATH_LIMIT], name[BUILD_PATH_LIMIT];
+    char base[32], path[PATH_LIMIT], name[64];
     baseName(job->file, base, sizeof base);
     formatText(name, sizeof name, "%s.compile.log", base);
-    joinPath(path, sizeof path, builder->build->workDir, name, NULL);
+    joinPath(path, sizeof path, builder->build->workDir, name);
     free(result->diagnostics);
     result->diagnostics = readLog(path);
 
     formatText(name, sizeof name, "%s.d", base);
-    joinPath(path, sizeof path, builder->build->workDir, name, NULL);
-    char offender[PATH_MAX];
+    joinPath(path, sizeof path, builder->build->workDir, name);
+    char offender[PATH_LIMIT];
     if (findForbiddenInclude(builder, path, offender, sizeof offender)) {
         free(result->diagnostics);
         result->diagnostics = NULL; /* they could quote the file */
@@ -582,7 +579,7 @@ static void finishCompile(Builder *builder, Job *job, int timedOut)
         return;
     }
     formatText(name, sizeof name, "%s.o", base);
-    joinPath(path, sizeof path, builder->build->workDir, name, NULL);
+    joinPath(path, sizeof path, builder->build->workDir, name);
     char error[256];
     if (readObjectSymbols(path, &result->symbols, error, sizeof error) != 0) {
         result->outcome = FILE_FAILED;
@@ -600,16 +597,16 @@ static void finishCompile(Builder *builder, Job *job, int timedOut)
 static void finishLink(Builder *builder, Job *job, int timedOut)
 {
     FileBuild *result = &builder->build->files[job->file];
-    char base[32], name[64], library[BUILD_PATH_LIMIT], why[BUILD_REASON_LIMIT];
+    char base[32], name[64], library[PATH_LIMIT], why[BUILD_REASON_LIMIT];
     baseName(job->file, base, sizeof base);
     formatText(name, sizeof name, "%s.so", base);
-    joinPath(library, sizeof library, builder->build->workDir, name, NULL);
+    joinPath(library, sizeof library, builder->build->workDir, name);
     job->step = STEP_DONE;
     int linked = !timedOut && WIFEXITED(job->child.status) && WEXITSTATUS(job->child.status) == 0;
     if (!linked) {
         formatText(name, sizeof name, "%s.link.log", base);
-        char log[BUILD_PATH_LIMIT];
-        joinPath(log, sizeof log, builder->build->workDir, name, NULL);
+        char log[PATH_LIMIT];
+        joinPath(log, sizeof log, builder->build->workDir, name);
         char *messages = readLog(log);
         result->outcome = FILE_FAILED;
         formatText(result->reason, sizeof result->reason, "%s compiled but did not link: %.300s",
@@ -625,7 +622,7 @@ static void finishLink(Builder *builder, Job *job, int timedOut)
         return;
     }
     result->outcome = FILE_COMPILED;
-    formatText(result->libraryPath, sizeof result->libraryPath, "%s", library);
+    formatPath(result->libraryPath, sizeof result->libraryPath, "%s", library);
 }
 
 /* Reaps a finished step and starts the next; returns TRUE when the job is done (or waits to link). */
@@ -656,7 +653,7 @@ static void useSkeletonFor(Builder *builder, StudentFileId file)
     baseName(file, base, sizeof base);
     formatText(name, sizeof name, "%s.so", base);
     result->outcome = FILE_NOT_SUBMITTED;
-    joinPath(result->libraryPath, sizeof result->libraryPath, builder->options->skeletonLibDir, name, NULL);
+    joinPath(result->libraryPath, sizeof result->libraryPath, builder->options->skeletonLibDir, name);
 }
 
 /* Decides which files need compiling; fills jobs[], returns how many. */
@@ -789,6 +786,12 @@ int buildSubmission(const char *dir, const BuildOptions *options, Build *build, 
                     size_t errorSize)
 {
     memset(build, 0, sizeof *build);
+    /* Each student file's path below dir must fit, or the file would seem not to be there. */
+    size_t longest = 0;
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++)
+        longest = strlen(STUDENT_FILE_NAMES[f]) > longest ? strlen(STUDENT_FILE_NAMES[f]) : longest;
+    if (checkPathRoom(dir, 1 + longest, error, errorSize) != 0)
+        return -1;
     Builder builder;
     memset(&builder, 0, sizeof builder);
     builder.options = options;
@@ -799,7 +802,7 @@ int buildSubmission(const char *dir, const BuildOptions *options, Build *build, 
         return -1;
     }
     const char *tmp = getenv("TMPDIR");
-    formatText(build->workDir, sizeof build->workDir, "%s/raycaster-grade-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    formatPath(build->workDir, sizeof build->workDir, "%s/raycaster-grade-XXXXXX", tmp && *tmp ? tmp : "/tmp");
     if (!mkdtemp(build->workDir)) {
         formatText(error, errorSize, "cannot make a work folder in %s: %s", tmp && *tmp ? tmp : "/tmp",
                  strerror(errno));
@@ -807,8 +810,8 @@ int buildSubmission(const char *dir, const BuildOptions *options, Build *build, 
         return -1;
     }
     listReadablePaths(&builder);
-    char compilerDir[BUILD_PATH_LIMIT];
-    formatText(compilerDir, sizeof compilerDir, "%s", builder.compiler);
+    char compilerDir[PATH_LIMIT];
+    formatPath(compilerDir, sizeof compilerDir, "%s", builder.compiler);
     *strrchr(compilerDir, '/') = '\0';
     formatText(builder.environment[0], sizeof builder.environment[0], "PATH=%s:/usr/bin:/bin", compilerDir);
     formatText(builder.environment[1], sizeof builder.environment[1], "LC_ALL=C");
@@ -844,8 +847,8 @@ static void removeWorkFolder(const char *dir)
     while (folder && (entry = readdir(folder)) != NULL) {
         if (strcmp(entry->d_name, ".") == 0 || strcmp(entry->d_name, "..") == 0)
             continue;
-        char path[BUILD_PATH_LIMIT];
-        if (formatText(path, sizeof path, "%s/%s", dir, entry->d_name) >= 0)
+        char path[PATH_LIMIT];
+        if (joinPath(path, sizeof path, dir, entry->d_name) >= 0)
             unlink(path);
     }
     if (folder)

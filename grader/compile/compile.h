@@ -14,8 +14,8 @@
 
 #include "compile/objectfile.h"
 #include "core/functions.h"
+#include "core/paths.h"
 
-#define BUILD_PATH_LIMIT 1024
 #define BUILD_REASON_LIMIT 600
 
 typedef struct {
@@ -41,7 +41,7 @@ typedef struct {
     char reason[BUILD_REASON_LIMIT];     /* one line, for FAILED and REFUSED */
     char *diagnostics;                   /* the compiler's messages (errors and warnings), or NULL */
     int warnings, errors;
-    char libraryPath[BUILD_PATH_LIMIT];  /* the library to load; empty if none */
+    char libraryPath[PATH_LIMIT];  /* the library to load; empty if none */
     SymbolTable symbols;                 /* of the student's object */
     unsigned long renamed;               /* bit per FunctionId recompiled under another name: its type differs */
     char renamedNames[BUILD_REASON_LIMIT]; /* every such name, provided ones too, for the report */
@@ -54,7 +54,7 @@ typedef struct {
 } FileBuild;
 
 typedef struct {
-    char workDir[BUILD_PATH_LIMIT];
+    char workDir[PATH_LIMIT];
     FileBuild files[STUDENT_FILE_COUNT];
     char functionProblem[FUNCTION_COUNT][BUILD_REASON_LIMIT]; /* "" when callable */
     double compileSeconds;               /* wall time of the whole build */

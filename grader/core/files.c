@@ -11,11 +11,12 @@
 #include "core/files.h"
 #include "core/text_buffer.h"
 #include "core/memory.h"
+#include "core/paths.h"
 
 int writeFileAtomically(const char *path, const char *data, size_t length)
 {
-    char temporary[4096];
-    if (formatText(temporary, sizeof temporary, "%s.partial-%ld", path, (long)getpid()) < 0) {
+    char temporary[PATH_LIMIT];
+    if (formatPath(temporary, sizeof temporary, "%s.partial-%ld", path, (long)getpid()) < 0) {
         errno = ENAMETOOLONG;
         return -1;
     }
@@ -66,8 +67,8 @@ char *readWholeFile(const char *path, size_t limit, size_t *length)
 
 int makeDirectories(const char *path)
 {
-    char partial[4096];
-    if (formatText(partial, sizeof partial, "%s", path) < 0) {
+    char partial[PATH_LIMIT];
+    if (formatPath(partial, sizeof partial, "%s", path) < 0) {
         errno = ENAMETOOLONG;
         return -1;
     }

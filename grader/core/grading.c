@@ -8,6 +8,7 @@
 #include "core/grading.h"
 #include "core/text_buffer.h"
 #include "core/memory.h"
+#include "core/paths.h"
 
 #define OUTPUT_KEPT 4096
 
@@ -219,15 +220,15 @@ static int runFunction(const GradeOptions *options, FunctionId function, const C
         return 0;
     }
     const char *libraries[STUDENT_FILE_COUNT];
-    char probe[1200];
+    char probe[PATH_LIMIT];
     RunOptions run;
     memset(&run, 0, sizeof run);
     run.libraryCount = buildLibraries(&result->build, libraries, STUDENT_FILE_COUNT);
     run.libraries = libraries;
     if (options->probeDir)
-        formatText(probe, sizeof probe, "%s/%s", options->probeDir, STUDENT_FUNCTIONS[function].name);
+        joinPath(probe, sizeof probe, options->probeDir, STUDENT_FUNCTIONS[function].name);
     else
-        formatText(probe, sizeof probe, "%s", options->probePath);
+        formatPath(probe, sizeof probe, "%s", options->probePath);
     run.probePath = probe;
     run.workDir = result->build.workDir;
     run.caseSeconds = options->caseSeconds > 0 ? options->caseSeconds : 0.5;

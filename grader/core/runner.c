@@ -12,6 +12,7 @@
 #include "core/runner.h"
 #include "core/text_buffer.h"
 #include "core/memory.h"
+#include "core/paths.h"
 
 #define START_SECONDS 5.0 /* loading the libraries, before the first case */
 
@@ -25,7 +26,7 @@ typedef struct {
     Capture *output;
     RunSummary *summary;
     Arena *arena;
-    char requestPath[1024];
+    char requestPath[PATH_LIMIT];
 } Run;
 
 /* Writes the request file: the header, then every case (the probe skips those before firstCase). */
@@ -250,7 +251,7 @@ int runFunctionCases(const RunOptions *options, FunctionId function, const Check
             run.cases[at] = &checks[c]->cases[i].input;
             checkOfCase[at] = c;
         }
-    formatText(run.requestPath, sizeof run.requestPath, "%s/request-%s.bin", options->workDir,
+    formatPath(run.requestPath, sizeof run.requestPath, "%s/request-%s.bin", options->workDir,
                STUDENT_FUNCTIONS[function].name);
     double started = monotonicSeconds();
     int crashesInCheck = 0, lastCheck = -1, timedOutChecks = 0;

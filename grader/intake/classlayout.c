@@ -187,7 +187,7 @@ static int matchStudentFile(const char *name, long *upload)
 /* --- Flat files, grouped by student ------------------------------------------ */
 
 typedef struct {
-    char path[LOCATE_PATH_LIMIT];
+    char path[PATH_LIMIT];
     long upload;              /* 0 for the first, N for "-N" */
     long long number;         /* Canvas's submission number, for ties */
     int versions;             /* how many uploads of this file there were */
@@ -197,7 +197,7 @@ typedef struct {
     char key[400], id[200], name[300];
     const char *platform;
     FlatChoice files[STUDENT_FILE_COUNT];
-    char archives[4][LOCATE_PATH_LIMIT];
+    char archives[4][PATH_LIMIT];
     int archiveCount;
 } FlatGroup;
 
@@ -244,13 +244,13 @@ static int fileFlat(FlatGroups *groups, const char *dir, const char *entry)
     group->platform = platform;
     if (file < 0) {
         if (group->archiveCount < 4)
-            formatText(group->archives[group->archiveCount++], LOCATE_PATH_LIMIT, "%s/%s", dir, entry);
+            formatText(group->archives[group->archiveCount++], PATH_LIMIT, "%s/%s", dir, entry);
         return 1;
     }
     FlatChoice *choice = &group->files[file];
     choice->versions++;
     if (choice->versions == 1 || upload > choice->upload || (upload == choice->upload && number > choice->number)) {
-        formatText(choice->path, sizeof choice->path, "%s/%s", dir, entry);
+        joinPath(choice->path, sizeof choice->path, dir, entry);
         choice->upload = upload;
         choice->number = number;
     }
@@ -293,11 +293,11 @@ static ClassSubmission *addSubmission(Finder *finder, const char *name)
 /* Finds the student's files in what they handed in, with an archive unpacked into a scratch folder of its own. */
 static void locateInto(Finder *finder, ClassSubmission *item, const char *handedIn, const char *notePrefix)
 {
-    char scratch[LOCATE_PATH_LIMIT];
-    formatText(scratch, sizeof scratch, "%s/students/%d", finder->scratch, ++finder->nested);
+    char scratch[PATH_LIMIT];
+    formatPath(scratch, sizeof scratch, "%s/students/%d", finder->scratch, ++finder->nested);
     LocatedSubmission located;
     locateSubmission(handedIn, scratch, &located);
-    formatText(item->source, sizeof item->source, "%s", located.dir);
+    formatPath(item->source, sizeof item->source, "%s", located.dir);
     if (notePrefix[0] && located.note[0])
         formatText(item->note, sizeof item->note, "%s; %s", notePrefix, located.note);
     else
@@ -309,8 +309,8 @@ static int isOutputFolder(const char *path, const struct stat *status, const str
 {
     if (out && status->st_dev == out->st_dev && status->st_ino == out->st_ino)
         return 1;
-    char marker[LOCATE_PATH_LIMIT + 32], start[sizeof BATCH_INFO_MARK] = "";
-    formatText(marker, sizeof marker, "%s/%s", path, BATCH_INFO_FILE);
+    char marker[PATH_LIMIT], start[sizeof BATCH_INFO_MARK] = "";
+    joinPath(marker, sizeof marker, path, BATCH_INFO_FILE);
     FILE *file = fopen(marker, "rb");
     size_t got = file ? fread(start, 1, sizeof start - 1, file) : 0;
     if (file)
@@ -320,8 +320,8 @@ static int isOutputFolder(const char *path, const struct stat *status, const str
 
 static void addFolder(Finder *finder, const char *root, const char *entry, const Metadata *metadata)
 {
-    char path[LOCATE_PATH_LIMIT];
-    formatText(path, sizeof path, "%s/%s", root, entry);
+    char path[PATH_LIMIT];
+    joinPath(path, sizeof path, root, entry);
     ClassSubmission *item = addSubmission(finder, entry);
     const Submitters *submitters = findSubmitters(metadata, entry);
     if (submitters) {
@@ -339,8 +339,8 @@ static void addFolder(Finder *finder, const char *root, const char *entry, const
 
 static void addArchive(Finder *finder, const char *root, const char *entry)
 {
-    char path[LOCATE_PATH_LIMIT], name[512];
-    formatText(path, sizeof path, "%s/%s", root, entry);
+    char path[PATH_LIMIT], name[512];
+    joinPath(path, sizeof path, root, entry);
     formatText(name, sizeof name, "%s", entry);
     char *dot = strstr(name, ".tar.gz");
     if (!dot)
@@ -356,8 +356,8 @@ static int addFlatGroups(Finder *finder, FlatGroups *groups, char *error, size_t
 {
     for (int g = 0; g < groups->count; g++) {
         FlatGroup *group = &groups->items[g];
-        char folder[LOCATE_PATH_LIMIT], to[LOCATE_PATH_LIMIT + 300];
-        formatText(folder, sizeof folder, "%s/flat/%d", finder->scratch, g + 1);
+        char folder[PATH_LIMIT], to[PATH_LIMIT];
+        formatPath(folder, sizeof folder, "%s/flat/%d", finder->scratch, g + 1);
         if (makeDirectories(folder) != 0) {
             formatText(error, errorSize, "cannot make %s: %s", folder, strerror(errno));
             return -1;
@@ -367,7 +367,7 @@ static int addFlatGroups(Finder *finder, FlatGroups *groups, char *error, size_t
             FlatChoice *choice = &group->files[f];
             if (!choice->versions)
                 continue;
-            formatText(to, sizeof to, "%s/%s", folder, STUDENT_FILE_NAMES[f]);
+            joinPath(to, sizeof to, folder, STUDENT_FILE_NAMES[f]);
             const char *base = strrchr(choice->path, '/') + 1;
             if (copyFile(choice->path, to) != 0)
                 textPrintf(&note, "%s%s was left out (unreadable, or larger than %u MiB)", note.length ? "; " : "",
@@ -378,7 +378,7 @@ static int addFlatGroups(Finder *finder, FlatGroups *groups, char *error, size_t
         }
         for (int a = 0; a < group->archiveCount; a++) {
             const char *base = strrchr(group->archives[a], '/') + 1;
-            formatText(to, sizeof to, "%s/%s", folder, base);
+            joinPath(to, sizeof to, folder, base);
             copyFile(group->archives[a], to);
         }
         ClassSubmission *item = addSubmission(finder, group->key);
@@ -407,12 +407,12 @@ static void lookIntoWrappers(char *root, size_t size)
             }
         if (dir)
             closedir(dir);
-        char path[LOCATE_PATH_LIMIT];
+        char path[PATH_LIMIT];
         struct stat status;
-        if (entries != 1 || formatText(path, sizeof path, "%s/%s", root, only) < 0 || lstat(path, &status) != 0 ||
+        if (entries != 1 || formatPath(path, sizeof path, "%s/%s", root, only) < 0 || lstat(path, &status) != 0 ||
             !S_ISDIR(status.st_mode) || holdsStudentFiles(path))
             return;
-        formatText(root, size, "%s", path);
+        formatPath(root, size, "%s", path);
     }
 }
 
@@ -477,18 +477,18 @@ int findClassSubmissions(const char *classPath, const char *outDir, const char *
         formatText(error, errorSize, "cannot make a fresh %s: %s", scratch, strerror(errno));
         return -1;
     }
-    char root[LOCATE_PATH_LIMIT];
+    char root[PATH_LIMIT];
     struct stat status;
     if (stat(classPath, &status) == 0 && S_ISREG(status.st_mode)) {
         char reason[700];
-        formatText(root, sizeof root, "%s/class", scratch);
+        formatPath(root, sizeof root, "%s/class", scratch);
         if (unpackArchive(classPath, root, &CLASS_ARCHIVE_LIMITS, reason, sizeof reason) != 0) {
             formatText(error, errorSize, "%s was not unpacked: %s", classPath, reason);
             return -1;
         }
         lookIntoWrappers(root, sizeof root);
     } else {
-        formatText(root, sizeof root, "%s", classPath);
+        formatPath(root, sizeof root, "%s", classPath);
     }
     DIR *dir = opendir(root);
     if (!dir) {
@@ -498,15 +498,21 @@ int findClassSubmissions(const char *classPath, const char *outDir, const char *
     struct stat out;
     int haveOut = outDir && stat(outDir, &out) == 0;
     Metadata metadata;
-    char metadataPath[LOCATE_PATH_LIMIT + 32];
-    formatText(metadataPath, sizeof metadataPath, "%s/submission_metadata.yml", root);
+    char metadataPath[PATH_LIMIT];
+    formatPath(metadataPath, sizeof metadataPath, "%s/submission_metadata.yml", root);
     readGradescopeMetadata(metadataPath, &metadata);
     FlatGroups groups = {0};
     struct dirent *item;
     while ((item = readdir(dir)) != NULL) {
-        char path[LOCATE_PATH_LIMIT];
-        if (isIgnoredName(item->d_name) || formatText(path, sizeof path, "%s/%s", root, item->d_name) < 0 ||
-            lstat(path, &status) != 0)
+        char path[PATH_LIMIT];
+        if (isIgnoredName(item->d_name))
+            continue;
+        if (joinPath(path, sizeof path, root, item->d_name) != 0) {
+            ClassSubmission *tooLong = addSubmission(&finder, item->d_name);
+            checkPathRoom(root, 1 + strlen(item->d_name), tooLong->problem, sizeof tooLong->problem);
+            continue;
+        }
+        if (lstat(path, &status) != 0)
             continue;
         if (S_ISDIR(status.st_mode)) {
             if (isOutputFolder(path, &status, haveOut ? &out : NULL))

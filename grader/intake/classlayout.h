@@ -13,7 +13,8 @@
  * folder that only wraps the class is looked into. The batch's own output
  * folder is never a submission, wherever it is. Each student's files are
  * then found inside their submission (locate.h), with a note when they were
- * not plainly at its top.
+ * not plainly at its top. One whose path would not fit PATH_LIMIT is still
+ * listed, with the problem, so that it is reported rather than left out.
  */
 #ifndef GRADER_CLASSLAYOUT_H
 #define GRADER_CLASSLAYOUT_H
@@ -23,10 +24,11 @@
 
 typedef struct {
     char *name;                     /* marks.csv's first column: the folder's name, or the flat files' student */
-    char source[LOCATE_PATH_LIMIT]; /* the folder to grade */
+    char source[PATH_LIMIT]; /* the folder to grade */
     char studentId[200];            /* Moodle's participant id, Canvas's user id, Gradescope's SID; "" if none */
     char studentName[300];          /* the student's name where the platform gives one; "" if none */
     char note[1400];                /* how the files were found, when not plainly; "" otherwise */
+    char problem[300];              /* why it cannot be graded at all (its path is too long); "" when it can */
 } ClassSubmission;
 
 typedef struct {

@@ -27,9 +27,9 @@ int isIgnoredName(const char *name)
 int holdsStudentFiles(const char *dir)
 {
     for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
-        char path[LOCATE_PATH_LIMIT + 32];
+        char path[PATH_LIMIT];
         struct stat status;
-        formatText(path, sizeof path, "%s/%s", dir, STUDENT_FILE_NAMES[f]);
+        joinPath(path, sizeof path, dir, STUDENT_FILE_NAMES[f]);
         if (lstat(path, &status) == 0)
             return 1;
     }
@@ -53,7 +53,7 @@ int removeTree(const char *path)
 
 typedef struct {
     const char *top;         /* the folder searched, whose name the note leaves out */
-    char found[LISTED][LOCATE_PATH_LIMIT];
+    char found[LISTED][PATH_LIMIT];
     int count;
 } Search;
 
@@ -65,14 +65,14 @@ static void searchFolders(Search *search, const char *dir, int depth)
     while (folder && (item = readdir(folder)) != NULL) {
         if (isIgnoredName(item->d_name))
             continue;
-        char path[LOCATE_PATH_LIMIT];
+        char path[PATH_LIMIT];
         struct stat status;
-        if (formatText(path, sizeof path, "%s/%s", dir, item->d_name) < 0 || lstat(path, &status) != 0 ||
+        if (formatPath(path, sizeof path, "%s/%s", dir, item->d_name) < 0 || lstat(path, &status) != 0 ||
             !S_ISDIR(status.st_mode))
             continue;
         if (holdsStudentFiles(path)) {
             if (search->count < LISTED)
-                formatText(search->found[search->count], LOCATE_PATH_LIMIT, "%s", path);
+                formatText(search->found[search->count], PATH_LIMIT, "%s", path);
             search->count++;
         } else {
             searchFolders(search, path, depth - 1);
@@ -93,13 +93,13 @@ static const char *below(const char *path, const char *top)
 static void searchFrom(const char *dir, const char *where, LocatedSubmission *located, int *found)
 {
     *found = 1;
-    formatText(located->dir, sizeof located->dir, "%s", dir);
+    formatPath(located->dir, sizeof located->dir, "%s", dir);
     if (holdsStudentFiles(dir))
         return;
     Search search = {dir, {{0}}, 0};
     searchFolders(&search, dir, SEARCH_DEPTH);
     if (search.count == 1) {
-        formatText(located->dir, sizeof located->dir, "%s", search.found[0]);
+        formatPath(located->dir, sizeof located->dir, "%s", search.found[0]);
         formatText(located->note, sizeof located->note, "graded the files in %s/ %s (not at its top)",
                    below(search.found[0], dir), where);
         return;
@@ -124,10 +124,10 @@ static int findArchives(const char *dir, char names[LISTED][256])
     struct dirent *item;
     int count = 0;
     while (folder && (item = readdir(folder)) != NULL) {
-        char path[LOCATE_PATH_LIMIT];
+        char path[PATH_LIMIT];
         struct stat status;
         if (isIgnoredName(item->d_name) || !isArchiveName(item->d_name) ||
-            formatText(path, sizeof path, "%s/%s", dir, item->d_name) < 0 || lstat(path, &status) != 0 ||
+            formatPath(path, sizeof path, "%s/%s", dir, item->d_name) < 0 || lstat(path, &status) != 0 ||
             !S_ISREG(status.st_mode))
             continue;
         if (count < LISTED)
@@ -144,7 +144,7 @@ static void searchArchive(const char *archive, const char *shownName, const char
                           LocatedSubmission *located)
 {
     char reason[700], where[400];
-    formatText(located->dir, sizeof located->dir, "%s", scratch);
+    formatPath(located->dir, sizeof located->dir, "%s", scratch);
     if (unpackArchive(archive, scratch, &SUBMISSION_ARCHIVE_LIMITS, reason, sizeof reason) != 0) {
         /* Nothing of a refused archive is graded, not even what came out before the refusal. */
         removeTree(scratch);
@@ -175,12 +175,12 @@ void locateSubmission(const char *submission, const char *scratch, LocatedSubmis
     searchFrom(submission, "of the submission", located, &found);
     if (found)
         return;
-    formatText(located->dir, sizeof located->dir, "%s", submission);
+    formatPath(located->dir, sizeof located->dir, "%s", submission);
     char names[LISTED][256];
     int archives = findArchives(submission, names);
     if (archives == 1) {
-        char path[LOCATE_PATH_LIMIT];
-        formatText(path, sizeof path, "%s/%s", submission, names[0]);
+        char path[PATH_LIMIT];
+        joinPath(path, sizeof path, submission, names[0]);
         searchArchive(path, names[0], scratch, located);
     } else if (archives > 1) {
         formatText(located->note, sizeof located->note, "no student files, but %d archives (%s, %s%s): none was "

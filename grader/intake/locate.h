@@ -9,12 +9,11 @@
 #define GRADER_LOCATE_H
 
 #include <stddef.h>
-
-#define LOCATE_PATH_LIMIT 4096
+#include "core/paths.h"
 
 typedef struct {
-    char dir[LOCATE_PATH_LIMIT];  /* the folder to grade */
-    char note[1200];              /* "" when the files were at the top; else where they were, or why none */
+    char dir[PATH_LIMIT]; /* the folder to grade */
+    char note[1200];      /* "" when the files were at the top; else where they were, or why none */
 } LocatedSubmission;
 
 /*

@@ -25,7 +25,8 @@ typedef struct {
     uint64_t left, padding;   /* of the current entry's data */
     char *meta;               /* a long name's or a pax header's bytes */
     size_t metaUsed;
-    char nextName[4096];      /* from a long name or pax header, for the next entry */
+    char nextName[ARCHIVE_NAME_LIMIT + 1]; /* from a long name or pax header, for the next entry; one more than a
+                                              name may have, so that a longer one cut to fit is still refused */
     uint64_t nextSize;        /* from a pax header; 0 if none */
     int haveNextSize;
     int zeroBlocks, ended;
@@ -129,7 +130,7 @@ static int takeHeader(TarReader *t)
         return unpackRefuse(t->unpack, "it holds a damaged tar header");
     if (t->haveNextSize)
         size = t->nextSize;
-    char name[4200];
+    char name[sizeof t->nextName];
     entryName(t, name, sizeof name);
     char type = (char)t->header[156];
     t->left = size;

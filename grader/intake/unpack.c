@@ -104,7 +104,7 @@ static int openParents(Unpack *unpack, char **parts, int count)
 
 int unpackFolder(Unpack *unpack, const char *name)
 {
-    char copy[1024], *parts[MAX_DEPTH];
+    char copy[ARCHIVE_NAME_LIMIT], *parts[MAX_DEPTH];
     int count = splitName(unpack, name, copy, sizeof copy, parts);
     if (count < 0 || countEntry(unpack) != 0)
         return -1;
@@ -121,7 +121,7 @@ int unpackFolder(Unpack *unpack, const char *name)
 
 int unpackFileBegin(Unpack *unpack, const char *name)
 {
-    char copy[1024], *parts[MAX_DEPTH], printable[200];
+    char copy[ARCHIVE_NAME_LIMIT], *parts[MAX_DEPTH], printable[200];
     int count = splitName(unpack, name, copy, sizeof copy, parts);
     if (count < 0 || countEntry(unpack) != 0)
         return -1;

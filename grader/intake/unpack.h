@@ -14,6 +14,9 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* The longest name inside an archive, its NUL included: a longer one is refused as too long. */
+#define ARCHIVE_NAME_LIMIT 1024
+
 typedef struct {
     uint64_t totalBytes;   /* all files together */
     uint64_t fileBytes;    /* any one file */
@@ -26,7 +29,7 @@ typedef struct {
     uint64_t total, fileSize;
     long entries;
     int fileFd;            /* the file being written, or -1 */
-    char current[1024];    /* its name, for messages */
+    char current[ARCHIVE_NAME_LIMIT]; /* its name, for messages */
     char message[600];     /* why unpacking stopped */
 } Unpack;
 

@@ -41,7 +41,7 @@ static int fits(uint64_t offset, uint64_t length, size_t size)
 }
 
 typedef struct {
-    char name[1024];
+    char name[ARCHIVE_NAME_LIMIT];
     uint32_t flags, method, crc, madeBy, external;
     uint64_t compressedSize, size, localOffset;
 } ZipEntry;

@@ -75,21 +75,21 @@ int main(int argc, char **argv)
             json = strcmp(value, "json") == 0;
         }
     }
-    char kit[1024], vectors[1200], probe[1200];
+    char kit[PATH_LIMIT], vectors[PATH_LIMIT], probe[PATH_LIMIT];
     if (programDirectory(argv[0], kit, sizeof kit) != 0) {
         fprintf(stderr, "check: cannot find the kit's folder\n");
         return 1;
     }
-    formatText(vectors, sizeof vectors, "%s/selfcheck/public-vectors.txt", kit);
-    formatText(probe, sizeof probe, "%s/selfcheck/probe", kit);
+    formatPath(vectors, sizeof vectors, "%s/selfcheck/public-vectors.txt", kit);
+    formatPath(probe, sizeof probe, "%s/selfcheck/probe", kit);
     if (access(probe, X_OK) != 0) {
         fprintf(stderr, "check: %s is missing: run make check\n", probe);
         return 1;
     }
     /* Part 2 joins in by itself once renderer.c is started; --part or a stage of it asks for it anyway. */
-    char renderer[1200], skeletonRenderer[1200];
-    formatText(renderer, sizeof renderer, "%s/renderer.c", kit);
-    formatText(skeletonRenderer, sizeof skeletonRenderer, "%s/selfcheck/skeleton/renderer.c", kit);
+    char renderer[PATH_LIMIT], skeletonRenderer[PATH_LIMIT];
+    formatPath(renderer, sizeof renderer, "%s/renderer.c", kit);
+    formatPath(skeletonRenderer, sizeof skeletonRenderer, "%s/selfcheck/skeleton/renderer.c", kit);
     int started = fileDiffersFromSkeleton(renderer, skeletonRenderer), partAsked = parts || stage >= 0;
     if (stage >= 0 && !parts)
         parts = stagePart(stage);

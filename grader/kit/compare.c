@@ -27,7 +27,7 @@ int main(int argc, char **argv)
                 "once renderer.c is no longer the skeleton's (Part 2 started).\n");
         return help ? 0 : 2;
     }
-    char kit[1024], probe[1200], error[1024];
+    char kit[PATH_LIMIT], probe[PATH_LIMIT], error[1024];
     if (programDirectory(argv[0], kit, sizeof kit) != 0) {
         fprintf(stderr, "compare: cannot find the kit's folder\n");
         return 1;
@@ -39,7 +39,7 @@ int main(int argc, char **argv)
     slash = strrchr(kit, '/');
     if (slash)
         *slash = '\0';
-    formatText(probe, sizeof probe, "%s/selfcheck/render-probe", kit);
+    formatPath(probe, sizeof probe, "%s/selfcheck/render-probe", kit);
     BuildOptions options;
     defaultBuildOptions(&options);
     options.kitDir = kit;
@@ -59,16 +59,16 @@ int main(int argc, char **argv)
         libraries[count++] = build.files[f].libraryPath;
     }
     /* The kit keeps the skeleton's renderer.c, to tell whether Part 2 has been started. */
-    char renderer[1300], skeletonRenderer[1300];
-    formatText(renderer, sizeof renderer, "%s/renderer.c", kit);
-    formatText(skeletonRenderer, sizeof skeletonRenderer, "%s/selfcheck/skeleton/renderer.c", kit);
+    char renderer[PATH_LIMIT], skeletonRenderer[PATH_LIMIT];
+    formatPath(renderer, sizeof renderer, "%s/renderer.c", kit);
+    formatPath(skeletonRenderer, sizeof skeletonRenderer, "%s/selfcheck/skeleton/renderer.c", kit);
     int withScene = fileDiffersFromSkeleton(renderer, skeletonRenderer);
     int status = broken ? 1 : 0;
     for (int s = 0; s < STORED_SCRIPT_COUNT && status == 0; s++) {
-        char stored[1300], out[1300];
+        char stored[PATH_LIMIT], out[PATH_LIMIT];
         char *keys = NULL;
-        formatText(stored, sizeof stored, "%s/selfcheck/compare/%s", kit, STORED_SCRIPTS[s].name);
-        formatText(out, sizeof out, "%s/compare/%s", kit, STORED_SCRIPTS[s].name);
+        formatPath(stored, sizeof stored, "%s/selfcheck/compare/%s", kit, STORED_SCRIPTS[s].name);
+        formatPath(out, sizeof out, "%s/compare/%s", kit, STORED_SCRIPTS[s].name);
         Text summary = {0};
         Comparison comparison;
         if (readStoredRun(stored, &referenceRun, &keys, error, sizeof error) != 0 ||

@@ -11,6 +11,7 @@
 #include "core/files.h"
 #include "kit/publish.h"
 #include "kit/vectors.h"
+#include "core/paths.h"
 
 /* Grades the reference against a set; returns 0 when it gets every check, else -1 with the first failure. */
 static int referencePasses(const CheckSet *set, const GradeOptions *grade, const char *reference, char *error,
@@ -37,9 +38,9 @@ static int referencePasses(const CheckSet *set, const GradeOptions *grade, const
 int writePublicVectors(const char *path, const CheckSet *set, const GradeOptions *grade, const char *repoRoot,
                        char *error, size_t errorSize)
 {
-    char reference[4096], draft[4200];
-    formatText(reference, sizeof reference, "%s/reference", repoRoot);
-    formatText(draft, sizeof draft, "%s.draft", path);
+    char reference[PATH_LIMIT], draft[PATH_LIMIT];
+    formatPath(reference, sizeof reference, "%s/reference", repoRoot);
+    formatPath(draft, sizeof draft, "%s.draft", path);
     Text text = {0};
     formatPublicVectors(set, &text);
     int status = writeFileAtomically(draft, text.data, text.length);

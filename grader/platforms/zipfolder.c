@@ -19,6 +19,7 @@
 #include "intake/crc32.h"
 #include "core/files.h"
 #include "core/memory.h"
+#include "core/paths.h"
 
 #define DOS_DATE ((0 << 9) | (1 << 5) | 1) /* 1980-01-01, the earliest a zip can say */
 #define MADE_BY_UNIX ((3 << 8) | 20)
@@ -92,7 +93,7 @@ static int addMember(Zip *zip, const char *name, uint32_t mode, const char *data
 /* Adds everything under folder/relative (relative is "" at the top), sorted by name. */
 static int addTree(Zip *zip, const char *folder, const char *relative)
 {
-    char path[4096];
+    char path[PATH_LIMIT];
     snprintf(path, sizeof path, "%s%s%s", folder, relative[0] ? "/" : "", relative);
     DIR *dir = opendir(path);
     if (!dir) {
@@ -114,7 +115,7 @@ static int addTree(Zip *zip, const char *folder, const char *relative)
     qsort(names, (size_t)count, sizeof *names, byName);
     int failed = 0;
     for (int i = 0; i < count && !failed; i++) {
-        char inner[4096], full[8200];
+        char inner[PATH_LIMIT], full[PATH_LIMIT];
         snprintf(inner, sizeof inner, "%s%s%s", relative, relative[0] ? "/" : "", names[i]);
         snprintf(full, sizeof full, "%s/%s", folder, inner);
         struct stat status;
@@ -122,7 +123,7 @@ static int addTree(Zip *zip, const char *folder, const char *relative)
             fprintf(stderr, "zipfolder: %s: not a plain file or folder (links are not packed)\n", full);
             failed = 1;
         } else if (S_ISDIR(status.st_mode)) {
-            char entry[4200];
+            char entry[PATH_LIMIT];
             snprintf(entry, sizeof entry, "%s/", inner);
             failed = addMember(zip, entry, S_IFDIR | (status.st_mode & 0777), "", 0) != 0 ||
                      addTree(zip, folder, inner) != 0;
@@ -180,7 +181,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: zipfolder OUT.zip FOLDER\n");
         return 2;
     }
-    char partial[4200];
+    char partial[PATH_LIMIT];
     snprintf(partial, sizeof partial, "%s.partial", argv[1]);
     Zip zip = {0};
     zip.out = fopen(partial, "wb");

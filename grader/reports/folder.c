@@ -7,6 +7,7 @@
 #include <string.h>
 #include "core/files.h"
 #include "reports/reports.h"
+#include "core/paths.h"
 
 int writeReportFolder(const GradeResult *result, const char *dir, int revealHidden, char *error, size_t errorSize)
 {
@@ -30,8 +31,8 @@ int writeReportFolder(const GradeResult *result, const char *dir, int revealHidd
             writeGradescopeReport(result, revealHidden, &out);
         else
             writeMarksRecord(result, &out);
-        char path[4200];
-        formatText(path, sizeof path, "%s/%s", dir, names[i]);
+        char path[PATH_LIMIT];
+        joinPath(path, sizeof path, dir, names[i]);
         int failed = writeFileAtomically(path, out.data, out.length);
         textFree(&out);
         if (failed) {

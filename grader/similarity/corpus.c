@@ -9,6 +9,7 @@
 #include "core/files.h"
 #include "similarity/reorder.h"
 #include "core/memory.h"
+#include "core/paths.h"
 
 /* One function of a file, normalised: its tokens' kinds and lines in canonical order. */
 typedef struct {
@@ -101,10 +102,10 @@ int hashSetHas(const HashSet *set, uint64_t hash)
 /* Reads a student file of dir that is a regular file of at most limit bytes; NULL with a reason otherwise. */
 static char *readStudentFile(const char *dir, const char *file, long limit, size_t *length, const char **reason)
 {
-    char path[4200];
+    char path[PATH_LIMIT];
     struct stat status;
     *reason = NULL;
-    formatText(path, sizeof path, "%s/%s", dir, file);
+    joinPath(path, sizeof path, dir, file);
     if (lstat(path, &status) != 0)
         return NULL; /* not submitted: nothing to say */
     if (!S_ISREG(status.st_mode)) {
@@ -145,8 +146,8 @@ static void addBaseFile(Corpus *corpus, const char *dir, const char *file, HashS
 
 void loadBaseCode(Corpus *corpus, const char *kitDir)
 {
-    char reference[4200];
-    formatText(reference, sizeof reference, "%s/../reference", kitDir);
+    char reference[PATH_LIMIT];
+    formatPath(reference, sizeof reference, "%s/../reference", kitDir);
     for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
         addBaseFile(corpus, kitDir, STUDENT_FILE_NAMES[f], &corpus->skeletonBodies);
         addBaseFile(corpus, reference, STUDENT_FILE_NAMES[f], &corpus->referenceBodies);

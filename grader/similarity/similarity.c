@@ -13,6 +13,7 @@
 #include "similarity/similarity.h"
 #include "similarity/writers.h"
 #include "core/memory.h"
+#include "core/paths.h"
 
 int parseSimilarityThreshold(const char *text, double *threshold)
 {
@@ -41,9 +42,9 @@ int findSimilarities(const SimilaritySubmission *submissions, int count, const S
         formatText(error, errorSize, "%s: cannot make the folder: %s", options->outDir, strerror(errno));
         status = -1;
     }
-    char csv[4200], html[4200];
-    formatText(csv, sizeof csv, "%s/similarity.csv", options->outDir);
-    formatText(html, sizeof html, "%s/similarity.html", options->outDir);
+    char csv[PATH_LIMIT], html[PATH_LIMIT];
+    formatPath(csv, sizeof csv, "%s/similarity.csv", options->outDir);
+    formatPath(html, sizeof html, "%s/similarity.html", options->outDir);
     if (status == 0)
         status = writeSimilarityCsv(&corpus, &table, csv, error, errorSize);
     if (status == 0)
@@ -65,9 +66,9 @@ int findSimilarities(const SimilaritySubmission *submissions, int count, const S
 static int holdsStudentFiles(const char *dir)
 {
     for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
-        char path[4200];
+        char path[PATH_LIMIT];
         struct stat status;
-        formatText(path, sizeof path, "%s/%s", dir, STUDENT_FILE_NAMES[f]);
+        joinPath(path, sizeof path, dir, STUDENT_FILE_NAMES[f]);
         if (lstat(path, &status) == 0)
             return 1;
     }
@@ -107,11 +108,11 @@ static int addClass(SubmissionList *list, const char *dir, char *error, size_t e
     }
     struct dirent *item;
     while ((item = readdir(folder)) != NULL) {
-        char path[4200];
+        char path[PATH_LIMIT];
         struct stat status;
         if (item->d_name[0] == '.')
             continue;
-        formatText(path, sizeof path, "%s/%s", dir, item->d_name);
+        joinPath(path, sizeof path, dir, item->d_name);
         if (lstat(path, &status) == 0 && S_ISDIR(status.st_mode))
             addToList(list, item->d_name, path);
     }
@@ -147,7 +148,7 @@ int runSimilarityCommand(const char *const *dirs, int count, const SimilarityOpt
     for (int i = 0; i < count && status == 0; i++) {
         int before = list.count;
         if (holdsStudentFiles(dirs[i])) {
-            char name[4200];
+            char name[PATH_LIMIT];
             formatText(name, sizeof name, "%s", baseName(dirs[i]));
             name[strcspn(name, "/")] = '\0';
             addToList(&list, name, dirs[i]);

@@ -156,3 +156,26 @@ expect_status 2 $grade --batch "$work/empty-class" --out "$work/out-empty"
 expect_output "holds no submissions"
 [ -f "$work/out-empty/marks.csv" ] && fail "an empty batch wrote marks.csv"
 ok "an empty class folder: one line, exit 2, no marks written"
+
+# A class deep in the folders, where one submission's folder is too long a path, and another's files would be:
+# each is told in one line and listed in marks.csv as not graded, and the others are graded all the same (exit 1).
+deepClass=$(python3 tests/deep_folder.py "$work/deep-class" 3860) || fail "cannot make the deep class"
+mkdir "$deepClass/good" && cp reference/linalg.c reference/player.c reference/raycaster.c "$deepClass/good/" ||
+    fail "cannot fill the deep class"
+tooLong=$(printf 'x%.0s' $(seq 240))  # 3860 + 1 + 240: the folder itself does not fit in 4095
+filesTooLong=$(printf 'y%.0s' $(seq 228))  # 4089: the folder fits, its files' paths do not
+(cd "$deepClass" && mkdir "$tooLong" "$filesTooLong") || fail "cannot make the deep class's submissions"
+expect_status 1 $grade --batch "$deepClass" --out "$work/out-deep" -j 2
+for told in "$tooLong: .*: the path is 3860 characters" "$filesTooLong: \.\.\.y*: the path is 4089 characters"; do
+    printf '%s\n' "$OUT" | grep -q "^grade: could not grade $told, and with the names put below it more than the grader's limit of 4095\$" ||
+        fail "no one line for $(echo "$told" | cut -c1-20)...: $(printf '%s' "$OUT" | cut -c1-100 | head -5)"
+done
+expect_output "2 submissions could not be graded"
+python3 - "$work/out-deep/marks.csv" "$tooLong" "$filesTooLong" <<'PY' || fail "the deep class's marks.csv is wrong"
+import csv, sys
+rows = {row[0]: row for row in csv.reader(open(sys.argv[1], newline=""))}
+assert rows["good"][7] == "10.00" and rows["good"][8] == "graded", rows["good"]
+for name in sys.argv[2:]:
+    assert rows[name][7] == "" and rows[name][8] == "grader-error", rows[name]
+PY
+ok "a too-long path in a batch: that submission is reported and not graded, the others are"

@@ -173,3 +173,16 @@ cp skeleton/linalg.c skeleton/player.c skeleton/raycaster.c skeleton/renderer.c 
 $grade --format json "$work/skeleton" | python3 -c 'import json,sys; d=json.load(sys.stdin); assert d["score"] == 0, d["score"]' ||
     fail "the unedited skeleton does not score 0"
 ok "the unedited skeleton scores 0"
+
+# Paths: a submission deeper than the old 1024-character buffers is graded as any other (it once lost its files
+# to a cut path); one too deep for its files' paths to fit the grader's limit (the system's, 4095) is one line, exit 1.
+deep=$(python3 tests/deep_folder.py "$work/deep" 1600 reference/linalg.c reference/player.c reference/raycaster.c) ||
+    fail "cannot make the deep folder"
+expect_status 0 $grade --format json "$deep"
+printf '%s' "$OUT" | python3 -c 'import json,sys; d=json.load(sys.stdin); assert d["score"] == d["max_score"] > 0, d' ||
+    fail "a 1600-character path did not get full marks: $(printf '%s' "$OUT" | tail -c 300)"
+deeper=$(python3 tests/deep_folder.py "$work/deeper" 4090 reference/linalg.c) || fail "cannot make the deeper folder"
+expect_status 1 $grade "$deeper"
+[ "$(printf '%s\n' "$OUT" | wc -l)" -eq 1 ] || fail "a too-deep submission said more than one line: $(printf '%s' "$OUT" | tail -c 300)"
+expect_output "the path is 4090 characters, and with the names put below it more than the grader's limit of 4095"
+ok "a 1600-character path is graded; one too long for its files: one line, exit 1"
