@@ -1,6 +1,7 @@
 /*
  * summary.c - a class's numbers, and summary.txt.
  */
+#include <assert.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -81,7 +82,9 @@ static void countFailures(ClassSummary *summary)
 static void countHistogram(ClassSummary *summary)
 {
     double max = summary->max;
-    summary->bins = max > 0 && max <= HISTOGRAM_BINS_LIMIT ? (int)max : 10;
+    /* A bin per mark; below one mark in all, (int)max would be no bin at all. */
+    summary->bins = max >= 1 && max <= HISTOGRAM_BINS_LIMIT ? (int)max : HISTOGRAM_BINS_DEFAULT;
+    assert(summary->bins >= 1 && summary->bins <= HISTOGRAM_BINS_LIMIT);
     summary->binWidth = max > 0 ? max / summary->bins : 1;
     for (int i = 0; i < summary->count; i++) {
         if (!summary->members[i].haveMarks)

@@ -12,7 +12,9 @@
 #include "core/text_buffer.h"
 
 #define STATUS_KINDS 5
-#define HISTOGRAM_BINS_LIMIT 20
+#define HISTOGRAM_BINS_LIMIT 20   /* a bin per mark up to this many marks... */
+#define HISTOGRAM_BINS_DEFAULT 10 /* ...and this many bins above it */
+_Static_assert(HISTOGRAM_BINS_DEFAULT <= HISTOGRAM_BINS_LIMIT, "binCounts holds every bin");
 #define FAILING_CHECKS_SHOWN 12   /* summary.txt's and index.html's list of the most common */
 #define MARKS_RECORD_LIMIT (256 * 1024) /* the largest marks.txt read */
 

@@ -1,6 +1,7 @@
 /*
  * grading.c - build, run, judge, add up.
  */
+#include <assert.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -163,6 +164,8 @@ static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckRes
     for (int i = 0; i < check->caseCount && shown < 0; i++)
         if (verdicts[i].failed && (!hint || fitsHint(&verdicts[i], hint)))
             shown = i;
+    /* A case failed (failures > 0), and the best hint, when there is one, came from a failed case's own hints. */
+    assert(shown >= 0);
     const CaseOutcome *outcome = &outcomes[shown];
     const TestCase *test = &check->cases[shown];
     if (outcome->status == CASE_ANSWERED) {
