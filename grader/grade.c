@@ -391,10 +391,8 @@ static int writeResult(const GradeResult *result, const Options *options)
 {
     Text out = {0};
     TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), options->showOutput, 0, NULL};
-    char hint[2400];
-    formatText(hint, sizeof hint, "build/grade --compare %s%s --out compare-out, then open compare-out/diff-scene.png, "
-                                  "compare-out/diff-map.png and compare-out/rays.csv",
-               options->dir, options->parts == PART_2 ? " --part 2" : options->parts == PARTS_ALL ? " --part all" : "");
+    char hint[COMPARE_HINT_LIMIT];
+    writeCompareHint(result, hint, sizeof hint);
     text.compareHint = hint;
     switch (options->format) {
     case FORMAT_TEXT: writeTextReport(result, &text, &out); break;

@@ -94,8 +94,7 @@ static int addMember(Zip *zip, const char *name, uint32_t mode, const char *data
 static int addTree(Zip *zip, const char *folder, const char *relative)
 {
     char path[PATH_LIMIT];
-    snprintf(path, sizeof path, "%s%s%s", folder, relative[0] ? "/" : "", relative);
-    DIR *dir = opendir(path);
+    DIR *dir = formatPath(path, sizeof path, "%s%s%s", folder, relative[0] ? "/" : "", relative) == 0 ? opendir(path) : NULL;
     if (!dir) {
         fprintf(stderr, "zipfolder: %s: %s\n", path, strerror(errno));
         return -1;
@@ -109,22 +108,24 @@ static int addTree(Zip *zip, const char *folder, const char *relative)
         if (count == capacity)
             names = reallocate(names, (size_t)(capacity = GROW_CAPACITY(capacity, 32)), sizeof *names);
         names[count++] = copyText(item->d_name);
-
     }
     closedir(dir);
     qsort(names, (size_t)count, sizeof *names, byName);
     int failed = 0;
     for (int i = 0; i < count && !failed; i++) {
-        char inner[PATH_LIMIT], full[PATH_LIMIT];
-        snprintf(inner, sizeof inner, "%s%s%s", relative, relative[0] ? "/" : "", names[i]);
-        snprintf(full, sizeof full, "%s/%s", folder, inner);
+        char inner[PATH_LIMIT], full[PATH_LIMIT], entry[PATH_LIMIT];
+        if (formatPath(inner, sizeof inner, "%s%s%s", relative, relative[0] ? "/" : "", names[i]) != 0 ||
+            joinPath(full, sizeof full, folder, inner) != 0 || formatPath(entry, sizeof entry, "%s/", inner) != 0) {
+            fprintf(stderr, "zipfolder: %s/%s/%s: the path is longer than %d characters\n", folder, relative, names[i],
+                    PATH_LIMIT - 1);
+            failed = 1;
+            break;
+        }
         struct stat status;
         if (lstat(full, &status) != 0 || (!S_ISREG(status.st_mode) && !S_ISDIR(status.st_mode))) {
             fprintf(stderr, "zipfolder: %s: not a plain file or folder (links are not packed)\n", full);
             failed = 1;
         } else if (S_ISDIR(status.st_mode)) {
-            char entry[PATH_LIMIT];
-            snprintf(entry, sizeof entry, "%s/", inner);
             failed = addMember(zip, entry, S_IFDIR | (status.st_mode & 0777), "", 0) != 0 ||
                      addTree(zip, folder, inner) != 0;
         } else {
@@ -182,9 +183,8 @@ int main(int argc, char **argv)
         return 2;
     }
     char partial[PATH_LIMIT];
-    snprintf(partial, sizeof partial, "%s.partial", argv[1]);
     Zip zip = {0};
-    zip.out = fopen(partial, "wb");
+    zip.out = formatPath(partial, sizeof partial, "%s.partial", argv[1]) == 0 ? fopen(partial, "wb") : NULL;
     if (!zip.out) {
         fprintf(stderr, "zipfolder: cannot write %s: %s\n", partial, strerror(errno));
         return 1;

@@ -9,16 +9,21 @@
 #include "reports/reports.h"
 #include "core/paths.h"
 
+void writeCompareHint(const GradeResult *result, char *hint, size_t size)
+{
+    formatText(hint, size, "build/grade --compare %s%s --out compare-out, then open compare-out/diff-scene.png, "
+                           "compare-out/diff-map.png and compare-out/rays.csv",
+               result->submission, result->parts == PART_2 ? " --part 2" : result->parts == PARTS_ALL ? " --part all" : "");
+}
+
 int writeReportFolder(const GradeResult *result, const char *dir, int revealHidden, char *error, size_t errorSize)
 {
     if (makeDirectories(dir) != 0) {
         formatText(error, errorSize, "%s: cannot make the folder: %s", dir, strerror(errno));
         return -1;
     }
-    char hint[4400];
-    formatText(hint, sizeof hint, "build/grade --compare %s%s --out compare-out, then open compare-out/diff-scene.png, "
-                                  "compare-out/diff-map.png and compare-out/rays.csv",
-               result->submission, result->parts == PART_2 ? " --part 2" : result->parts == PARTS_ALL ? " --part all" : "");
+    char hint[COMPARE_HINT_LIMIT];
+    writeCompareHint(result, hint, sizeof hint);
     TextReportOptions plain = {0, 0, 0, hint};
     static const char *const names[] = {"report.txt", "result.json", "results.json", "marks.txt"};
     for (int i = 0; i < 4; i++) {

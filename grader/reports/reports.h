@@ -14,6 +14,7 @@
 #define GRADER_REPORTS_H
 
 #include "core/grading.h"
+#include "core/paths.h"
 #include "core/text_buffer.h"
 
 typedef struct {
@@ -46,6 +47,10 @@ void writeMarksRecord(const GradeResult *result, Text *out);
  * may see, as above) and marks.txt into dir. Returns 0, or -1 with a message.
  */
 int writeReportFolder(const GradeResult *result, const char *dir, int revealHidden, char *error, size_t errorSize);
+
+/* The command that draws the submission's comparison, for the text report: the words and the submission's path. */
+#define COMPARE_HINT_LIMIT (PATH_LIMIT + 256)
+void writeCompareHint(const GradeResult *result, char *hint, size_t size);
 
 /* TRUE when every check of the function passed (FALSE for one that was not run). */
 int functionPassed(const GradeResult *result, FunctionId function);
