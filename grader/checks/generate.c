@@ -38,26 +38,6 @@ static uint64_t hashText(const char *text, uint64_t seed)
     return hash;
 }
 
-Check *beginCheck(Generator *generator, const char *id, const char *name, FunctionId function,
-                  Aspect aspect, double weight, const char *dependsOn, const char *hint, int cases,
-                  int publicCases)
-{
-    Check *check = addCheck(generator->set);
-    check->id = id;
-    check->name = name;
-    check->function = function;
-    check->aspect = aspect;
-    check->weight = weight;
-    check->dependsOn = dependsOn;
-    check->hint = hint;
-    check->caseCount = generator->publicOnly ? publicCases : cases;
-    check->visibility = generator->publicOnly ? CASES_PUBLIC : CASES_HIDDEN;
-    check->cases = arenaAlloc(generator->set->arena, sizeof(TestCase) * (size_t)(check->caseCount + 1));
-    /* The public cases come from a seed of their own, so the kit never shows a hidden case. */
-    generator->random.state = hashText(id, generator->seed) ^ (generator->publicOnly ? 0x5eedull : 0);
-    return check;
-}
-
 Vector3f floatVector(double x, double y, double z)
 {
     Vector3f v = {(float)x, (float)y, (float)z};
@@ -169,29 +149,67 @@ double floatTolerance(double magnitude)
     return 2e-5 * magnitude + 1e-6;
 }
 
-/*
- * A check that needs another names it by id, matched as text when the
- * checks are judged: a misspelt id would silently drop the dependency. So
- * every dependency must name an earlier check of the same stage, or the
- * grader stops here, before it marks anything.
- */
-static void requireKnownDependencies(const CheckSet *set)
+const char *checkSpecFault(const StageChecks *stage, int at)
 {
-    for (int i = 0; i < set->count; i++) {
-        const Check *check = &set->checks[i];
-        if (!check->dependsOn)
-            continue;
-        int found = 0;
-        for (int j = 0; j < i && !found; j++)
-            found = strcmp(set->checks[j].id, check->dependsOn) == 0 &&
-                    STUDENT_FUNCTIONS[set->checks[j].function].stage == STUDENT_FUNCTIONS[check->function].stage;
-        if (!found) {
-            fprintf(stderr, "grade: internal error: check %s depends on %s, which is no earlier check of its stage\n",
-                    check->id, check->dependsOn);
-            abort();
-        }
+    const CheckSpec *spec = &stage->specs[at];
+    if (!spec->id || !spec->name || !spec->fill)
+        return "needs an id, a name and a fill";
+    if (!(spec->weight > 0))
+        return "has no weight";
+    if (spec->publicCases < 1 || spec->publicCases > spec->cases)
+        return "needs from 1 to .cases public cases";
+    if (STUDENT_FUNCTIONS[spec->function].stage != STUDENT_FUNCTIONS[stage->specs[0].function].stage)
+        return "tests a function of another stage";
+    int dependencyFound = spec->dependsOn == NULL;
+    for (int other = 0; other < at; other++) {
+        if (strcmp(stage->specs[other].id, spec->id) == 0)
+            return "repeats an earlier check's id";
+        dependencyFound |= spec->dependsOn && strcmp(stage->specs[other].id, spec->dependsOn) == 0;
+    }
+    return dependencyFound ? NULL : "depends on no earlier check of its stage";
+}
+
+/*
+ * The tables are the program's own text, so a fault in one is the grader's,
+ * not a submission's: a misspelt dependsOn would silently drop the
+ * dependency, a repeated id would merge two checks in the mark scheme. The
+ * grader stops before it marks anything, naming the check.
+ */
+static void requireWellFormed(const StageChecks *stage, int at)
+{
+    const char *fault = checkSpecFault(stage, at);
+    if (fault) {
+        const char *id = stage->specs[at].id;
+        fprintf(stderr, "grade: internal error: check %s %s\n", id ? id : "(with no id)", fault);
+        abort();
     }
 }
+
+/* Adds the check a spec describes and fills its cases, from a random source seeded by the check's id. */
+static void addCheckFromSpec(Generator *generator, const CheckSpec *spec)
+{
+    Check *check = addCheck(generator->set);
+    check->id = spec->id;
+    check->name = spec->name;
+    check->function = spec->function;
+    check->aspect = spec->aspect;
+    check->weight = spec->weight;
+    check->dependsOn = spec->dependsOn;
+    check->hint = spec->hint;
+    check->caseCount = generator->publicOnly ? spec->publicCases : spec->cases;
+    check->visibility = generator->publicOnly ? CASES_PUBLIC : CASES_HIDDEN;
+    check->cases = arenaAlloc(generator->set->arena, sizeof(TestCase) * (size_t)(check->caseCount + 1));
+    /* The public cases come from a seed of their own, so the kit never shows a hidden case. */
+    generator->random.state = hashText(spec->id, generator->seed) ^ (generator->publicOnly ? 0x5eedull : 0);
+    generator->variant = spec->variant;
+    spec->fill(generator, check);
+}
+
+/* Every stage's table, in report order. */
+static const StageChecks *const STAGES_CHECKS[] = {
+    &LINALG_CHECKS, &SETUP_CHECKS, &ROTATION_CHECKS, &RAY_DIRECTION_CHECKS, &STEP_CHECKS, &RAYCAST_CHECKS,
+    &HEIGHT_CHECKS, &UNTEXTURED_CHECKS, &TEXTURED_CHECKS, &TEXTURE_COLUMN_CHECKS,
+};
 
 void generateChecks(CheckSet *set, uint64_t seed, int publicOnly, int parts)
 {
@@ -200,19 +218,13 @@ void generateChecks(CheckSet *set, uint64_t seed, int publicOnly, int parts)
     generator.set = set;
     generator.seed = seed;
     generator.publicOnly = publicOnly;
-    if (parts & PART_1) {
-        addLinalgChecks(&generator);
-        addSetupChecks(&generator);
-        addRotationChecks(&generator);
-        addRayDirectionChecks(&generator);
-        addStepChecks(&generator);
-        addRaycastChecks(&generator);
+    for (size_t s = 0; s < sizeof STAGES_CHECKS / sizeof STAGES_CHECKS[0]; s++) {
+        const StageChecks *stage = STAGES_CHECKS[s];
+        if (!(STUDENT_FUNCTIONS[stage->specs[0].function].part & parts))
+            continue;
+        for (int at = 0; at < stage->count; at++) {
+            requireWellFormed(stage, at);
+            addCheckFromSpec(&generator, &stage->specs[at]);
+        }
     }
-    if (parts & PART_2) {
-        addHeightChecks(&generator);
-        addUntexturedChecks(&generator);
-        addTexturedChecks(&generator);
-        addTextureColumnChecks(&generator);
-    }
-    requireKnownDependencies(set);
 }

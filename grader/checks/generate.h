@@ -22,13 +22,49 @@ typedef struct {
     CheckSet *set;
     uint64_t seed;
     int publicOnly;  /* the student kit's smaller set */
-    Random random;   /* reseeded by beginCheck */
+    /* Of the check being filled: */
+    Random random;   /* seeded from the run's seed and the check's id */
+    int variant;     /* its spec's variant */
 } Generator;
 
-/* Starts a check: sets its fields, seeds the generator, makes room for its cases. */
-Check *beginCheck(Generator *generator, const char *id, const char *name, FunctionId function,
-                  Aspect aspect, double weight, const char *dependsOn, const char *hint, int cases,
-                  int publicCases);
+/* Fills every case of `check` (its caseCount: the spec's cases, or publicCases for the kit) from the
+   generator's random source, which is seeded for the check, and its variant. */
+typedef void FillCases(Generator *generator, Check *check);
+
+/*
+ * A check as its stage's table lists it. Each stage file ends with one
+ * table of these, written with designated initializers (as clox's rules[]
+ * and Redis's static_configs[]), so that every check's id, weight and case
+ * counts are named where they are set and read in one place. A field left
+ * out is zero: no dependency, no hint, variant 0. generateChecks stops the
+ * grader on a table that breaks these rules.
+ */
+typedef struct {
+    const char *id;          /* stable and unique: the mark scheme and the kit's vectors name checks by it */
+    const char *name;        /* what it checks, as the report says it */
+    FunctionId function;
+    Aspect aspect;
+    double weight;           /* relative to the other checks of its stage; more than 0 */
+    const char *dependsOn;   /* the id of an earlier check of the same stage that must pass first, or NULL */
+    const char *hint;        /* said when a case fails and no known mistake matches, or NULL */
+    int cases;               /* how many cases the grader makes */
+    int publicCases;         /* how many the student kit's public set has: 1 to cases */
+    int variant;             /* which kind of case, where one fill serves several checks (the file's own enum) */
+    FillCases *fill;
+} CheckSpec;
+
+/* A stage's table of checks, in report order. */
+typedef struct {
+    const CheckSpec *specs;
+    int count;
+} StageChecks;
+
+#define STAGE_CHECKS(specs) {specs, (int)(sizeof specs / sizeof specs[0])}
+
+/* What is wrong with entry `at` of a stage's table, as a phrase ("repeats an earlier check's id"), or NULL:
+   it needs an id, a name, a fill, a weight above 0, 1 to cases public cases, a function of the stage of the
+   table's first entry, an id no earlier entry has, and a dependsOn that is NULL or an earlier entry's id. */
+const char *checkSpecFault(const StageChecks *stage, int at);
 
 uint64_t nextRandom(Random *random);
 double uniform(Random *random, double low, double high);
@@ -68,17 +104,9 @@ void startOfProgramGlobals(ProbeCase *input);
 /* Tolerance of a value whose terms add up, in absolute value, to `magnitude`. */
 double floatTolerance(double magnitude);
 
-/* The stages. */
-void addLinalgChecks(Generator *generator);
-void addSetupChecks(Generator *generator);
-void addRotationChecks(Generator *generator);
-void addRayDirectionChecks(Generator *generator);
-void addStepChecks(Generator *generator);
-void addRaycastChecks(Generator *generator);
-void addHeightChecks(Generator *generator);
-void addUntexturedChecks(Generator *generator);
-void addTexturedChecks(Generator *generator);
-void addTextureColumnChecks(Generator *generator);
+/* The stages' tables, one in each stage's file. */
+extern const StageChecks LINALG_CHECKS, SETUP_CHECKS, ROTATION_CHECKS, RAY_DIRECTION_CHECKS, STEP_CHECKS,
+    RAYCAST_CHECKS, HEIGHT_CHECKS, UNTEXTURED_CHECKS, TEXTURED_CHECKS, TEXTURE_COLUMN_CHECKS;
 
 /* Every check of every stage of the parts (PART_ flags), in report order. Each check's cases depend only on
    the seed and its own id, so the checks of one part are the same whether the other's are made or not. */

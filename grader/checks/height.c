@@ -51,12 +51,13 @@ static void addHeightMistakes(Arena *arena, TestCase *test, double length, doubl
                          "use the global distFromViewplane (setupRaycaster sets it), not a number of your own");
 }
 
-static void addWallHeightCheck(Generator *g, const char *id, const char *name, int anyDistance)
+/* Variants: the camera as the start's (distFromViewplane as setupRaycaster sets it, playerDir north), or any. */
+enum { START_CAMERA, ANY_CAMERA };
+
+static void fillWallHeightCases(Generator *g, Check *check)
 {
     Arena *arena = g->set->arena;
-    Check *check = beginCheck(g, id, name, FN_WALL_HEIGHT, ASPECT_SCALAR, 1, NULL,
-                              "by similar triangles, height / distFromViewplane = WALL_SIZE / rayLength",
-                              anyDistance ? 8 : 10, anyDistance ? 2 : 3);
+    int anyDistance = g->variant == ANY_CAMERA;
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -72,16 +73,10 @@ static void addWallHeightCheck(Generator *g, const char *id, const char *name, i
 }
 
 /* A length of 0 must not divide by zero: any finite height that fills the screen is right. */
-static void addNearZeroCheck(Generator *g)
+static void fillNearZeroCases(Generator *g, Check *check)
 {
     static const float LENGTHS[] = {0.0f, 1e-9f, -1e-9f, 3e-12f};
     Arena *arena = g->set->arena;
-    Check *check = beginCheck(g, "height.wall.near-zero",
-                              "calculateWallColumnHeight stays finite for a ray of length 0 or nearly 0",
-                              FN_WALL_HEIGHT, ASPECT_SCALAR, 0.5, "height.wall.start-distance",
-                              "MAKE_NONZERO(rayLength) keeps the division finite: a wall at distance 0 is "
-                              "simply taller than the screen",
-                              4, 2);
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -103,13 +98,10 @@ static void setCamera(ProbeCase *input, double angle)
     input->viewplaneDir = floatVector(-sin(angle), cos(angle), 1);
 }
 
-static void addUndistortedCheck(Generator *g, const char *id, const char *name, int anyCamera)
+static void fillUndistortedCases(Generator *g, Check *check)
 {
     Arena *arena = g->set->arena;
-    Check *check = beginCheck(g, id, name, FN_UNDISTORTED_LENGTH, ASPECT_SCALAR, anyCamera ? 1.5 : 1, NULL,
-                              "the distance to measure is along playerDir: ray.vec . playerDir (its length "
-                              "perpendicular to the viewplane)",
-                              anyCamera ? 10 : 6, anyCamera ? 3 : 2);
+    int anyCamera = g->variant == ANY_CAMERA;
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -146,15 +138,31 @@ static void addUndistortedCheck(Generator *g, const char *id, const char *name, 
     }
 }
 
-void addHeightChecks(Generator *g)
-{
-    addWallHeightCheck(g, "height.wall.start-distance",
-                       "calculateWallColumnHeight is WALL_SIZE * distFromViewplane / rayLength", 0);
-    addWallHeightCheck(g, "height.wall.any-distance",
-                       "calculateWallColumnHeight uses the global distFromViewplane, whatever it is", 1);
-    addNearZeroCheck(g);
-    addUndistortedCheck(g, "height.undistorted.start",
-                        "getUndistortedRayLength measures a hit along playerDir at the start pose", 0);
-    addUndistortedCheck(g, "height.undistorted.any-camera",
-                        "getUndistortedRayLength measures along playerDir for a camera turned any way", 1);
-}
+#define HEIGHT_HINT "by similar triangles, height / distFromViewplane = WALL_SIZE / rayLength"
+#define UNDISTORTED_HINT                                                                                     \
+    "the distance to measure is along playerDir: ray.vec . playerDir (its length perpendicular to the viewplane)"
+
+static const CheckSpec CHECKS[] = {
+    {.id = "height.wall.start-distance", .name = "calculateWallColumnHeight is WALL_SIZE * distFromViewplane / rayLength",
+     .function = FN_WALL_HEIGHT, .aspect = ASPECT_SCALAR, .weight = 1, .hint = HEIGHT_HINT, .cases = 10,
+     .publicCases = 3, .variant = START_CAMERA, .fill = fillWallHeightCases},
+    {.id = "height.wall.any-distance",
+     .name = "calculateWallColumnHeight uses the global distFromViewplane, whatever it is", .function = FN_WALL_HEIGHT,
+     .aspect = ASPECT_SCALAR, .weight = 1, .hint = HEIGHT_HINT, .cases = 8, .publicCases = 2,
+     .variant = ANY_CAMERA, .fill = fillWallHeightCases},
+    {.id = "height.wall.near-zero", .name = "calculateWallColumnHeight stays finite for a ray of length 0 or nearly 0",
+     .function = FN_WALL_HEIGHT, .aspect = ASPECT_SCALAR, .weight = 0.5, .dependsOn = "height.wall.start-distance",
+     .hint = "MAKE_NONZERO(rayLength) keeps the division finite: a wall at distance 0 is simply taller than the "
+             "screen",
+     .cases = 4, .publicCases = 2, .fill = fillNearZeroCases},
+    {.id = "height.undistorted.start",
+     .name = "getUndistortedRayLength measures a hit along playerDir at the start pose",
+     .function = FN_UNDISTORTED_LENGTH, .aspect = ASPECT_SCALAR, .weight = 1, .hint = UNDISTORTED_HINT,
+     .cases = 6, .publicCases = 2, .variant = START_CAMERA, .fill = fillUndistortedCases},
+    {.id = "height.undistorted.any-camera",
+     .name = "getUndistortedRayLength measures along playerDir for a camera turned any way",
+     .function = FN_UNDISTORTED_LENGTH, .aspect = ASPECT_SCALAR, .weight = 1.5, .hint = UNDISTORTED_HINT,
+     .cases = 10, .publicCases = 3, .variant = ANY_CAMERA, .fill = fillUndistortedCases},
+};
+
+const StageChecks HEIGHT_CHECKS = STAGE_CHECKS(CHECKS);

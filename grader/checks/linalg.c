@@ -82,11 +82,10 @@ static void pickProjectionInputs(Random *random, TestCase *test)
  * the others assorted z; the known mistake is a z carried through the
  * arithmetic, as x and y are.
  */
-static void addZCheck(Generator *g, const char *id, FunctionId function, const char *dependsOn)
+static void fillZCases(Generator *g, Check *check)
 {
     Arena *arena = g->set->arena;
-    Check *check = beginCheck(g, id, arenaPrintf(arena, "%s returns z = 1", STUDENT_FUNCTIONS[function].name),
-                              function, ASPECT_VECTOR_Z, 0.25, dependsOn, Z_HINT, 6, 3);
+    FunctionId function = check->function;
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -122,11 +121,9 @@ static void addZCheck(Generator *g, const char *id, FunctionId function, const c
     }
 }
 
-static void addSubtractChecks(Generator *g)
+static void fillSubtractCases(Generator *g, Check *check)
 {
     Arena *arena = g->set->arena;
-    Check *check = beginCheck(g, "linalg.subtract", "homogeneousVectorSubtract subtracts x and y",
-                              FN_SUBTRACT, ASPECT_VECTOR_XY, 1, NULL, NULL, 20, 8);
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         startWithRandomPair(g, test);
@@ -137,14 +134,11 @@ static void addSubtractChecks(Generator *g)
                    "that is v2 - v1: subtract v2 from v1");
         addMistake(&test->expect, xyNear(arena, vec2Add(a, b), sx, sy), "that is v1 + v2: subtract instead");
     }
-    addZCheck(g, "linalg.subtract.z", FN_SUBTRACT, "linalg.subtract");
 }
 
-static void addScaleChecks(Generator *g)
+static void fillScaleCases(Generator *g, Check *check)
 {
     Arena *arena = g->set->arena;
-    Check *check = beginCheck(g, "linalg.scale", "homogeneousVectorScale multiplies x and y by s",
-                              FN_SCALE, ASPECT_VECTOR_XY, 1, NULL, NULL, 20, 8);
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -161,15 +155,11 @@ static void addScaleChecks(Generator *g)
         addMistake(&test->expect, xyNear(arena, vec2Scale(v, 1 / s), fabs(v.x / s), fabs(v.y / s)),
                    "that divides by s: multiply instead");
     }
-    addZCheck(g, "linalg.scale.z", FN_SCALE, "linalg.scale");
 }
 
-static void addNormalizeChecks(Generator *g)
+static void fillNormalizeCases(Generator *g, Check *check)
 {
     Arena *arena = g->set->arena;
-    Check *check = beginCheck(g, "linalg.normalize",
-                              "normalizeHomogeneousVector returns the unit vector pointing the same way",
-                              FN_NORMALIZE, ASPECT_VECTOR_XY, 1, NULL, NULL, 20, 8);
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -185,10 +175,11 @@ static void addNormalizeChecks(Generator *g)
             addMistake(&test->expect, xyNear(arena, v, fabs(v.x), fabs(v.y)),
                        "v came back unchanged: divide it by its length");
     }
-    check = beginCheck(g, "linalg.normalize.zero",
-                       "normalizeHomogeneousVector leaves the zero vector at (0, 0, 1)", FN_NORMALIZE,
-                       ASPECT_VECTOR, 0.25, "linalg.normalize",
-                       "divide by MAKE_NONZERO(length), so that the zero vector is not divided by zero", 1, 1);
+}
+
+static void fillNormalizeZeroCase(Generator *g, Check *check)
+{
+    Arena *arena = g->set->arena;
     TestCase *test = &check->cases[0];
     baseCase(&test->input);
     test->description = "v = (0, 0, 1)";
@@ -196,15 +187,11 @@ static void addNormalizeChecks(Generator *g)
     zero[0] = zero[1] = exactly(0);
     zero[2] = exactly(1);
     addAccepted(&test->expect, zero);
-
-    addZCheck(g, "linalg.normalize.z", FN_NORMALIZE, "linalg.normalize");
 }
 
-static void addDotChecks(Generator *g)
+static void fillDotCases(Generator *g, Check *check)
 {
     Arena *arena = g->set->arena;
-    Check *check = beginCheck(g, "linalg.dot", "homogeneousVectorDotProduct adds the products of x and of y",
-                              FN_DOT, ASPECT_SCALAR, 1, NULL, NULL, 20, 8);
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         startWithRandomPair(g, test);
@@ -217,8 +204,11 @@ static void addDotChecks(Generator *g)
         addMistake(&test->expect, oneValue(arena, around(a.x * b.y + a.y * b.x, floatTolerance(scale))),
                    "that pairs x with y: multiply x by x and y by y");
     }
-    check = beginCheck(g, "linalg.dot.ignores-z", "homogeneousVectorDotProduct ignores z", FN_DOT,
-                       ASPECT_SCALAR, 0.5, "linalg.dot", "the dot product must ignore z", 8, 4);
+}
+
+static void fillDotIgnoresZCases(Generator *g, Check *check)
+{
+    Arena *arena = g->set->arena;
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -242,11 +232,9 @@ static Interval *projectionAnswer(Arena *arena, Vec2 result)
     return xyNear(arena, result, 4 * (fabs(result.x) + size * 1e-3), 4 * (fabs(result.y) + size * 1e-3));
 }
 
-static void addZeroVectorCheck(Generator *g, const char *id, const char *name, FunctionId function,
-                               const char *dependsOn, const char *hint)
+static void fillZeroVectorCases(Generator *g, Check *check)
 {
     Arena *arena = g->set->arena;
-    Check *check = beginCheck(g, id, name, function, ASPECT_VECTOR, 0.25, dependsOn, hint, 2, 1);
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -260,11 +248,9 @@ static void addZeroVectorCheck(Generator *g, const char *id, const char *name, F
     }
 }
 
-static void addProjectionChecks(Generator *g)
+static void fillProjectionCases(Generator *g, Check *check)
 {
     Arena *arena = g->set->arena;
-    Check *check = beginCheck(g, "linalg.projection", "homogeneousVectorProjection projects v1 onto v2",
-                              FN_PROJECTION, ASPECT_VECTOR_XY, 1, NULL, NULL, 20, 8);
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -279,19 +265,11 @@ static void addProjectionChecks(Generator *g)
         addMistake(&test->expect, projectionAnswer(arena, oracleReciprocalProjection(a, b)),
                    "that is the reciprocal projection: divide by v2 . v2, not v1 . v2");
     }
-    addZeroVectorCheck(g, "linalg.projection.zero",
-                       "homogeneousVectorProjection onto the zero vector gives (0, 0, 1)", FN_PROJECTION,
-                       "linalg.projection", "divide through MAKE_NONZERO(v2 . v2)");
-    addZCheck(g, "linalg.projection.z", FN_PROJECTION, "linalg.projection");
 }
 
-static void addReciprocalChecks(Generator *g)
+static void fillReciprocalCases(Generator *g, Check *check)
 {
     Arena *arena = g->set->arena;
-    Check *check = beginCheck(g, "linalg.reciprocal",
-                              "homogeneousReciprocalVectorProjection finds the multiple of v2 whose "
-                              "projection onto v1 is v1",
-                              FN_RECIPROCAL, ASPECT_VECTOR_XY, 1, NULL, NULL, 20, 8);
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -306,11 +284,11 @@ static void addReciprocalChecks(Generator *g)
         addMistake(&test->expect, projectionAnswer(arena, oracleReciprocalProjection(b, a)),
                    "v1 and v2 are swapped: the result is a multiple of v2");
     }
-    check = beginCheck(g, "linalg.reciprocal.perpendicular",
-                       "homogeneousReciprocalVectorProjection of perpendicular vectors is huge but finite",
-                       FN_RECIPROCAL, ASPECT_VECTOR_XY, 0.25, "linalg.reciprocal",
-                       "divide through MAKE_NONZERO(v1 . v2): a zero divisor must give a huge finite "
-                       "vector, not NaN or infinity", 3, 2);
+}
+
+static void fillPerpendicularCases(Generator *g, Check *check)
+{
+    Arena *arena = g->set->arena;
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -323,7 +301,6 @@ static void addReciprocalChecks(Generator *g)
         addAccepted(&test->expect, xyAnswer(arena, expected, 1e-4 * fabs(expected.x) + 1e-6,
                                             1e-4 * fabs(expected.y) + 1e-6));
     }
-    addZCheck(g, "linalg.reciprocal.z", FN_RECIPROCAL, "linalg.reciprocal");
 }
 
 static const char *matrixText(Arena *arena, Matrix3f m)
@@ -365,11 +342,9 @@ static void expectMatrixProduct(Arena *arena, TestCase *test)
     }
 }
 
-static void addMatrixChecks(Generator *g)
+static void fillMatrixCases(Generator *g, Check *check)
 {
     Arena *arena = g->set->arena;
-    Check *check = beginCheck(g, "linalg.matrix", "matrixVectorMultiply changes *v to (*m) * (*v)",
-                              FN_MATRIX_VECTOR, ASPECT_VECTOR_ARGUMENT, 1, NULL, NULL, 20, 8);
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -381,8 +356,11 @@ static void addMatrixChecks(Generator *g)
                                         vectorText(arena, test->input.v2));
         expectMatrixProduct(arena, test);
     }
-    check = beginCheck(g, "linalg.matrix.z", "matrixVectorMultiply uses z as well", FN_MATRIX_VECTOR,
-                       ASPECT_VECTOR_ARGUMENT, 0.5, "linalg.matrix", NULL, 8, 4);
+}
+
+static void fillMatrixZCases(Generator *g, Check *check)
+{
+    Arena *arena = g->set->arena;
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -397,13 +375,61 @@ static void addMatrixChecks(Generator *g)
     }
 }
 
-void addLinalgChecks(Generator *generator)
-{
-    addSubtractChecks(generator);
-    addScaleChecks(generator);
-    addNormalizeChecks(generator);
-    addDotChecks(generator);
-    addProjectionChecks(generator);
-    addReciprocalChecks(generator);
-    addMatrixChecks(generator);
-}
+/* A vector function's main check: x and y on twenty random inputs. */
+#define XY_CHECK(checkId, function_, checkName, fill_)                                                       \
+    {.id = checkId, .name = checkName, .function = function_, .aspect = ASPECT_VECTOR_XY, .weight = 1,       \
+     .cases = 20, .publicCases = 8, .fill = fill_}
+/* Its z = 1 check, which counts only once x and y are right. */
+#define Z_CHECK(function_, functionName, mainId)                                                             \
+    {.id = mainId ".z", .name = functionName " returns z = 1", .function = function_,                        \
+     .aspect = ASPECT_VECTOR_Z, .weight = 0.25, .dependsOn = mainId, .hint = Z_HINT, .cases = 6,            \
+     .publicCases = 3, .fill = fillZCases}
+
+static const CheckSpec CHECKS[] = {
+    XY_CHECK("linalg.subtract", FN_SUBTRACT, "homogeneousVectorSubtract subtracts x and y", fillSubtractCases),
+    Z_CHECK(FN_SUBTRACT, "homogeneousVectorSubtract", "linalg.subtract"),
+
+    XY_CHECK("linalg.scale", FN_SCALE, "homogeneousVectorScale multiplies x and y by s", fillScaleCases),
+    Z_CHECK(FN_SCALE, "homogeneousVectorScale", "linalg.scale"),
+
+    XY_CHECK("linalg.normalize", FN_NORMALIZE,
+             "normalizeHomogeneousVector returns the unit vector pointing the same way", fillNormalizeCases),
+    {.id = "linalg.normalize.zero", .name = "normalizeHomogeneousVector leaves the zero vector at (0, 0, 1)",
+     .function = FN_NORMALIZE, .aspect = ASPECT_VECTOR, .weight = 0.25, .dependsOn = "linalg.normalize",
+     .hint = "divide by MAKE_NONZERO(length), so that the zero vector is not divided by zero",
+     .cases = 1, .publicCases = 1, .fill = fillNormalizeZeroCase},
+    Z_CHECK(FN_NORMALIZE, "normalizeHomogeneousVector", "linalg.normalize"),
+
+    {.id = "linalg.dot", .name = "homogeneousVectorDotProduct adds the products of x and of y",
+     .function = FN_DOT, .aspect = ASPECT_SCALAR, .weight = 1, .cases = 20, .publicCases = 8,
+     .fill = fillDotCases},
+    {.id = "linalg.dot.ignores-z", .name = "homogeneousVectorDotProduct ignores z", .function = FN_DOT,
+     .aspect = ASPECT_SCALAR, .weight = 0.5, .dependsOn = "linalg.dot", .hint = "the dot product must ignore z",
+     .cases = 8, .publicCases = 4, .fill = fillDotIgnoresZCases},
+
+    XY_CHECK("linalg.projection", FN_PROJECTION, "homogeneousVectorProjection projects v1 onto v2",
+             fillProjectionCases),
+    {.id = "linalg.projection.zero", .name = "homogeneousVectorProjection onto the zero vector gives (0, 0, 1)",
+     .function = FN_PROJECTION, .aspect = ASPECT_VECTOR, .weight = 0.25, .dependsOn = "linalg.projection",
+     .hint = "divide through MAKE_NONZERO(v2 . v2)", .cases = 2, .publicCases = 1, .fill = fillZeroVectorCases},
+    Z_CHECK(FN_PROJECTION, "homogeneousVectorProjection", "linalg.projection"),
+
+    XY_CHECK("linalg.reciprocal", FN_RECIPROCAL,
+             "homogeneousReciprocalVectorProjection finds the multiple of v2 whose projection onto v1 is v1",
+             fillReciprocalCases),
+    {.id = "linalg.reciprocal.perpendicular",
+     .name = "homogeneousReciprocalVectorProjection of perpendicular vectors is huge but finite",
+     .function = FN_RECIPROCAL, .aspect = ASPECT_VECTOR_XY, .weight = 0.25, .dependsOn = "linalg.reciprocal",
+     .hint = "divide through MAKE_NONZERO(v1 . v2): a zero divisor must give a huge finite vector, not NaN or "
+             "infinity",
+     .cases = 3, .publicCases = 2, .fill = fillPerpendicularCases},
+    Z_CHECK(FN_RECIPROCAL, "homogeneousReciprocalVectorProjection", "linalg.reciprocal"),
+
+    {.id = "linalg.matrix", .name = "matrixVectorMultiply changes *v to (*m) * (*v)", .function = FN_MATRIX_VECTOR,
+     .aspect = ASPECT_VECTOR_ARGUMENT, .weight = 1, .cases = 20, .publicCases = 8, .fill = fillMatrixCases},
+    {.id = "linalg.matrix.z", .name = "matrixVectorMultiply uses z as well", .function = FN_MATRIX_VECTOR,
+     .aspect = ASPECT_VECTOR_ARGUMENT, .weight = 0.5, .dependsOn = "linalg.matrix", .cases = 8, .publicCases = 4,
+     .fill = fillMatrixZCases},
+};
+
+const StageChecks LINALG_CHECKS = STAGE_CHECKS(CHECKS);

@@ -132,10 +132,9 @@ static TestCase *randomCastCase(Generator *g, Check *check, int i, Vector3f dire
     return test;
 }
 
-static void addDefaultMapCheck(Generator *g)
+/* Rays spread across the start pose's view, from the start, in the default map. */
+static void fillDefaultMapCases(Generator *g, Check *check)
 {
-    Check *check = beginCheck(g, "raycast.default-map", "raycast finds the walls of the default map from the start",
-                              FN_RAYCAST, ASPECT_HIT, 1, NULL, NULL, 41, 41);
     Grid grid;
     defaultMap(grid);
     Vector3f start = floatVector(2.5 * WALL_SIZE, 2.5 * WALL_SIZE, 1);
@@ -148,20 +147,23 @@ static void addDefaultMapCheck(Generator *g)
     }
 }
 
-static void addAxisChecks(Generator *g)
+/* Random maps and starts, and a slanted ray. */
+static void fillRandomCases(Generator *g, Check *check)
 {
-    Check *check = beginCheck(g, "raycast.axis", "raycast follows rays along the grid lines (straight north, south, east, west)",
-                              FN_RAYCAST, ASPECT_HIT, 0.5, NULL,
-                              "a ray along an axis never crosses the lines parallel to it: that walk must end "
-                              "at once (its first step is huge, thanks to MAKE_NONZERO) and never index "
-                              "outside WORLD_GRID",
-                              12, 4);
+    for (int i = 0; i < check->caseCount; i++)
+        randomCastCase(g, check, i, randomSlantedRay(&g->random, 0.01, i));
+}
+
+static void fillAxisCases(Generator *g, Check *check)
+{
     static const float AXES[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
     for (int i = 0; i < check->caseCount; i++)
         randomCastCase(g, check, i, floatVector(AXES[i % 4][0], AXES[i % 4][1], 1));
+}
 
-    check = beginCheck(g, "raycast.diagonal", "raycast follows exact diagonals, which pass through grid corners",
-                       FN_RAYCAST, ASPECT_HIT, 0.5, NULL, NULL, 12, 4);
+/* From a cell's centre, so that the ray passes through grid corners exactly. */
+static void fillDiagonalCases(Generator *g, Check *check)
+{
     float half = (float)sqrt(0.5);
     for (int i = 0; i < check->caseCount; i++) {
         Grid grid;
@@ -177,10 +179,8 @@ static void addAxisChecks(Generator *g)
 }
 
 /* A start exactly on a grid line between two open cells. */
-static void addOnLineCheck(Generator *g)
+static void fillOnLineCases(Generator *g, Check *check)
 {
-    Check *check = beginCheck(g, "raycast.on-line", "raycast from a start exactly on a grid line", FN_RAYCAST,
-                              ASPECT_HIT, 0.25, NULL, NULL, 8, 3);
     for (int i = 0; i < check->caseCount; i++) {
         Grid grid;
         int row, col, vertical = i % 2 == 0;
@@ -203,10 +203,8 @@ static void addOnLineCheck(Generator *g)
 }
 
 /* Rays aimed through the P cell from a cell beside it. */
-static void addStartCellCheck(Generator *g)
+static void fillStartCellCases(Generator *g, Check *check)
 {
-    Check *check = beginCheck(g, "raycast.start-cell", "raycast sees through the player's start cell (P is not a wall)",
-                              FN_RAYCAST, ASPECT_HIT, 0.5, NULL, NULL, 8, 3);
     for (int i = 0; i < check->caseCount; i++) {
         Grid grid;
         int pRow = 0, pCol = 0, row, col;
@@ -231,18 +229,27 @@ static void addStartCellCheck(Generator *g)
     }
 }
 
-void addRaycastChecks(Generator *g)
-{
-    addDefaultMapCheck(g);
-    Check *check = beginCheck(g, "raycast.random", "raycast finds the nearest wall in random maps", FN_RAYCAST,
-                              ASPECT_HIT, 2, NULL, NULL, 50, 12);
-    for (int i = 0; i < check->caseCount; i++)
-        randomCastCase(g, check, i, randomSlantedRay(&g->random, 0.01, i));
-    check = beginCheck(g, "raycast.type", "raycast reports which kind of grid line it hit", FN_RAYCAST,
-                       ASPECT_HIT_TYPE, 1, NULL, NULL, 40, 12);
-    for (int i = 0; i < check->caseCount; i++)
-        randomCastCase(g, check, i, randomSlantedRay(&g->random, 0.01, i));
-    addAxisChecks(g);
-    addOnLineCheck(g);
-    addStartCellCheck(g);
-}
+static const CheckSpec CHECKS[] = {
+    {.id = "raycast.default-map", .name = "raycast finds the walls of the default map from the start",
+     .function = FN_RAYCAST, .aspect = ASPECT_HIT, .weight = 1, .cases = 41, .publicCases = 41,
+     .fill = fillDefaultMapCases},
+    {.id = "raycast.random", .name = "raycast finds the nearest wall in random maps", .function = FN_RAYCAST,
+     .aspect = ASPECT_HIT, .weight = 2, .cases = 50, .publicCases = 12, .fill = fillRandomCases},
+    {.id = "raycast.type", .name = "raycast reports which kind of grid line it hit", .function = FN_RAYCAST,
+     .aspect = ASPECT_HIT_TYPE, .weight = 1, .cases = 40, .publicCases = 12, .fill = fillRandomCases},
+    {.id = "raycast.axis", .name = "raycast follows rays along the grid lines (straight north, south, east, west)",
+     .function = FN_RAYCAST, .aspect = ASPECT_HIT, .weight = 0.5,
+     .hint = "a ray along an axis never crosses the lines parallel to it: that walk must end at once (its first "
+             "step is huge, thanks to MAKE_NONZERO) and never index outside WORLD_GRID",
+     .cases = 12, .publicCases = 4, .fill = fillAxisCases},
+    {.id = "raycast.diagonal", .name = "raycast follows exact diagonals, which pass through grid corners",
+     .function = FN_RAYCAST, .aspect = ASPECT_HIT, .weight = 0.5, .cases = 12, .publicCases = 4,
+     .fill = fillDiagonalCases},
+    {.id = "raycast.on-line", .name = "raycast from a start exactly on a grid line", .function = FN_RAYCAST,
+     .aspect = ASPECT_HIT, .weight = 0.25, .cases = 8, .publicCases = 3, .fill = fillOnLineCases},
+    {.id = "raycast.start-cell", .name = "raycast sees through the player's start cell (P is not a wall)",
+     .function = FN_RAYCAST, .aspect = ASPECT_HIT, .weight = 0.5, .cases = 8, .publicCases = 3,
+     .fill = fillStartCellCases},
+};
+
+const StageChecks RAYCAST_CHECKS = STAGE_CHECKS(CHECKS);

@@ -108,40 +108,32 @@ static void randomCamera(Random *random, ProbeCase *input, int mirrored)
     input->distFromViewplane = (float)uniform(random, 100, 2000);
 }
 
-void addRayDirectionChecks(Generator *g)
+static void fillStartPoseCase(Generator *g, Check *check)
 {
-    Arena *arena = g->set->arena;
-    Check *check = beginCheck(g, "rayinit.start", "initializeRayDirections spreads the rays at the start pose",
-                              FN_RAY_DIRECTIONS, ASPECT_RAYS, 1, NULL, NULL, 1, 1);
     TestCase *test = &check->cases[0];
     baseCase(&test->input);
-    describeGlobals(arena, test);
-    expectRays(arena, test, g->publicOnly, 0);
+    describeGlobals(g->set->arena, test);
+    expectRays(g->set->arena, test, g->publicOnly, 0);
+}
 
-    check = beginCheck(g, "rayinit.random", "initializeRayDirections follows any camera and viewplane distance",
-                       FN_RAY_DIRECTIONS, ASPECT_RAYS, 2, NULL, NULL, 10, 3);
+/* Variant: the camera's viewplaneDir on its usual side, or mirrored. */
+enum { USUAL_CAMERA, MIRRORED_CAMERA };
+
+static void fillRandomCameraCases(Generator *g, Check *check)
+{
+    int mirrored = g->variant == MIRRORED_CAMERA;
     for (int i = 0; i < check->caseCount; i++) {
-        test = &check->cases[i];
-        randomCamera(&g->random, &test->input, 0);
-        describeGlobals(arena, test);
-        expectRays(arena, test, g->publicOnly, 0);
+        TestCase *test = &check->cases[i];
+        randomCamera(&g->random, &test->input, mirrored);
+        describeGlobals(g->set->arena, test);
+        expectRays(g->set->arena, test, g->publicOnly, mirrored);
     }
+}
 
-    check = beginCheck(g, "rayinit.mirrored-camera",
-                       "initializeRayDirections spreads the rays along viewplaneDir, whichever way it points",
-                       FN_RAY_DIRECTIONS, ASPECT_RAYS, 0.5, "rayinit.random",
-                       "build each ray from both playerDir and viewplaneDir, as vdd - vn", 3, 1);
-    for (int i = 0; i < check->caseCount; i++) {
-        test = &check->cases[i];
-        randomCamera(&g->random, &test->input, 1);
-        describeGlobals(arena, test);
-        expectRays(arena, test, g->publicOnly, 1);
-    }
-
-    check = beginCheck(g, "rayinit.z", "initializeRayDirections gives every ray z = 1", FN_RAY_DIRECTIONS,
-                       ASPECT_RAYS_Z, 0.25, "rayinit.start",
-                       "every ray is a homogeneous vector with z = 1", 1, 1);
-    test = &check->cases[0];
+static void fillZCase(Generator *g, Check *check)
+{
+    Arena *arena = g->set->arena;
+    TestCase *test = &check->cases[0];
     baseCase(&test->input);
     describeGlobals(arena, test);
     Interval *ones = newIntervals(arena, VIEWPLANE_LENGTH);
@@ -149,3 +141,22 @@ void addRayDirectionChecks(Generator *g)
         ones[n] = exactly(1);
     addAccepted(&test->expect, ones);
 }
+
+static const CheckSpec CHECKS[] = {
+    {.id = "rayinit.start", .name = "initializeRayDirections spreads the rays at the start pose",
+     .function = FN_RAY_DIRECTIONS, .aspect = ASPECT_RAYS, .weight = 1, .cases = 1, .publicCases = 1,
+     .fill = fillStartPoseCase},
+    {.id = "rayinit.random", .name = "initializeRayDirections follows any camera and viewplane distance",
+     .function = FN_RAY_DIRECTIONS, .aspect = ASPECT_RAYS, .weight = 2, .cases = 10, .publicCases = 3,
+     .variant = USUAL_CAMERA, .fill = fillRandomCameraCases},
+    {.id = "rayinit.mirrored-camera",
+     .name = "initializeRayDirections spreads the rays along viewplaneDir, whichever way it points",
+     .function = FN_RAY_DIRECTIONS, .aspect = ASPECT_RAYS, .weight = 0.5, .dependsOn = "rayinit.random",
+     .hint = "build each ray from both playerDir and viewplaneDir, as vdd - vn", .cases = 3, .publicCases = 1,
+     .variant = MIRRORED_CAMERA, .fill = fillRandomCameraCases},
+    {.id = "rayinit.z", .name = "initializeRayDirections gives every ray z = 1", .function = FN_RAY_DIRECTIONS,
+     .aspect = ASPECT_RAYS_Z, .weight = 0.25, .dependsOn = "rayinit.start",
+     .hint = "every ray is a homogeneous vector with z = 1", .cases = 1, .publicCases = 1, .fill = fillZCase},
+};
+
+const StageChecks RAY_DIRECTION_CHECKS = STAGE_CHECKS(CHECKS);

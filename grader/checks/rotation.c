@@ -52,10 +52,13 @@ static void randomTurn(Random *random, Arena *arena, TestCase *test)
         test->input.viewplaneDir.x, test->input.viewplaneDir.y, (*r)[0][0], (*r)[0][1], (*r)[1][0], (*r)[1][1]);
 }
 
-static void addTurnCheck(Generator *g, const char *id, const char *name, int forPlayerDir)
+/* Variant: which direction the check watches. */
+enum { TURNS_VIEWPLANE_DIR, TURNS_PLAYER_DIR };
+
+static void fillTurnCases(Generator *g, Check *check)
 {
     Arena *arena = g->set->arena;
-    Check *check = beginCheck(g, id, name, FN_ROTATE, ASPECT_PLAYER_DIRECTIONS, 1, NULL, NULL, 16, 6);
+    int forPlayerDir = g->variant == TURNS_PLAYER_DIR;
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         randomTurn(&g->random, arena, test);
@@ -79,15 +82,9 @@ static void addTurnCheck(Generator *g, const char *id, const char *name, int for
     }
 }
 
-void addRotationChecks(Generator *g)
+static void fillUnchangedCases(Generator *g, Check *check)
 {
     Arena *arena = g->set->arena;
-    addTurnCheck(g, "rotation.player-dir", "rotatePlayer turns playerDir by the matrix", 1);
-    addTurnCheck(g, "rotation.viewplane-dir", "rotatePlayer turns viewplaneDir by the same matrix", 0);
-
-    Check *check = beginCheck(g, "rotation.unchanged", "rotatePlayer leaves playerPos and the matrix as they were",
-                              FN_ROTATE, ASPECT_UNCHANGED_STATE, 0.5, "rotation.player-dir",
-                              "rotatePlayer turns directions only: playerPos and *rotMatrix must not change", 8, 3);
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         randomTurn(&g->random, arena, test);
@@ -106,9 +103,11 @@ void addRotationChecks(Generator *g)
         moved[1] = around(position.y, 1e-3);
         addMistake(&test->expect, moved, "playerPos is a position, not a direction: rotatePlayer must not turn it");
     }
+}
 
-    check = beginCheck(g, "rotation.full-turn", "120 turns by clockwiseRotation bring the camera back to its start",
-                       FN_ROTATE, ASPECT_PLAYER_DIRECTIONS, 0.5, "rotation.player-dir", NULL, 2, 1);
+static void fillFullTurnCases(Generator *g, Check *check)
+{
+    Arena *arena = g->set->arena;
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -127,3 +126,21 @@ void addRotationChecks(Generator *g)
         addAccepted(&test->expect, directionsAnswer(arena, &player, &right, 2e-3));
     }
 }
+
+static const CheckSpec CHECKS[] = {
+    {.id = "rotation.player-dir", .name = "rotatePlayer turns playerDir by the matrix", .function = FN_ROTATE,
+     .aspect = ASPECT_PLAYER_DIRECTIONS, .weight = 1, .cases = 16, .publicCases = 6, .variant = TURNS_PLAYER_DIR,
+     .fill = fillTurnCases},
+    {.id = "rotation.viewplane-dir", .name = "rotatePlayer turns viewplaneDir by the same matrix",
+     .function = FN_ROTATE, .aspect = ASPECT_PLAYER_DIRECTIONS, .weight = 1, .cases = 16, .publicCases = 6,
+     .variant = TURNS_VIEWPLANE_DIR, .fill = fillTurnCases},
+    {.id = "rotation.unchanged", .name = "rotatePlayer leaves playerPos and the matrix as they were",
+     .function = FN_ROTATE, .aspect = ASPECT_UNCHANGED_STATE, .weight = 0.5, .dependsOn = "rotation.player-dir",
+     .hint = "rotatePlayer turns directions only: playerPos and *rotMatrix must not change", .cases = 8,
+     .publicCases = 3, .fill = fillUnchangedCases},
+    {.id = "rotation.full-turn", .name = "120 turns by clockwiseRotation bring the camera back to its start",
+     .function = FN_ROTATE, .aspect = ASPECT_PLAYER_DIRECTIONS, .weight = 0.5, .dependsOn = "rotation.player-dir",
+     .cases = 2, .publicCases = 1, .fill = fillFullTurnCases},
+};
+
+const StageChecks ROTATION_CHECKS = STAGE_CHECKS(CHECKS);

@@ -17,10 +17,9 @@ static Interval *matrixAnswer(Arena *arena, const double m[3][3])
     return answer;
 }
 
-/* One case: the call at the start of the program. */
-static TestCase *setupCase(Generator *g, const char *id, const char *name, Aspect aspect, const char *hint)
+/* A check's one case: the call at the start of the program. */
+static TestCase *setupCase(Check *check)
 {
-    Check *check = beginCheck(g, id, name, FN_SETUP, aspect, 1, NULL, hint, 1, 1);
     TestCase *test = &check->cases[0];
     baseCase(&test->input);
     startOfProgramGlobals(&test->input);
@@ -29,14 +28,14 @@ static TestCase *setupCase(Generator *g, const char *id, const char *name, Aspec
     return test;
 }
 
-static void addRotationMatrixCheck(Generator *g, const char *id, const char *name, Aspect aspect, int clockwise)
+/* Variant: which matrix. */
+enum { COUNTER_CLOCKWISE, CLOCKWISE };
+
+static void fillRotationMatrixCase(Generator *g, Check *check)
 {
     Arena *arena = g->set->arena;
-    TestCase *test = setupCase(g, id, name, aspect,
-                               clockwise ? "clockwiseRotation is {{c, s, 0}, {-s, c, 0}, {0, 0, 1}} with "
-                                           "c = cos(PLAYER_ROT_SPEED), s = sin(PLAYER_ROT_SPEED)"
-                                         : "counterClockwiseRotation is {{c, -s, 0}, {s, c, 0}, {0, 0, 1}} "
-                                           "with c = cos(PLAYER_ROT_SPEED), s = sin(PLAYER_ROT_SPEED)");
+    int clockwise = g->variant == CLOCKWISE;
+    TestCase *test = setupCase(check);
     double m[3][3];
     oracleRotation(3 * DEGREES, clockwise, m);
     addAccepted(&test->expect, matrixAnswer(arena, m));
@@ -61,14 +60,10 @@ static void addRotationMatrixCheck(Generator *g, const char *id, const char *nam
                            "setupRaycaster must fill it");
 }
 
-void addSetupChecks(Generator *g)
+static void fillDistanceCase(Generator *g, Check *check)
 {
     Arena *arena = g->set->arena;
-    TestCase *test = setupCase(g, "setup.distance",
-                               "setupRaycaster sets distFromViewplane to (VIEWPLANE_LENGTH / 2) / tan(FOV / 2)",
-                               ASPECT_VIEWPLANE_DISTANCE,
-                               "half the viewplane is opposite half the field of view: "
-                               "(VIEWPLANE_LENGTH / 2) / tan(FOV / 2)");
+    TestCase *test = setupCase(check);
     Interval *answer = newIntervals(arena, 1);
     double distance = oracleViewplaneDistance();
     answer[0] = around(distance, 1e-5 * distance);
@@ -91,7 +86,24 @@ void addSetupChecks(Generator *g)
         mistake[0] = around(wrong[i], 1e-4 * fabs(wrong[i]));
         addMistake(&test->expect, mistake, hints[i]);
     }
-    addRotationMatrixCheck(g, "setup.clockwise", "setupRaycaster fills clockwiseRotation", ASPECT_CLOCKWISE, 1);
-    addRotationMatrixCheck(g, "setup.counter-clockwise", "setupRaycaster fills counterClockwiseRotation",
-                           ASPECT_COUNTER_CLOCKWISE, 0);
 }
+
+static const CheckSpec CHECKS[] = {
+    {.id = "setup.distance",
+     .name = "setupRaycaster sets distFromViewplane to (VIEWPLANE_LENGTH / 2) / tan(FOV / 2)", .function = FN_SETUP,
+     .aspect = ASPECT_VIEWPLANE_DISTANCE, .weight = 1,
+     .hint = "half the viewplane is opposite half the field of view: (VIEWPLANE_LENGTH / 2) / tan(FOV / 2)",
+     .cases = 1, .publicCases = 1, .fill = fillDistanceCase},
+    {.id = "setup.clockwise", .name = "setupRaycaster fills clockwiseRotation", .function = FN_SETUP,
+     .aspect = ASPECT_CLOCKWISE, .weight = 1,
+     .hint = "clockwiseRotation is {{c, s, 0}, {-s, c, 0}, {0, 0, 1}} with c = cos(PLAYER_ROT_SPEED), "
+             "s = sin(PLAYER_ROT_SPEED)",
+     .cases = 1, .publicCases = 1, .variant = CLOCKWISE, .fill = fillRotationMatrixCase},
+    {.id = "setup.counter-clockwise", .name = "setupRaycaster fills counterClockwiseRotation", .function = FN_SETUP,
+     .aspect = ASPECT_COUNTER_CLOCKWISE, .weight = 1,
+     .hint = "counterClockwiseRotation is {{c, -s, 0}, {s, c, 0}, {0, 0, 1}} with c = cos(PLAYER_ROT_SPEED), "
+             "s = sin(PLAYER_ROT_SPEED)",
+     .cases = 1, .publicCases = 1, .variant = COUNTER_CLOCKWISE, .fill = fillRotationMatrixCase},
+};
+
+const StageChecks SETUP_CHECKS = STAGE_CHECKS(CHECKS);

@@ -6,23 +6,33 @@
  * a grid line, where two conventions are equally right, are small checks of
  * their own.
  */
+#include <assert.h>
 #include <math.h>
 #include "checks/generate.h"
 
+/* What sets the four functions apart. */
 typedef struct {
-    const char *prefix;          /* id prefix, e.g. "steps.initial-vertical" */
-    const char *name;            /* the function's C name */
     FunctionId function;
     int vertical;                /* crosses vertical lines (x = k * WALL_SIZE) */
     int initial;                 /* from rayStart to the first line, rather than line to line */
 } StepFunction;
 
 static const StepFunction STEP_FUNCTIONS[] = {
-    {"steps.initial-vertical", "findInitialVerticalRayStepVector", FN_INITIAL_VERTICAL, 1, 1},
-    {"steps.initial-horizontal", "findInitialHorizontalRayStepVector", FN_INITIAL_HORIZONTAL, 0, 1},
-    {"steps.vertical", "findVerticalRayStepVector", FN_VERTICAL_STEP, 1, 0},
-    {"steps.horizontal", "findHorizontalRayStepVector", FN_HORIZONTAL_STEP, 0, 0},
+    {FN_INITIAL_VERTICAL, 1, 1},
+    {FN_INITIAL_HORIZONTAL, 0, 1},
+    {FN_VERTICAL_STEP, 1, 0},
+    {FN_HORIZONTAL_STEP, 0, 0},
 };
+
+/* The step function a check tests: every check of this stage tests one of the four. */
+static const StepFunction *stepFunction(FunctionId function)
+{
+    size_t i = 0;
+    while (i + 1 < sizeof STEP_FUNCTIONS / sizeof STEP_FUNCTIONS[0] && STEP_FUNCTIONS[i].function != function)
+        i++;
+    assert(STEP_FUNCTIONS[i].function == function);
+    return &STEP_FUNCTIONS[i];
+}
 
 /* SPEC's S: the way across, along the axis the lines cross, signed by the ray. */
 static double across(const StepFunction *f, Vec2 ray, Vec2 start, int flipSign)
@@ -104,15 +114,10 @@ static void expectFarAlongRay(Arena *arena, TestCase *test)
     addAccepted(&test->expect, answer);
 }
 
-static void addChecksFor(Generator *g, const StepFunction *f)
+static void fillStepCases(Generator *g, Check *check)
 {
     Arena *arena = g->set->arena;
-    const char *lines = f->vertical ? "vertical" : "horizontal";
-    Check *check = beginCheck(
-        g, f->prefix,
-        f->initial ? arenaPrintf(arena, "%s reaches the first %s grid line along the ray", f->name, lines)
-                   : arenaPrintf(arena, "%s steps from one %s grid line to the next", f->name, lines),
-        f->function, ASPECT_VECTOR_XY, 1, NULL, NULL, 24, 8);
+    const StepFunction *f = stepFunction(check->function);
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -121,14 +126,12 @@ static void addChecksFor(Generator *g, const StepFunction *f)
         describeStep(arena, f, test);
         expectStep(arena, f, test);
     }
+}
 
-    check = beginCheck(g, arenaPrintf(arena, "%s.parallel", f->prefix),
-                       arenaPrintf(arena, "%s gives a huge, finite vector along a ray parallel to the %s lines",
-                                   f->name, lines),
-                       f->function, ASPECT_FAR_ALONG_RAY, 0.25, f->prefix,
-                       "the divisor (S . rayVec) is 0 here: divide through MAKE_NONZERO, so that the result "
-                       "is finite and points along the ray",
-                       4, 2);
+static void fillParallelCases(Generator *g, Check *check)
+{
+    Arena *arena = g->set->arena;
+    const StepFunction *f = stepFunction(check->function);
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -138,12 +141,12 @@ static void addChecksFor(Generator *g, const StepFunction *f)
         describeStep(arena, f, test);
         expectFarAlongRay(arena, test);
     }
+}
 
-    if (!f->initial)
-        return;
-    check = beginCheck(g, arenaPrintf(arena, "%s.on-line", f->prefix),
-                       arenaPrintf(arena, "%s from a start exactly on a %s grid line", f->name, lines), f->function,
-                       ASPECT_VECTOR_XY, 0.25, f->prefix, NULL, 6, 2);
+static void fillOnLineCases(Generator *g, Check *check)
+{
+    Arena *arena = g->set->arena;
+    const StepFunction *f = stepFunction(check->function);
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -166,8 +169,41 @@ static void addChecksFor(Generator *g, const StepFunction *f)
     }
 }
 
-void addStepChecks(Generator *g)
-{
-    for (size_t i = 0; i < sizeof STEP_FUNCTIONS / sizeof STEP_FUNCTIONS[0]; i++)
-        addChecksFor(g, &STEP_FUNCTIONS[i]);
-}
+#define MAIN_CHECK(checkId, function_, checkName)                                                           \
+    {.id = checkId, .name = checkName, .function = function_, .aspect = ASPECT_VECTOR_XY, .weight = 1,       \
+     .cases = 24, .publicCases = 8, .fill = fillStepCases}
+#define PARALLEL_CHECK(mainId, function_, functionName, lines)                                               \
+    {.id = mainId ".parallel",                                                                              \
+     .name = functionName " gives a huge, finite vector along a ray parallel to the " lines " lines",         \
+     .function = function_, .aspect = ASPECT_FAR_ALONG_RAY, .weight = 0.25, .dependsOn = mainId,              \
+     .hint = "the divisor (S . rayVec) is 0 here: divide through MAKE_NONZERO, so that the result is finite "   \
+             "and points along the ray",                                                                    \
+     .cases = 4, .publicCases = 2, .fill = fillParallelCases}
+#define ON_LINE_CHECK(mainId, function_, functionName, lines)                                                \
+    {.id = mainId ".on-line", .name = functionName " from a start exactly on a " lines " grid line",           \
+     .function = function_, .aspect = ASPECT_VECTOR_XY, .weight = 0.25, .dependsOn = mainId, .cases = 6,       \
+     .publicCases = 2, .fill = fillOnLineCases}
+
+static const CheckSpec CHECKS[] = {
+    MAIN_CHECK("steps.initial-vertical", FN_INITIAL_VERTICAL,
+               "findInitialVerticalRayStepVector reaches the first vertical grid line along the ray"),
+    PARALLEL_CHECK("steps.initial-vertical", FN_INITIAL_VERTICAL, "findInitialVerticalRayStepVector", "vertical"),
+    ON_LINE_CHECK("steps.initial-vertical", FN_INITIAL_VERTICAL, "findInitialVerticalRayStepVector", "vertical"),
+
+    MAIN_CHECK("steps.initial-horizontal", FN_INITIAL_HORIZONTAL,
+               "findInitialHorizontalRayStepVector reaches the first horizontal grid line along the ray"),
+    PARALLEL_CHECK("steps.initial-horizontal", FN_INITIAL_HORIZONTAL, "findInitialHorizontalRayStepVector",
+                   "horizontal"),
+    ON_LINE_CHECK("steps.initial-horizontal", FN_INITIAL_HORIZONTAL, "findInitialHorizontalRayStepVector",
+                  "horizontal"),
+
+    MAIN_CHECK("steps.vertical", FN_VERTICAL_STEP,
+               "findVerticalRayStepVector steps from one vertical grid line to the next"),
+    PARALLEL_CHECK("steps.vertical", FN_VERTICAL_STEP, "findVerticalRayStepVector", "vertical"),
+
+    MAIN_CHECK("steps.horizontal", FN_HORIZONTAL_STEP,
+               "findHorizontalRayStepVector steps from one horizontal grid line to the next"),
+    PARALLEL_CHECK("steps.horizontal", FN_HORIZONTAL_STEP, "findHorizontalRayStepVector", "horizontal"),
+};
+
+const StageChecks STEP_CHECKS = STAGE_CHECKS(CHECKS);

@@ -106,26 +106,18 @@ static void facingCase(Random *random, TestCase *test, Facing facing)
     test->input.playerPos = test->input.v2;
 }
 
-static void addFacingCheck(Generator *g, const char *id, const char *name, Facing facing)
+/* Variant: the Facing. */
+static void fillFacingCases(Generator *g, Check *check)
 {
-    Check *check = beginCheck(g, id, name, FN_TEXTURE_COLUMN, ASPECT_SCALAR, 1, NULL,
-                              "the column is the hit point's offset along the face it hit (y mod WALL_SIZE for a "
-                              "VERTICAL hit, x for a HORIZONTAL one), scaled to 0..TEXTURE_SIZE-1",
-                              8, 2);
     for (int i = 0; i < check->caseCount; i++) {
-        facingCase(&g->random, &check->cases[i], facing);
+        facingCase(&g->random, &check->cases[i], (Facing)g->variant);
         expectColumn(g->set->arena, &check->cases[i]);
     }
 }
 
 /* Rays of a random view cast to their walls by the oracle: what renderProjectedScene gives the function. */
-static void addViewCheck(Generator *g)
+static void fillViewCases(Generator *g, Check *check)
 {
-    Check *check = beginCheck(g, "texcol.views", "getTextureColumnNumberForRay is right for the rays of random views",
-                              FN_TEXTURE_COLUMN, ASPECT_SCALAR, 1.5, NULL,
-                              "the column is the hit point's offset along the face, flipped for faces seen looking "
-                              "west or south",
-                              16, 4);
     Grid grid;
     randomMap(&g->random, grid);
     for (int i = 0; i < check->caseCount; i++) {
@@ -150,13 +142,8 @@ static void addViewCheck(Generator *g)
 }
 
 /* Hits exactly on a cell's corner, where the face's two ends meet: either end is right. */
-static void addCornerCheck(Generator *g)
+static void fillCornerCases(Generator *g, Check *check)
 {
-    Check *check = beginCheck(g, "texcol.corners", "getTextureColumnNumberForRay at a cell's exact corner",
-                              FN_TEXTURE_COLUMN, ASPECT_SCALAR, 0.5, "texcol.facing-east",
-                              "at a corner the offset is 0 (or, after rounding, just under WALL_SIZE): column 0 or "
-                              "TEXTURE_SIZE - 1 are both right; anything else is not",
-                              4, 1);
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         baseCase(&test->input);
@@ -171,16 +158,30 @@ static void addCornerCheck(Generator *g)
     }
 }
 
-void addTextureColumnChecks(Generator *g)
-{
-    addFacingCheck(g, "texcol.facing-east", "getTextureColumnNumberForRay for a wall's west face, seen looking east",
-                   FACING_EAST);
-    addFacingCheck(g, "texcol.facing-west", "getTextureColumnNumberForRay for a wall's east face, seen looking west",
-                   FACING_WEST);
-    addFacingCheck(g, "texcol.facing-north",
-                   "getTextureColumnNumberForRay for a wall's south face, seen looking north", FACING_NORTH);
-    addFacingCheck(g, "texcol.facing-south",
-                   "getTextureColumnNumberForRay for a wall's north face, seen looking south", FACING_SOUTH);
-    addViewCheck(g);
-    addCornerCheck(g);
-}
+#define FACING_CHECK(checkId, checkName, facing)                                                           \
+    {.id = checkId, .name = checkName, .function = FN_TEXTURE_COLUMN, .aspect = ASPECT_SCALAR, .weight = 1,  \
+     .hint = "the column is the hit point's offset along the face it hit (y mod WALL_SIZE for a VERTICAL hit, " \
+             "x for a HORIZONTAL one), scaled to 0..TEXTURE_SIZE-1",                                          \
+     .cases = 8, .publicCases = 2, .variant = facing, .fill = fillFacingCases}
+
+static const CheckSpec CHECKS[] = {
+    FACING_CHECK("texcol.facing-east", "getTextureColumnNumberForRay for a wall's west face, seen looking east",
+                 FACING_EAST),
+    FACING_CHECK("texcol.facing-west", "getTextureColumnNumberForRay for a wall's east face, seen looking west",
+                 FACING_WEST),
+    FACING_CHECK("texcol.facing-north", "getTextureColumnNumberForRay for a wall's south face, seen looking north",
+                 FACING_NORTH),
+    FACING_CHECK("texcol.facing-south", "getTextureColumnNumberForRay for a wall's north face, seen looking south",
+                 FACING_SOUTH),
+    {.id = "texcol.views", .name = "getTextureColumnNumberForRay is right for the rays of random views",
+     .function = FN_TEXTURE_COLUMN, .aspect = ASPECT_SCALAR, .weight = 1.5,
+     .hint = "the column is the hit point's offset along the face, flipped for faces seen looking west or south",
+     .cases = 16, .publicCases = 4, .fill = fillViewCases},
+    {.id = "texcol.corners", .name = "getTextureColumnNumberForRay at a cell's exact corner",
+     .function = FN_TEXTURE_COLUMN, .aspect = ASPECT_SCALAR, .weight = 0.5, .dependsOn = "texcol.facing-east",
+     .hint = "at a corner the offset is 0 (or, after rounding, just under WALL_SIZE): column 0 or TEXTURE_SIZE - 1 "
+             "are both right; anything else is not",
+     .cases = 4, .publicCases = 1, .fill = fillCornerCases},
+};
+
+const StageChecks TEXTURE_COLUMN_CHECKS = STAGE_CHECKS(CHECKS);

@@ -9,6 +9,12 @@
 
 typedef enum { SHAPE_MAGNIFIED, SHAPE_MINIFIED, SHAPE_TALL, SHAPE_EDGE } Shape;
 
+/* A check's variant: its shape, and flags for texture columns 0 and TEXTURE_SIZE - 1 in its first cases, and
+   for any illumination rather than renderProjectedScene's two. */
+#define SHAPE_BITS 3
+#define EDGE_COLUMNS 4
+#define ANY_ILLUMINATION 8
+
 static void placeColumn(Random *random, TestCase *test, Shape shape, int i)
 {
     int x = randomInt(random, 0, WINDOW_WIDTH - 1);
@@ -33,15 +39,10 @@ static void placeColumn(Random *random, TestCase *test, Shape shape, int i)
     startColumnCase(test, x, centredTop(length, shift), length);
 }
 
-static void addColumnCheck(Generator *g, const char *id, const char *name, Shape shape, int anyColumn,
-                           int randomIllumination, double weight, const char *dependsOn, int cases, int publicCases)
+static void fillColumnCases(Generator *g, Check *check)
 {
-    Check *check = beginCheck(g, id, name, FN_TEXTURED_COLUMN, ASPECT_TEXTURED_COLUMN, weight, dependsOn,
-                              "row y of the wall shows shadeColor(texture[r * TEXTURE_SIZE + textureCol], illumination) "
-                              "with r = (y - wallYStart) * TEXTURE_SIZE / length, rows clipped to 0..WINDOW_HEIGHT-1 "
-                              "(a crash here is almost always a write outside screenBuffer, or a read outside the "
-                              "texture: keep r within 0..TEXTURE_SIZE-1)",
-                              cases, publicCases);
+    Shape shape = (Shape)(g->variant & SHAPE_BITS);
+    int anyColumn = (g->variant & EDGE_COLUMNS) != 0, randomIllumination = (g->variant & ANY_ILLUMINATION) != 0;
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         placeColumn(&g->random, test, shape, i);
@@ -54,22 +55,32 @@ static void addColumnCheck(Generator *g, const char *id, const char *name, Shape
     }
 }
 
-void addTexturedChecks(Generator *g)
-{
-    addColumnCheck(g, "textured.magnified",
-                   "drawTexturedWallColumn stretches the texture column over a wall taller than the texture",
-                   SHAPE_MAGNIFIED, 0, 0, 2, NULL, 10, 3);
-    addColumnCheck(g, "textured.minified",
-                   "drawTexturedWallColumn shrinks the texture column onto a wall shorter than the texture",
-                   SHAPE_MINIFIED, 0, 0, 1, "textured.magnified", 8, 2);
-    addColumnCheck(g, "textured.tall", "drawTexturedWallColumn clips a wall taller than the screen", SHAPE_TALL, 0,
-                   0, 1, NULL, 6, 2);
-    addColumnCheck(g, "textured.columns", "drawTexturedWallColumn shows texture column textureCol, edges included",
-                   SHAPE_MAGNIFIED, 1, 0, 1, NULL, 6, 2);
-    addColumnCheck(g, "textured.illumination",
-                   "drawTexturedWallColumn shades every texel by any illumination (shadeColor)", SHAPE_MAGNIFIED, 0, 1,
-                   1, NULL, 6, 2);
-    addColumnCheck(g, "textured.screen-edges",
-                   "drawTexturedWallColumn stays in its column at the screen's left and right edges", SHAPE_EDGE, 0,
-                   0, 1, NULL, 4, 2);
-}
+#define COLUMN_CHECK(checkId, checkName, variant_, weight_, dependency, cases_, publicCases_)               \
+    {.id = checkId, .name = checkName, .function = FN_TEXTURED_COLUMN, .aspect = ASPECT_TEXTURED_COLUMN,      \
+     .weight = weight_, .dependsOn = dependency, .hint = COLUMN_HINT, .cases = cases_,                        \
+     .publicCases = publicCases_, .variant = variant_, .fill = fillColumnCases}
+#define COLUMN_HINT                                                                                          \
+    "row y of the wall shows shadeColor(texture[r * TEXTURE_SIZE + textureCol], illumination) with "           \
+    "r = (y - wallYStart) * TEXTURE_SIZE / length, rows clipped to 0..WINDOW_HEIGHT-1 (a crash here is almost " \
+    "always a write outside screenBuffer, or a read outside the texture: keep r within 0..TEXTURE_SIZE-1)"
+
+static const CheckSpec CHECKS[] = {
+    COLUMN_CHECK("textured.magnified",
+                 "drawTexturedWallColumn stretches the texture column over a wall taller than the texture",
+                 SHAPE_MAGNIFIED, 2, NULL, 10, 3),
+    COLUMN_CHECK("textured.minified",
+                 "drawTexturedWallColumn shrinks the texture column onto a wall shorter than the texture",
+                 SHAPE_MINIFIED, 1, "textured.magnified", 8, 2),
+    COLUMN_CHECK("textured.tall", "drawTexturedWallColumn clips a wall taller than the screen", SHAPE_TALL, 1, NULL,
+                 6, 2),
+    COLUMN_CHECK("textured.columns", "drawTexturedWallColumn shows texture column textureCol, edges included",
+                 SHAPE_MAGNIFIED | EDGE_COLUMNS, 1, NULL, 6, 2),
+    COLUMN_CHECK("textured.illumination",
+                 "drawTexturedWallColumn shades every texel by any illumination (shadeColor)",
+                 SHAPE_MAGNIFIED | ANY_ILLUMINATION, 1, NULL, 6, 2),
+    COLUMN_CHECK("textured.screen-edges",
+                 "drawTexturedWallColumn stays in its column at the screen's left and right edges", SHAPE_EDGE, 1,
+                 NULL, 4, 2),
+};
+
+const StageChecks TEXTURED_CHECKS = STAGE_CHECKS(CHECKS);

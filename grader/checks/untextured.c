@@ -8,6 +8,10 @@
 
 typedef enum { SHAPE_CENTRED, SHAPE_TALL, SHAPE_SHORT, SHAPE_EDGE } Shape;
 
+/* A check's variant: its shape, and this flag for any illumination rather than renderProjectedScene's two. */
+#define SHAPE_BITS 3
+#define ANY_ILLUMINATION 4
+
 /* A wall of the given shape at a random column (or a screen edge), as renderProjectedScene draws them. */
 static void placeColumn(Random *random, TestCase *test, Shape shape, int i)
 {
@@ -35,14 +39,10 @@ static void placeColumn(Random *random, TestCase *test, Shape shape, int i)
     startColumnCase(test, x, centredTop(length, shift), length);
 }
 
-static void addColumnCheck(Generator *g, const char *id, const char *name, Shape shape, int randomIllumination,
-                           double weight, const char *dependsOn, int cases, int publicCases)
+static void fillColumnCases(Generator *g, Check *check)
 {
-    Check *check = beginCheck(g, id, name, FN_UNTEXTURED_COLUMN, ASPECT_WALL_COLUMN, weight, dependsOn,
-                              "column x becomes shadeColor(abgrColor, illumination) in rows wallYStart to "
-                              "wallYStart + length, clipped to 0..WINDOW_HEIGHT-1, and nothing else changes (a crash "
-                              "here is almost always a write outside screenBuffer)",
-                              cases, publicCases);
+    Shape shape = (Shape)(g->variant & SHAPE_BITS);
+    int randomIllumination = (g->variant & ANY_ILLUMINATION) != 0;
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
         placeColumn(&g->random, test, shape, i);
@@ -55,18 +55,28 @@ static void addColumnCheck(Generator *g, const char *id, const char *name, Shape
     }
 }
 
-void addUntexturedChecks(Generator *g)
-{
-    addColumnCheck(g, "untextured.wall", "drawUntexturedWallColumn paints the wall's rows of column x, shaded",
-                   SHAPE_CENTRED, 0, 2, NULL, 10, 3);
-    addColumnCheck(g, "untextured.tall", "drawUntexturedWallColumn clips a wall taller than the screen",
-                   SHAPE_TALL, 0, 1, NULL, 6, 2);
-    addColumnCheck(g, "untextured.short", "drawUntexturedWallColumn draws short walls, down to under a pixel",
-                   SHAPE_SHORT, 0, 1, "untextured.wall", 8, 2);
-    addColumnCheck(g, "untextured.illumination",
-                   "drawUntexturedWallColumn shades the colour by any illumination (shadeColor)", SHAPE_CENTRED, 1, 1,
-                   NULL, 8, 2);
-    addColumnCheck(g, "untextured.screen-edges",
-                   "drawUntexturedWallColumn stays in its column at the screen's left and right edges", SHAPE_EDGE, 0,
-                   1, NULL, 4, 2);
-}
+#define COLUMN_CHECK(checkId, checkName, variant_, weight_, dependency, cases_, publicCases_)               \
+    {.id = checkId, .name = checkName, .function = FN_UNTEXTURED_COLUMN, .aspect = ASPECT_WALL_COLUMN,        \
+     .weight = weight_, .dependsOn = dependency, .hint = COLUMN_HINT, .cases = cases_,                        \
+     .publicCases = publicCases_, .variant = variant_, .fill = fillColumnCases}
+#define COLUMN_HINT                                                                                          \
+    "column x becomes shadeColor(abgrColor, illumination) in rows wallYStart to wallYStart + length, clipped "  \
+    "to 0..WINDOW_HEIGHT-1, and nothing else changes (a crash here is almost always a write outside "          \
+    "screenBuffer)"
+
+static const CheckSpec CHECKS[] = {
+    COLUMN_CHECK("untextured.wall", "drawUntexturedWallColumn paints the wall's rows of column x, shaded",
+                 SHAPE_CENTRED, 2, NULL, 10, 3),
+    COLUMN_CHECK("untextured.tall", "drawUntexturedWallColumn clips a wall taller than the screen", SHAPE_TALL, 1,
+                 NULL, 6, 2),
+    COLUMN_CHECK("untextured.short", "drawUntexturedWallColumn draws short walls, down to under a pixel",
+                 SHAPE_SHORT, 1, "untextured.wall", 8, 2),
+    COLUMN_CHECK("untextured.illumination",
+                 "drawUntexturedWallColumn shades the colour by any illumination (shadeColor)",
+                 SHAPE_CENTRED | ANY_ILLUMINATION, 1, NULL, 8, 2),
+    COLUMN_CHECK("untextured.screen-edges",
+                 "drawUntexturedWallColumn stays in its column at the screen's left and right edges", SHAPE_EDGE, 1,
+                 NULL, 4, 2),
+};
+
+const StageChecks UNTEXTURED_CHECKS = STAGE_CHECKS(CHECKS);
