@@ -143,7 +143,8 @@ static void fillUndistortedCases(Generator *g, Check *check)
     "the distance to measure is along playerDir: ray.vec . playerDir (its length perpendicular to the viewplane)"
 
 static const CheckSpec CHECKS[] = {
-    {.id = "height.wall.start-distance", .name = "calculateWallColumnHeight is WALL_SIZE * distFromViewplane / rayLength",
+    {.id = "height.wall.start-distance",
+     .name = "calculateWallColumnHeight is WALL_SIZE * distFromViewplane / rayLength",
      .function = FN_WALL_HEIGHT, .aspect = ASPECT_SCALAR, .weight = 1, .hint = HEIGHT_HINT, .cases = 10,
      .publicCases = 3, .variant = START_CAMERA, .fill = fillWallHeightCases},
     {.id = "height.wall.any-distance",

@@ -375,10 +375,8 @@ static void fillMatrixZCases(Generator *g, Check *check)
     }
 }
 
-/* A vector function's main check: x and y on twenty random inputs. */
-#define XY_CHECK(checkId, function_, checkName, fill_)                                                       \
-    {.id = checkId, .name = checkName, .function = function_, .aspect = ASPECT_VECTOR_XY, .weight = 1,       \
-     .cases = 20, .publicCases = 8, .fill = fill_}
+/* What a vector function's main check shares: x and y, on twenty random inputs. */
+#define XY_CHECK .aspect = ASPECT_VECTOR_XY, .weight = 1, .cases = 20, .publicCases = 8
 /* Its z = 1 check, which counts only once x and y are right. */
 #define Z_CHECK(function_, functionName, mainId)                                                             \
     {.id = mainId ".z", .name = functionName " returns z = 1", .function = function_,                        \
@@ -386,14 +384,16 @@ static void fillMatrixZCases(Generator *g, Check *check)
      .publicCases = 3, .fill = fillZCases}
 
 static const CheckSpec CHECKS[] = {
-    XY_CHECK("linalg.subtract", FN_SUBTRACT, "homogeneousVectorSubtract subtracts x and y", fillSubtractCases),
+    {XY_CHECK, .id = "linalg.subtract", .function = FN_SUBTRACT,
+     .name = "homogeneousVectorSubtract subtracts x and y", .fill = fillSubtractCases},
     Z_CHECK(FN_SUBTRACT, "homogeneousVectorSubtract", "linalg.subtract"),
 
-    XY_CHECK("linalg.scale", FN_SCALE, "homogeneousVectorScale multiplies x and y by s", fillScaleCases),
+    {XY_CHECK, .id = "linalg.scale", .function = FN_SCALE, .name = "homogeneousVectorScale multiplies x and y by s",
+     .fill = fillScaleCases},
     Z_CHECK(FN_SCALE, "homogeneousVectorScale", "linalg.scale"),
 
-    XY_CHECK("linalg.normalize", FN_NORMALIZE,
-             "normalizeHomogeneousVector returns the unit vector pointing the same way", fillNormalizeCases),
+    {XY_CHECK, .id = "linalg.normalize", .function = FN_NORMALIZE,
+     .name = "normalizeHomogeneousVector returns the unit vector pointing the same way", .fill = fillNormalizeCases},
     {.id = "linalg.normalize.zero", .name = "normalizeHomogeneousVector leaves the zero vector at (0, 0, 1)",
      .function = FN_NORMALIZE, .aspect = ASPECT_VECTOR, .weight = 0.25, .dependsOn = "linalg.normalize",
      .hint = "divide by MAKE_NONZERO(length), so that the zero vector is not divided by zero",
@@ -407,16 +407,16 @@ static const CheckSpec CHECKS[] = {
      .aspect = ASPECT_SCALAR, .weight = 0.5, .dependsOn = "linalg.dot", .hint = "the dot product must ignore z",
      .cases = 8, .publicCases = 4, .fill = fillDotIgnoresZCases},
 
-    XY_CHECK("linalg.projection", FN_PROJECTION, "homogeneousVectorProjection projects v1 onto v2",
-             fillProjectionCases),
+    {XY_CHECK, .id = "linalg.projection", .function = FN_PROJECTION,
+     .name = "homogeneousVectorProjection projects v1 onto v2", .fill = fillProjectionCases},
     {.id = "linalg.projection.zero", .name = "homogeneousVectorProjection onto the zero vector gives (0, 0, 1)",
      .function = FN_PROJECTION, .aspect = ASPECT_VECTOR, .weight = 0.25, .dependsOn = "linalg.projection",
      .hint = "divide through MAKE_NONZERO(v2 . v2)", .cases = 2, .publicCases = 1, .fill = fillZeroVectorCases},
     Z_CHECK(FN_PROJECTION, "homogeneousVectorProjection", "linalg.projection"),
 
-    XY_CHECK("linalg.reciprocal", FN_RECIPROCAL,
-             "homogeneousReciprocalVectorProjection finds the multiple of v2 whose projection onto v1 is v1",
-             fillReciprocalCases),
+    {XY_CHECK, .id = "linalg.reciprocal", .function = FN_RECIPROCAL,
+     .name = "homogeneousReciprocalVectorProjection finds the multiple of v2 whose projection onto v1 is v1",
+     .fill = fillReciprocalCases},
     {.id = "linalg.reciprocal.perpendicular",
      .name = "homogeneousReciprocalVectorProjection of perpendicular vectors is huge but finite",
      .function = FN_RECIPROCAL, .aspect = ASPECT_VECTOR_XY, .weight = 0.25, .dependsOn = "linalg.reciprocal",

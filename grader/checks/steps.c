@@ -169,9 +169,8 @@ static void fillOnLineCases(Generator *g, Check *check)
     }
 }
 
-#define MAIN_CHECK(checkId, function_, checkName)                                                           \
-    {.id = checkId, .name = checkName, .function = function_, .aspect = ASPECT_VECTOR_XY, .weight = 1,       \
-     .cases = 24, .publicCases = 8, .fill = fillStepCases}
+/* What each function's main check shares: x and y, for slanted rays from random starts. */
+#define MAIN_CHECK .aspect = ASPECT_VECTOR_XY, .weight = 1, .cases = 24, .publicCases = 8, .fill = fillStepCases
 #define PARALLEL_CHECK(mainId, function_, functionName, lines)                                               \
     {.id = mainId ".parallel",                                                                              \
      .name = functionName " gives a huge, finite vector along a ray parallel to the " lines " lines",         \
@@ -185,24 +184,24 @@ static void fillOnLineCases(Generator *g, Check *check)
      .publicCases = 2, .fill = fillOnLineCases}
 
 static const CheckSpec CHECKS[] = {
-    MAIN_CHECK("steps.initial-vertical", FN_INITIAL_VERTICAL,
-               "findInitialVerticalRayStepVector reaches the first vertical grid line along the ray"),
+    {MAIN_CHECK, .id = "steps.initial-vertical", .function = FN_INITIAL_VERTICAL,
+     .name = "findInitialVerticalRayStepVector reaches the first vertical grid line along the ray"},
     PARALLEL_CHECK("steps.initial-vertical", FN_INITIAL_VERTICAL, "findInitialVerticalRayStepVector", "vertical"),
     ON_LINE_CHECK("steps.initial-vertical", FN_INITIAL_VERTICAL, "findInitialVerticalRayStepVector", "vertical"),
 
-    MAIN_CHECK("steps.initial-horizontal", FN_INITIAL_HORIZONTAL,
-               "findInitialHorizontalRayStepVector reaches the first horizontal grid line along the ray"),
+    {MAIN_CHECK, .id = "steps.initial-horizontal", .function = FN_INITIAL_HORIZONTAL,
+     .name = "findInitialHorizontalRayStepVector reaches the first horizontal grid line along the ray"},
     PARALLEL_CHECK("steps.initial-horizontal", FN_INITIAL_HORIZONTAL, "findInitialHorizontalRayStepVector",
                    "horizontal"),
     ON_LINE_CHECK("steps.initial-horizontal", FN_INITIAL_HORIZONTAL, "findInitialHorizontalRayStepVector",
                   "horizontal"),
 
-    MAIN_CHECK("steps.vertical", FN_VERTICAL_STEP,
-               "findVerticalRayStepVector steps from one vertical grid line to the next"),
+    {MAIN_CHECK, .id = "steps.vertical", .function = FN_VERTICAL_STEP,
+     .name = "findVerticalRayStepVector steps from one vertical grid line to the next"},
     PARALLEL_CHECK("steps.vertical", FN_VERTICAL_STEP, "findVerticalRayStepVector", "vertical"),
 
-    MAIN_CHECK("steps.horizontal", FN_HORIZONTAL_STEP,
-               "findHorizontalRayStepVector steps from one horizontal grid line to the next"),
+    {MAIN_CHECK, .id = "steps.horizontal", .function = FN_HORIZONTAL_STEP,
+     .name = "findHorizontalRayStepVector steps from one horizontal grid line to the next"},
     PARALLEL_CHECK("steps.horizontal", FN_HORIZONTAL_STEP, "findHorizontalRayStepVector", "horizontal"),
 };
 

@@ -158,21 +158,22 @@ static void fillCornerCases(Generator *g, Check *check)
     }
 }
 
-#define FACING_CHECK(checkId, checkName, facing)                                                           \
-    {.id = checkId, .name = checkName, .function = FN_TEXTURE_COLUMN, .aspect = ASPECT_SCALAR, .weight = 1,  \
-     .hint = "the column is the hit point's offset along the face it hit (y mod WALL_SIZE for a VERTICAL hit, " \
-             "x for a HORIZONTAL one), scaled to 0..TEXTURE_SIZE-1",                                          \
-     .cases = 8, .publicCases = 2, .variant = facing, .fill = fillFacingCases}
+/* What the four facings' checks share. */
+#define FACING_CHECK                                                                                         \
+    .function = FN_TEXTURE_COLUMN, .aspect = ASPECT_SCALAR, .weight = 1, .cases = 8, .publicCases = 2,        \
+    .hint = "the column is the hit point's offset along the face it hit (y mod WALL_SIZE for a VERTICAL hit, " \
+            "x for a HORIZONTAL one), scaled to 0..TEXTURE_SIZE-1",                                           \
+    .fill = fillFacingCases
 
 static const CheckSpec CHECKS[] = {
-    FACING_CHECK("texcol.facing-east", "getTextureColumnNumberForRay for a wall's west face, seen looking east",
-                 FACING_EAST),
-    FACING_CHECK("texcol.facing-west", "getTextureColumnNumberForRay for a wall's east face, seen looking west",
-                 FACING_WEST),
-    FACING_CHECK("texcol.facing-north", "getTextureColumnNumberForRay for a wall's south face, seen looking north",
-                 FACING_NORTH),
-    FACING_CHECK("texcol.facing-south", "getTextureColumnNumberForRay for a wall's north face, seen looking south",
-                 FACING_SOUTH),
+    {FACING_CHECK, .id = "texcol.facing-east", .variant = FACING_EAST,
+     .name = "getTextureColumnNumberForRay for a wall's west face, seen looking east"},
+    {FACING_CHECK, .id = "texcol.facing-west", .variant = FACING_WEST,
+     .name = "getTextureColumnNumberForRay for a wall's east face, seen looking west"},
+    {FACING_CHECK, .id = "texcol.facing-north", .variant = FACING_NORTH,
+     .name = "getTextureColumnNumberForRay for a wall's south face, seen looking north"},
+    {FACING_CHECK, .id = "texcol.facing-south", .variant = FACING_SOUTH,
+     .name = "getTextureColumnNumberForRay for a wall's north face, seen looking south"},
     {.id = "texcol.views", .name = "getTextureColumnNumberForRay is right for the rays of random views",
      .function = FN_TEXTURE_COLUMN, .aspect = ASPECT_SCALAR, .weight = 1.5,
      .hint = "the column is the hit point's offset along the face, flipped for faces seen looking west or south",

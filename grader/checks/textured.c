@@ -55,32 +55,32 @@ static void fillColumnCases(Generator *g, Check *check)
     }
 }
 
-#define COLUMN_CHECK(checkId, checkName, variant_, weight_, dependency, cases_, publicCases_)               \
-    {.id = checkId, .name = checkName, .function = FN_TEXTURED_COLUMN, .aspect = ASPECT_TEXTURED_COLUMN,      \
-     .weight = weight_, .dependsOn = dependency, .hint = COLUMN_HINT, .cases = cases_,                        \
-     .publicCases = publicCases_, .variant = variant_, .fill = fillColumnCases}
 #define COLUMN_HINT                                                                                          \
     "row y of the wall shows shadeColor(texture[r * TEXTURE_SIZE + textureCol], illumination) with "           \
     "r = (y - wallYStart) * TEXTURE_SIZE / length, rows clipped to 0..WINDOW_HEIGHT-1 (a crash here is almost " \
     "always a write outside screenBuffer, or a read outside the texture: keep r within 0..TEXTURE_SIZE-1)"
+/* What every check of the stage shares. */
+#define COLUMN_CHECK                                                                                         \
+    .function = FN_TEXTURED_COLUMN, .aspect = ASPECT_TEXTURED_COLUMN, .hint = COLUMN_HINT, .fill = fillColumnCases
 
 static const CheckSpec CHECKS[] = {
-    COLUMN_CHECK("textured.magnified",
-                 "drawTexturedWallColumn stretches the texture column over a wall taller than the texture",
-                 SHAPE_MAGNIFIED, 2, NULL, 10, 3),
-    COLUMN_CHECK("textured.minified",
-                 "drawTexturedWallColumn shrinks the texture column onto a wall shorter than the texture",
-                 SHAPE_MINIFIED, 1, "textured.magnified", 8, 2),
-    COLUMN_CHECK("textured.tall", "drawTexturedWallColumn clips a wall taller than the screen", SHAPE_TALL, 1, NULL,
-                 6, 2),
-    COLUMN_CHECK("textured.columns", "drawTexturedWallColumn shows texture column textureCol, edges included",
-                 SHAPE_MAGNIFIED | EDGE_COLUMNS, 1, NULL, 6, 2),
-    COLUMN_CHECK("textured.illumination",
-                 "drawTexturedWallColumn shades every texel by any illumination (shadeColor)",
-                 SHAPE_MAGNIFIED | ANY_ILLUMINATION, 1, NULL, 6, 2),
-    COLUMN_CHECK("textured.screen-edges",
-                 "drawTexturedWallColumn stays in its column at the screen's left and right edges", SHAPE_EDGE, 1,
-                 NULL, 4, 2),
+    {COLUMN_CHECK, .id = "textured.magnified",
+     .name = "drawTexturedWallColumn stretches the texture column over a wall taller than the texture",
+     .variant = SHAPE_MAGNIFIED, .weight = 2, .cases = 10, .publicCases = 3},
+    {COLUMN_CHECK, .id = "textured.minified",
+     .name = "drawTexturedWallColumn shrinks the texture column onto a wall shorter than the texture",
+     .variant = SHAPE_MINIFIED, .weight = 1, .dependsOn = "textured.magnified", .cases = 8, .publicCases = 2},
+    {COLUMN_CHECK, .id = "textured.tall", .name = "drawTexturedWallColumn clips a wall taller than the screen",
+     .variant = SHAPE_TALL, .weight = 1, .cases = 6, .publicCases = 2},
+    {COLUMN_CHECK, .id = "textured.columns",
+     .name = "drawTexturedWallColumn shows texture column textureCol, edges included",
+     .variant = SHAPE_MAGNIFIED | EDGE_COLUMNS, .weight = 1, .cases = 6, .publicCases = 2},
+    {COLUMN_CHECK, .id = "textured.illumination",
+     .name = "drawTexturedWallColumn shades every texel by any illumination (shadeColor)",
+     .variant = SHAPE_MAGNIFIED | ANY_ILLUMINATION, .weight = 1, .cases = 6, .publicCases = 2},
+    {COLUMN_CHECK, .id = "textured.screen-edges",
+     .name = "drawTexturedWallColumn stays in its column at the screen's left and right edges",
+     .variant = SHAPE_EDGE, .weight = 1, .cases = 4, .publicCases = 2},
 };
 
 const StageChecks TEXTURED_CHECKS = STAGE_CHECKS(CHECKS);

@@ -55,28 +55,29 @@ static void fillColumnCases(Generator *g, Check *check)
     }
 }
 
-#define COLUMN_CHECK(checkId, checkName, variant_, weight_, dependency, cases_, publicCases_)               \
-    {.id = checkId, .name = checkName, .function = FN_UNTEXTURED_COLUMN, .aspect = ASPECT_WALL_COLUMN,        \
-     .weight = weight_, .dependsOn = dependency, .hint = COLUMN_HINT, .cases = cases_,                        \
-     .publicCases = publicCases_, .variant = variant_, .fill = fillColumnCases}
 #define COLUMN_HINT                                                                                          \
     "column x becomes shadeColor(abgrColor, illumination) in rows wallYStart to wallYStart + length, clipped "  \
     "to 0..WINDOW_HEIGHT-1, and nothing else changes (a crash here is almost always a write outside "          \
     "screenBuffer)"
+/* What every check of the stage shares. */
+#define COLUMN_CHECK                                                                                         \
+    .function = FN_UNTEXTURED_COLUMN, .aspect = ASPECT_WALL_COLUMN, .hint = COLUMN_HINT, .fill = fillColumnCases
 
 static const CheckSpec CHECKS[] = {
-    COLUMN_CHECK("untextured.wall", "drawUntexturedWallColumn paints the wall's rows of column x, shaded",
-                 SHAPE_CENTRED, 2, NULL, 10, 3),
-    COLUMN_CHECK("untextured.tall", "drawUntexturedWallColumn clips a wall taller than the screen", SHAPE_TALL, 1,
-                 NULL, 6, 2),
-    COLUMN_CHECK("untextured.short", "drawUntexturedWallColumn draws short walls, down to under a pixel",
-                 SHAPE_SHORT, 1, "untextured.wall", 8, 2),
-    COLUMN_CHECK("untextured.illumination",
-                 "drawUntexturedWallColumn shades the colour by any illumination (shadeColor)",
-                 SHAPE_CENTRED | ANY_ILLUMINATION, 1, NULL, 8, 2),
-    COLUMN_CHECK("untextured.screen-edges",
-                 "drawUntexturedWallColumn stays in its column at the screen's left and right edges", SHAPE_EDGE, 1,
-                 NULL, 4, 2),
+    {COLUMN_CHECK, .id = "untextured.wall",
+     .name = "drawUntexturedWallColumn paints the wall's rows of column x, shaded",
+     .variant = SHAPE_CENTRED, .weight = 2, .cases = 10, .publicCases = 3},
+    {COLUMN_CHECK, .id = "untextured.tall", .name = "drawUntexturedWallColumn clips a wall taller than the screen",
+     .variant = SHAPE_TALL, .weight = 1, .cases = 6, .publicCases = 2},
+    {COLUMN_CHECK, .id = "untextured.short",
+     .name = "drawUntexturedWallColumn draws short walls, down to under a pixel",
+     .variant = SHAPE_SHORT, .weight = 1, .dependsOn = "untextured.wall", .cases = 8, .publicCases = 2},
+    {COLUMN_CHECK, .id = "untextured.illumination",
+     .name = "drawUntexturedWallColumn shades the colour by any illumination (shadeColor)",
+     .variant = SHAPE_CENTRED | ANY_ILLUMINATION, .weight = 1, .cases = 8, .publicCases = 2},
+    {COLUMN_CHECK, .id = "untextured.screen-edges",
+     .name = "drawUntexturedWallColumn stays in its column at the screen's left and right edges",
+     .variant = SHAPE_EDGE, .weight = 1, .cases = 4, .publicCases = 2},
 };
 
 const StageChecks UNTEXTURED_CHECKS = STAGE_CHECKS(CHECKS);
