@@ -1,12 +1,9 @@
 /*
  * grade.c - build/grade, the instructor's grader.
  *
- *   grade [--part 1|2|all] [--format F] [--stage ID] [--seed N | --seed-file FILE] [--scheme FILE] [--show-output] DIR
- *   grade --batch DIR --out OUT [--part 1|2|all] [-j N] [--force] [--shard K/N] [--seed N] [--scheme FILE]
- *   grade --merge OUT1 OUT2 ... --out OUT
- *   grade --compare DIR --out OUT [--keys KEYS] [--map FILE]
- *   grade --similarity DIR... --out OUT [--similarity-threshold X]
- *   grade --list-checks | --write-public-vectors FILE | --help
+ * Its options are the table in parseOptions (grade --help lists them), the
+ * rules of how they go together are checkCombination's, and main runs the
+ * command they make.
  */
 #include <errno.h>
 #include <stdio.h>
@@ -20,15 +17,20 @@
 #include "compare/comparison.h"
 #include "checks/generate.h"
 #include "intake/locate.h"
+#include "core/options.h"
 #include "core/paths.h"
+#include "core/stage_options.h"
 #include "reports/reports.h"
 #include "kit/publish.h"
 #include "batch/shard.h"
 #include "similarity/similarity.h"
 
-#define DEFAULT_SEED 373u
+#define DEFAULT_SEED 373
 #define PUBLIC_SEED 2015u
+#define TEXT_OF(number) #number
+#define NUMBER_TEXT(number) TEXT_OF(number)
 
+/* Which options go together; the options themselves are the table in parseOptions. */
 #define USAGE "usage: grade [--part 1|2|all] [--format text|json|gradescope|prairielearn] [--stage ID]\n" \
               "             [--seed N] [--scheme FILE] [--show-output] DIR\n" \
               "       grade --batch DIR --out OUT [--part 1|2|all] [-j N] [--force] [--shard K/N] [--seed N]\n" \
@@ -38,73 +40,28 @@
               "       grade --similarity DIR... --out OUT [--similarity-threshold X]\n" \
               "       grade --list-checks [--part 1|2|all] | --help\n"
 
-static const char HELP[] =
-    "grade - marks ray caster submissions, stage by stage.\n\n" USAGE
-    "\n"
-    "DIR holds a student's linalg.c, player.c, raycaster.c and renderer.c (any of them;\n"
-    "a missing file counts as the unedited skeleton's), at its top, in a folder inside it, or in\n"
-    "an archive in it; DIR may be an archive (.zip, .tar.gz, .tgz, .tar) itself. Each\n"
-    "file is compiled on its own in a sandbox; each stage is checked against the\n"
-    "reference's versions of everything else, in a time budget of its own, so a bug\n"
-    "costs marks in its own stage only. Hidden cases are made from the seed: the same\n"
-    "submission and seed always give the same marks.\n"
-    "\n"
-    "Options:\n"
-    "  --part P         which part to grade: 1 (the default: linalg setup rotation rayinit\n"
-    "                   steps raycast), 2 (renderer.c: height untextured textured texcol)\n"
-    "                   or all (both, Part 1's stages first); --batch, --compare, --stage,\n"
-    "                   --scheme and --list-checks follow it\n"
-    "  --format F       text (default: a report to act on), json (one object, as the\n"
-    "                   kit's SPEC says), gradescope or prairielearn (their results.json,\n"
-    "                   which students read: hidden cases' inputs and answers left out)\n"
-    "  --stage ID       check one stage only (of the part; a Part 2 stage alone implies --part 2)\n"
-    "  --seed N         the seed of the hidden cases (default 373); use your own\n"
-    "  --seed-file FILE the seed, from a file of its own (spaces, CRLF, a BOM are fine)\n"
-    "  --scheme FILE    stage marks and check weights (see --list-checks; the default\n"
-    "                   is linalg 2, setup 1, rotation 1, rayinit 2, steps 2, raycast 2 for\n"
-    "                   Part 1, and height 3, untextured 2, textured 3, texcol 2 for Part 2)\n"
-    "  --reveal-hidden  let the platforms' formats show the hidden cases to students too\n"
-    "  --public-cases   grade on the student kit's public cases instead of hidden ones\n"
-    "  --show-output    show (escaped) what the student's code printed\n"
-    "  --report-dir OUT write report.txt, result.json (this JSON), results.json (Gradescope's)\n"
-    "                   and marks.txt into OUT instead of printing (what a batch does)\n"
-    "  --batch DIR      grade every submission in DIR (a folder, or a .zip or .tar.gz of a\n"
-    "                   class as Moodle, Gradescope or Canvas export it) into --out OUT:\n"
-    "                   marks.csv (with the student ids), summary.txt, and per submission\n"
-    "                   report.txt, result.json, results.json; a rerun skips what is\n"
-    "                   graded and unchanged (--force regrades); and index.html, a page\n"
-    "                   of the class (marks, pass rates, failing checks and their hints,\n"
-    "                   a link to each report)\n"
-    "  --frames         with --batch: each student's frame beside the reference's on\n"
-    "                   index.html (the PNGs of --compare, in OUT/SUBMISSION/frames/)\n"
-    "  --similarity     with --batch: also compare the submissions with each other;\n"
-    "                   alone, --similarity DIR... --out OUT compares the submissions in\n"
-    "                   the DIRs (a DIR with a student file at its top is one submission,\n"
-    "                   any other DIR a class whose every folder is one). Writes\n"
-    "                   OUT/similarity.csv (every pair scoring " SIMILARITY_FLOOR_TEXT " or more) and\n"
-    "                   OUT/similarity.html (the pairs from the threshold up, their\n"
-    "                   matching functions side by side). Only what the students wrote\n"
-    "                   counts: the skeleton, the reference and the provided code are\n"
-    "                   taken out first\n"
-    "  --similarity-threshold X\n"
-    "                   the score from 0 to 1 from which similarity.html shows a pair\n"
-    "                   (default " SIMILARITY_THRESHOLD_TEXT ")\n"
-    "  -j N             submissions graded at once in a batch (default: the cores)\n"
-    "  --shard K/N      grade only the K-th of N slices of the batch (by name)\n"
-    "  --merge OUT...   join the shards' output folders into --out OUT's marks.csv and\n"
-    "                   summary.txt, as one batch would have written them\n"
-    "  --compare DIR    render the student's build and the reference with the same key\n"
-    "                   script, write both frames, a diff and rays.csv into --out OUT;\n"
-    "                   --part 1 draws the student's rays with the reference's renderer,\n"
-    "                   2 the reference's rays with the student's, all the student's own\n"
-    "  --list-checks    every check's id, stage and weight, for mark schemes\n"
-    "  --timings        also print where the time went (compile, link, runs, each stage)\n"
-    "                   on stderr\n"
-    "\n"
-    "Exit status: 0 when grading finished (whatever the marks), 2 for a usage error,\n"
-    "1 when the grader itself failed.\n";
+static const Program GRADE_PROGRAM = {
+    .name = "grade",
+    .afterError = "\n" USAGE "Try 'grade --help' for more.\n",
+    .about = "grade - marks ray caster submissions, stage by stage.\n\n" USAGE
+             "\n"
+             "DIR holds a student's linalg.c, player.c, raycaster.c and renderer.c (any of them;\n"
+             "a missing file counts as the unedited skeleton's), at its top, in a folder inside it, or in\n"
+             "an archive in it; DIR may be an archive (.zip, .tar.gz, .tgz, .tar) itself. Each\n"
+             "file is compiled on its own in a sandbox; each stage is checked against the\n"
+             "reference's versions of everything else, in a time budget of its own, so a bug\n"
+             "costs marks in its own stage only. Hidden cases are made from the seed: the same\n"
+             "submission and seed always give the same marks.\n",
+    .closing = "Exit status: 0 when grading finished (whatever the marks), 2 for a usage error,\n"
+               "1 when the grader itself failed.\n",
+};
 
 typedef enum { FORMAT_TEXT, FORMAT_JSON, FORMAT_GRADESCOPE, FORMAT_PRAIRIELEARN } Format;
+
+/* --shard K/N: slice index of count, 0 of 0 for the whole class. */
+typedef struct {
+    int index, count;
+} Slice;
 
 typedef struct {
     Format format;
@@ -116,7 +73,7 @@ typedef struct {
     const char *batchDir, *compareDir, *outDir, *keys, *mapPath, *vectorsPath, *dir, *reportDir, *fixturesPath;
     const char *seedFile;
     int seedGiven, revealHidden, publicCases;
-    int shardIndex, shardCount;
+    Slice shard;
     int merging, mergeCount;
     const char **mergeDirs;
     int jobs, force, listChecks, timings;
@@ -125,12 +82,6 @@ typedef struct {
     const char **dirs;     /* every DIR given: --similarity takes several */
     int dirCount;
 } Options;
-
-static int usage(const char *message, const char *detail)
-{
-    fprintf(stderr, "grade: %s%s\n%sTry 'grade --help' for more.\n", message, detail ? detail : "", USAGE);
-    return 2;
-}
 
 static int parseWhole(const char *text, unsigned long long *value)
 {
@@ -142,15 +93,44 @@ static int parseWhole(const char *text, unsigned long long *value)
     return *end || errno ? -1 : 0;
 }
 
-static int parseFormat(const char *name, Format *format)
+/* The parse functions of grade's checked options (OptionParser, options.h). */
+
+static int parseFormat(const char *value, void *format, char *takes, size_t takesSize)
 {
     static const char *const names[] = {"text", "json", "gradescope", "prairielearn"};
     for (int i = 0; i < 4; i++)
-        if (strcmp(name, names[i]) == 0) {
-            *format = (Format)i;
+        if (strcmp(value, names[i]) == 0) {
+            *(Format *)format = (Format)i;
             return 0;
         }
-    return -1;
+    return refuseValue(takes, takesSize, "text, json, gradescope or prairielearn");
+}
+
+static int parseSeed(const char *value, void *seed, char *takes, size_t takesSize)
+{
+    return parseWhole(value, seed) == 0 ? 0 : refuseValue(takes, takesSize, "a whole number");
+}
+
+static int parseSlice(const char *value, void *slice, char *takes, size_t takesSize)
+{
+    Slice *chosen = slice;
+    return parseShard(value, &chosen->index, &chosen->count) == 0
+               ? 0
+               : refuseValue(takes, takesSize, "K/N, slice K of N (1 <= K <= N)");
+}
+
+static int parseJobs(const char *value, void *jobs, char *takes, size_t takesSize)
+{
+    unsigned long long number;
+    if (parseWhole(value, &number) != 0 || number < 1 || number > 64)
+        return refuseValue(takes, takesSize, "a number of jobs from 1 to 64");
+    *(int *)jobs = (int)number;
+    return 0;
+}
+
+static int parseThreshold(const char *value, void *threshold, char *takes, size_t takesSize)
+{
+    return parseSimilarityThreshold(value, threshold) == 0 ? 0 : refuseValue(takes, takesSize, "a score from 0 to 1");
 }
 
 /*
@@ -180,184 +160,37 @@ static int readSeedFile(const char *path, unsigned long long *seed)
     return failed ? -1 : 0;
 }
 
-/* Returns 0 to go on, 1 after --help, or 2 after a usage error. */
-static int parseOptions(int argc, char **argv, Options *options)
+/* An argument that is no option: a shard's folder after --merge, else a DIR. */
+static void takeFolder(const char *argument, void *context)
 {
-    static const char *noDirs[1];
-    memset(options, 0, sizeof *options);
-    options->mergeDirs = argc > 1 ? calloc((size_t)argc, sizeof *options->mergeDirs) : noDirs;
-    options->stage = -1;
-    options->parts = PART_1;
-    options->seed = DEFAULT_SEED;
-    options->similarityThreshold = SIMILARITY_THRESHOLD;
-    options->dirs = calloc((size_t)argc + 1, sizeof *options->dirs);
-    if (!options->dirs) {
-        fputs("grade: out of memory\n", stderr);
-        return 2;
+    Options *options = context;
+    if (options->merging) {
+        options->mergeDirs[options->mergeCount++] = argument;
+        return;
     }
-    for (int i = 1; i < argc; i++) {
-        const char *arg = argv[i];
-        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-            fputs(HELP, stdout);
-            return 1;
-        }
-        if (strcmp(arg, "--show-output") == 0) {
-            options->showOutput = 1;
-            continue;
-        }
-        if (strcmp(arg, "--force") == 0) {
-            options->force = 1;
-            continue;
-        }
-        if (strcmp(arg, "--timings") == 0) {
-            options->timings = 1;
-            continue;
-        }
-        if (strcmp(arg, "--list-checks") == 0) {
-            options->listChecks = 1;
-            continue;
-        }
-        if (strcmp(arg, "--reveal-hidden") == 0) {
-            options->revealHidden = 1;
-            continue;
-        }
-        if (strcmp(arg, "--public-cases") == 0) {
-            options->publicCases = 1;
-            continue;
-        }
-        if (strcmp(arg, "--merge") == 0) {
-            options->merging = 1;
-            continue;
-        }
-        if (arg[0] != '-' && options->merging) {
-            options->mergeDirs[options->mergeCount++] = arg;
-            continue;
-        }
-        if (strcmp(arg, "--frames") == 0 || strcmp(arg, "--similarity") == 0) {
-            *(arg[2] == 'f' ? &options->frames : &options->similarity) = 1;
-            continue;
-        }
-        if (arg[0] != '-') {
-            if (!options->dir)
-                options->dir = arg;
-            options->dirs[options->dirCount++] = arg;
-            continue;
-        }
-        static const char *const valued[] = {"--format", "--stage", "--part", "--seed", "--scheme", "--batch", "--out", "-j",
-                                             "--compare", "--keys", "--map", "--write-public-vectors",
-                                             "--report-dir", "--write-compare-fixtures", "--seed-file", "--shard",
-                                             "--similarity-threshold"};
-        int known = 0;
-        for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
-            known |= strcmp(arg, valued[k]) == 0;
-        if (!known)
-            return usage("unknown option ", arg);
-        if (i + 1 >= argc)
-            return usage(arg, " needs a value");
-        const char *value = argv[++i];
-        unsigned long long number;
-        if (strcmp(arg, "--format") == 0) {
-            if (parseFormat(value, &options->format) != 0)
-                return usage("--format takes text, json, gradescope or prairielearn, not ", value);
-        } else if (strcmp(arg, "--stage") == 0) {
-            if ((options->stage = findStage(value)) < 0) {
-                char ids[200];
-                stageIdsOfParts(PARTS_ALL, ids, sizeof ids);
-                fprintf(stderr, "grade: --stage takes one of %s, not %s\n%sTry 'grade --help' for more.\n", ids, value,
-                        USAGE);
-                return 2;
-            }
-        } else if (strcmp(arg, "--part") == 0) {
-            if ((options->parts = parsePart(value)) < 0)
-                return usage("--part takes 1, 2 or all, not ", value);
-            options->partGiven = 1;
-        } else if (strcmp(arg, "--seed") == 0) {
-            if (parseWhole(value, &options->seed) != 0)
-                return usage("--seed takes a whole number, not ", value);
-            options->seedGiven++;
-        } else if (strcmp(arg, "--shard") == 0) {
-            if (parseShard(value, &options->shardIndex, &options->shardCount) != 0)
-                return usage("--shard takes K/N, slice K of N (1 <= K <= N), not ", value);
-        } else if (strcmp(arg, "--seed-file") == 0) {
-            options->seedFile = value;
-            options->seedGiven++;
-        } else if (strcmp(arg, "-j") == 0) {
-            if (parseWhole(value, &number) != 0 || number < 1 || number > 64)
-                return usage("-j takes a number of jobs from 1 to 64, not ", value);
-            options->jobs = (int)number;
-        } else if (strcmp(arg, "--scheme") == 0) {
-            options->schemePath = value;
-        } else if (strcmp(arg, "--batch") == 0) {
-            options->batchDir = value;
-        } else if (strcmp(arg, "--out") == 0) {
-            options->outDir = value;
-        } else if (strcmp(arg, "--compare") == 0) {
-            options->compareDir = value;
-        } else if (strcmp(arg, "--keys") == 0) {
-            options->keys = value;
-        } else if (strcmp(arg, "--map") == 0) {
-            options->mapPath = value;
-        } else if (strcmp(arg, "--report-dir") == 0) {
-            options->reportDir = value;
-        } else if (strcmp(arg, "--write-compare-fixtures") == 0) {
-            options->fixturesPath = value;
-        } else if (strcmp(arg, "--similarity-threshold") == 0) {
-            if (parseSimilarityThreshold(value, &options->similarityThreshold) != 0)
-                return usage("--similarity-threshold takes a score from 0 to 1, not ", value);
-            options->thresholdGiven = 1;
-        } else {
-            options->vectorsPath = value;
-        }
-    }
-    /* --similarity without --batch compares the DIRs instead of grading one. */
-    int comparing = options->similarity && !options->batchDir;
-    if (comparing && !options->dir)
-        return usage("--similarity needs the folders to compare (DIR...) or --batch DIR", NULL);
-    if (!comparing && options->dirCount > 1)
-        return usage("one submission folder at a time; extra argument ", options->dirs[1]);
-    int modes = !!options->batchDir + !!options->compareDir + !!options->dir + options->listChecks +
-                !!options->vectorsPath + !!options->fixturesPath + options->merging;
-    if (modes == 0)
-        return usage("which submission? give a folder (DIR), --batch DIR or --compare DIR", NULL);
-    if (modes > 1)
-        return usage("give one of DIR, --batch, --merge, --compare, --similarity, --list-checks", NULL);
-    if ((options->batchDir || options->compareDir || options->merging || comparing) && !options->outDir)
-        return usage(options->batchDir  ? "--batch"
-                     : options->merging ? "--merge"
-                     : comparing        ? "--similarity"
-                                        : "--compare",
-                     " needs --out OUT");
-    if (options->merging && options->mergeCount == 0)
-        return usage("--merge needs the shards' output folders: --merge OUT1 OUT2 ... --out OUT", NULL);
-    if (options->shardCount && !options->batchDir)
-        return usage("--shard goes with --batch", NULL);
-    if (options->reportDir && (!options->dir || comparing))
-        return usage("--report-dir goes with a single submission DIR", NULL);
-    if (options->outDir && !options->batchDir && !options->compareDir && !options->merging && !comparing)
-        return usage("--out goes with --batch, --merge, --compare or --similarity", NULL);
-    if (options->frames && !options->batchDir)
-        return usage("--frames goes with --batch", NULL);
-    if (options->thresholdGiven && !options->similarity)
-        return usage("--similarity-threshold goes with --similarity", NULL);
-    if (comparing)
-        return 0; /* each DIR is checked as it is read */
-    if ((options->keys || options->mapPath) && !options->compareDir)
-        return usage("--keys and --map go with --compare", NULL);
-    if (options->seedGiven > 1)
-        return usage("give the seed once: --seed N or --seed-file FILE", NULL);
-    if (options->publicCases && options->seedGiven)
-        return usage("--public-cases grades on the kit's public cases, which have their own seed: drop --seed", NULL);
-    if (options->revealHidden && !options->batchDir && !options->reportDir && options->format != FORMAT_GRADESCOPE &&
-        options->format != FORMAT_PRAIRIELEARN)
-        return usage("--reveal-hidden changes what students see: it goes with --format gradescope or prairielearn, "
-                     "--report-dir or --batch (text and json always show everything)", NULL);
-    if (options->seedFile && readSeedFile(options->seedFile, &options->seed) != 0)
-        return 2;
-    /* A submission or a class may come as an archive; shards' outputs are folders. */
-    if (options->stage >= 0 && !options->partGiven)
-        options->parts = stagePart(options->stage);
-    if (options->stage >= 0 && !stageInParts(options->stage, options->parts))
-        return usage("--stage names a stage of the other part: ", STAGES[options->stage].id);
+    if (!options->dir)
+        options->dir = argument;
+    options->dirs[options->dirCount++] = argument;
+}
+
+/* A rule between options: when it is broken, the usage error says message and detail. */
+typedef struct {
+    int broken;
+    const char *message, *detail;
+} Rule;
+
+/* Returns 2 after the usage error of the first broken rule, or 0 when none is. */
+static int refuseBrokenRule(const Rule *rules, size_t count)
+{
+    for (size_t i = 0; i < count; i++)
+        if (rules[i].broken)
+            return refuseUsage(&GRADE_PROGRAM, "%s%s", rules[i].message, rules[i].detail ? rules[i].detail : "");
+    return 0;
+}
+
+/* The folders the options name exist (a submission or a class may come as an archive; shards' outputs are folders). Returns 0 or 2. */
+static int checkFolders(const Options *options)
+{
     const char *dir = options->dir ? options->dir : options->batchDir ? options->batchDir : options->compareDir;
     struct stat status;
     int archive = dir && stat(dir, &status) == 0 && S_ISREG(status.st_mode) && isArchiveName(dir);
@@ -375,6 +208,182 @@ static int parseOptions(int argc, char **argv, Options *options)
             return 2;
         }
     return 0;
+}
+
+/*
+ * Checks how the options given go together, once all are read: the rules
+ * below in order, the first broken one being the usage error; then reads
+ * the seed file, settles the part, and checks the folders. Returns 0 or 2.
+ */
+static int checkCombination(Options *options)
+{
+    /* --similarity without --batch compares the DIRs instead of grading one. */
+    int comparing = options->similarity && !options->batchDir;
+    int modes = !!options->batchDir + !!options->compareDir + !!options->dir + options->listChecks +
+                !!options->vectorsPath + !!options->fixturesPath + options->merging;
+    int writing = options->batchDir || options->compareDir || options->merging || comparing;
+    const Rule anyCommand[] = {
+        {comparing && !options->dir, "--similarity needs the folders to compare (DIR...) or --batch DIR", NULL},
+        {!comparing && options->dirCount > 1, "one submission folder at a time; extra argument ", options->dirs[1]},
+        {modes == 0, "which submission? give a folder (DIR), --batch DIR or --compare DIR", NULL},
+        {modes > 1, "give one of DIR, --batch, --merge, --compare, --similarity, --list-checks", NULL},
+        {options->batchDir && !options->outDir, "--batch needs --out OUT", NULL},
+        {options->merging && !options->outDir, "--merge needs --out OUT", NULL},
+        {comparing && !options->outDir, "--similarity needs --out OUT", NULL},
+        {options->compareDir && !options->outDir, "--compare needs --out OUT", NULL},
+        {options->merging && options->mergeCount == 0,
+         "--merge needs the shards' output folders: --merge OUT1 OUT2 ... --out OUT", NULL},
+        {options->shard.count && !options->batchDir, "--shard goes with --batch", NULL},
+        {options->reportDir && (!options->dir || comparing), "--report-dir goes with a single submission DIR", NULL},
+        {options->outDir && !writing, "--out goes with --batch, --merge, --compare or --similarity", NULL},
+        {options->frames && !options->batchDir, "--frames goes with --batch", NULL},
+        {options->thresholdGiven && !options->similarity, "--similarity-threshold goes with --similarity", NULL},
+    };
+    if (refuseBrokenRule(anyCommand, sizeof anyCommand / sizeof anyCommand[0]))
+        return 2;
+    if (comparing)
+        return 0; /* each DIR is checked as it is read */
+    int forStudents = options->format == FORMAT_GRADESCOPE || options->format == FORMAT_PRAIRIELEARN ||
+                      options->batchDir || options->reportDir;
+    const Rule grading[] = {
+        {(options->keys || options->mapPath) && !options->compareDir, "--keys and --map go with --compare", NULL},
+        {options->seedGiven > 1, "give the seed once: --seed N or --seed-file FILE", NULL},
+        {options->publicCases && options->seedGiven,
+         "--public-cases grades on the kit's public cases, which have their own seed: drop --seed", NULL},
+        {options->revealHidden && !forStudents,
+         "--reveal-hidden changes what students see: it goes with --format gradescope or prairielearn, "
+         "--report-dir or --batch (text and json always show everything)", NULL},
+    };
+    if (refuseBrokenRule(grading, sizeof grading / sizeof grading[0]))
+        return 2;
+    if (options->seedFile && readSeedFile(options->seedFile, &options->seed) != 0)
+        return 2;
+    if (options->stage >= 0 && !options->partGiven)
+        options->parts = stagePart(options->stage);
+    if (options->stage >= 0 && !stageInParts(options->stage, options->parts))
+        return refuseUsage(&GRADE_PROGRAM, "--stage names a stage of the other part: %s", STAGES[options->stage].id);
+    return checkFolders(options);
+}
+
+/* Returns 0 to go on, 1 after --help, or 2 after a usage error. */
+static int parseOptions(int argc, char **argv, Options *options)
+{
+    static const char *noDirs[1];
+    memset(options, 0, sizeof *options);
+    options->mergeDirs = argc > 1 ? calloc((size_t)argc, sizeof *options->mergeDirs) : noDirs;
+    options->stage = -1;
+    options->parts = PART_1;
+    options->seed = DEFAULT_SEED;
+    options->similarityThreshold = SIMILARITY_THRESHOLD;
+    options->dirs = calloc((size_t)argc + 1, sizeof *options->dirs);
+    if (!options->dirs) {
+        fputs("grade: out of memory\n", stderr);
+        return 2;
+    }
+    /* Every option of grade, once: reading them, --help and their usage errors all come from here. */
+    const Option table[] = {
+        {OPTION_HEADING, .help = "What is graded:"},
+        {OPTION_PARSED, "--part", .value = "P", .parse = parsePartOption, .field = &options->parts,
+         .given = &options->partGiven,
+         .help = "which part to grade: 1 (the default: linalg setup rotation rayinit\n"
+                 "steps raycast), 2 (renderer.c: height untextured textured texcol)\n"
+                 "or all (both, Part 1's stages first); --batch, --compare, --stage,\n"
+                 "--scheme and --list-checks follow it"},
+        {OPTION_PARSED, "--stage", .value = "ID", .parse = parseStageOption, .field = &options->stage,
+         .help = "check one stage only (of the part; a Part 2 stage alone implies --part 2)"},
+        {OPTION_PARSED, "--seed", .value = "N", .parse = parseSeed, .field = &options->seed,
+         .given = &options->seedGiven,
+         .help = "the seed of the hidden cases (default " NUMBER_TEXT(DEFAULT_SEED) "); use your own"},
+        {OPTION_TEXT, "--seed-file", .value = "FILE", .field = &options->seedFile, .given = &options->seedGiven,
+         .help = "the seed, from a file of its own (spaces, CRLF, a BOM are fine)"},
+        {OPTION_TEXT, "--scheme", .value = "FILE", .field = &options->schemePath,
+         .help = "stage marks and check weights (see --list-checks; the default\n"
+                 "is linalg 2, setup 1, rotation 1, rayinit 2, steps 2, raycast 2 for\n"
+                 "Part 1, and height 3, untextured 2, textured 3, texcol 2 for Part 2)"},
+        {OPTION_FLAG, "--public-cases", .field = &options->publicCases,
+         .help = "grade on the student kit's public cases instead of hidden ones"},
+
+        {OPTION_HEADING, .help = "Reports:"},
+        {OPTION_PARSED, "--format", .value = "F", .parse = parseFormat, .field = &options->format,
+         .help = "text (default: a report to act on), json (one object, as the\n"
+                 "kit's SPEC says), gradescope or prairielearn (their results.json,\n"
+                 "which students read: hidden cases' inputs and answers left out)"},
+        {OPTION_FLAG, "--reveal-hidden", .field = &options->revealHidden,
+         .help = "let the platforms' formats show the hidden cases to students too"},
+        {OPTION_FLAG, "--show-output", .field = &options->showOutput,
+         .help = "show (escaped) what the student's code printed"},
+        {OPTION_TEXT, "--report-dir", .value = "OUT", .field = &options->reportDir,
+         .help = "write report.txt, result.json (this JSON), results.json (Gradescope's)\n"
+                 "and marks.txt into OUT instead of printing (what a batch does)"},
+        {OPTION_FLAG, "--timings", .field = &options->timings,
+         .help = "also print where the time went (compile, link, runs, each stage)\n"
+                 "on stderr"},
+
+        {OPTION_HEADING, .help = "A class:"},
+        {OPTION_TEXT, "--batch", .value = "DIR", .field = &options->batchDir,
+         .help = "grade every submission in DIR (a folder, or a .zip or .tar.gz of a\n"
+                 "class as Moodle, Gradescope or Canvas export it) into --out OUT:\n"
+                 "marks.csv (with the student ids), summary.txt, and per submission\n"
+                 "report.txt, result.json, results.json; a rerun skips what is\n"
+                 "graded and unchanged (--force regrades); and index.html, a page\n"
+                 "of the class (marks, pass rates, failing checks and their hints,\n"
+                 "a link to each report)"},
+        {OPTION_TEXT, "--out", .value = "OUT", .field = &options->outDir,
+         .help = "the folder --batch, --merge, --compare and --similarity write into"},
+        {OPTION_PARSED, "-j", .value = "N", .parse = parseJobs, .field = &options->jobs,
+         .help = "submissions graded at once in a batch (default: the cores)"},
+        {OPTION_FLAG, "--force", .field = &options->force,
+         .help = "with --batch: regrade even the submissions graded and unchanged"},
+        {OPTION_PARSED, "--shard", .value = "K/N", .parse = parseSlice, .field = &options->shard,
+         .help = "grade only the K-th of N slices of the batch (by name)"},
+        {OPTION_FLAG, "--merge", .field = &options->merging,
+         .help = "join the shards' output folders that follow it (OUT1 OUT2 ...)\n"
+                 "into --out OUT's marks.csv and summary.txt, as one batch would\n"
+                 "have written them"},
+        {OPTION_FLAG, "--frames", .field = &options->frames,
+         .help = "with --batch: each student's frame beside the reference's on\n"
+                 "index.html (the PNGs of --compare, in OUT/SUBMISSION/frames/)"},
+
+        {OPTION_HEADING, .help = "Similar submissions:"},
+        {OPTION_FLAG, "--similarity", .field = &options->similarity,
+         .help = "with --batch: also compare the submissions with each other;\n"
+                 "alone, --similarity DIR... --out OUT compares the submissions in\n"
+                 "the DIRs (a DIR with a student file at its top is one submission,\n"
+                 "any other DIR a class whose every folder is one). Writes\n"
+                 "OUT/similarity.csv (every pair scoring " SIMILARITY_FLOOR_TEXT " or more) and\n"
+                 "OUT/similarity.html (the pairs from the threshold up, their\n"
+                 "matching functions side by side). Only what the students wrote\n"
+                 "counts: the skeleton, the reference and the provided code are\n"
+                 "taken out first"},
+        {OPTION_PARSED, "--similarity-threshold", .value = "X", .parse = parseThreshold,
+         .field = &options->similarityThreshold, .given = &options->thresholdGiven,
+         .help = "the score from 0 to 1 from which similarity.html shows a pair\n"
+                 "(default " SIMILARITY_THRESHOLD_TEXT ")"},
+
+        {OPTION_HEADING, .help = "Comparing with the reference:"},
+        {OPTION_TEXT, "--compare", .value = "DIR", .field = &options->compareDir,
+         .help = "render the student's build and the reference with the same key\n"
+                 "script, write both frames, a diff and rays.csv into --out OUT;\n"
+                 "--part 1 draws the student's rays with the reference's renderer,\n"
+                 "2 the reference's rays with the student's, all the student's own"},
+        {OPTION_TEXT, "--keys", .value = "KEYS", .field = &options->keys,
+         .help = "with --compare: the key script both play (the viewer's keys)"},
+        {OPTION_TEXT, "--map", .value = "FILE", .field = &options->mapPath,
+         .help = "with --compare: the map both play on, instead of the default one"},
+
+        {OPTION_HEADING, .help = "Other:"},
+        {OPTION_FLAG, "--list-checks", .field = &options->listChecks,
+         .help = "every check's id, stage and weight, for mark schemes"},
+        {OPTION_HELP, "--help", .alias = "-h", .help = "this help"},
+        {OPTION_TEXT, "--write-public-vectors", .value = "FILE", .field = &options->vectorsPath,
+         .help = "write the student kit's public cases into FILE (for make dist)"},
+        {OPTION_TEXT, "--write-compare-fixtures", .value = "DIR", .field = &options->fixturesPath,
+         .help = "write the reference's runs of make compare's key scripts into DIR\n"
+                 "(for make dist)"},
+    };
+    const CommandLine line = {&GRADE_PROGRAM, table, sizeof table / sizeof table[0], takeFolder, options};
+    int read = readCommandLine(&line, argc, argv);
+    return read != OPTIONS_READ ? read : checkCombination(options);
 }
 
 static void listChecks(const CheckSet *set)
@@ -520,8 +529,8 @@ int main(int argc, char **argv)
     } else if (options.batchDir) {
         BatchOptions batch = {.dir = options.batchDir, .outDir = options.outDir, .jobs = options.jobs,
                               .force = options.force, .seed = options.seed, .schemePath = options.schemePath,
-                              .revealHidden = options.revealHidden, .shardIndex = options.shardIndex,
-                              .shardCount = options.shardCount,
+                              .revealHidden = options.revealHidden, .shardIndex = options.shard.index,
+                              .shardCount = options.shard.count,
                               .insight = {options.frames, options.similarity, options.similarityThreshold, here}};
         status = runBatch(&batch, &set, &grade, error, sizeof error);
     } else if (options.merging) {
