@@ -11,70 +11,59 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include "core/options.h"
 #include "core/paths.h"
+#include "core/stage_options.h"
 #include "reports/reports.h"
 #include "compile/stubs.h"
 #include "kit/vectors.h"
 
 #define USAGE "usage: ./check [--part 1|2|all] [--stage ID] [--format text|json] [--quiet-output] [--help]\n"
 
-static const char HELP[] =
-    "check - the public checks of your ray caster, stage by stage.\n\n" USAGE
-    "\n"
-    "It compiles your linalg.c, player.c, raycaster.c and renderer.c (each on its own, as the\n"
-    "grader does), runs them in a sandbox on the public cases, and tells you for\n"
-    "each check what was given, what was expected, what your code returned, and a\n"
-    "hint where the mistake is a known one. The grader's own cases are different\n"
-    "(hidden, from a seed), so a solution that only fits these cases will not pass.\n"
-    "\n"
-    "  --part P          1 (linalg setup rotation rayinit steps raycast), 2 (renderer.c:\n"
-    "                    height untextured textured texcol) or all; by default Part 1, and\n"
-    "                    Part 2 as well once your renderer.c is no longer the skeleton's\n"
-    "  --stage ID        one stage (of either part)\n"
-    "  --format F        text (default) or json\n"
-    "  --quiet-output    do not show what your code printed while it was checked\n"
-    "\n"
-    "It always exits 0 once it has checked, whatever the marks; 2 for a bad argument.\n";
+static const Program CHECK_PROGRAM = {
+    .name = "check",
+    .afterError = " (./check --help lists the options)\n",
+    .about = "check - the public checks of your ray caster, stage by stage.\n\n" USAGE
+             "\n"
+             "It compiles your linalg.c, player.c, raycaster.c and renderer.c (each on its own, as the\n"
+             "grader does), runs them in a sandbox on the public cases, and tells you for\n"
+             "each check what was given, what was expected, what your code returned, and a\n"
+             "hint where the mistake is a known one. The grader's own cases are different\n"
+             "(hidden, from a seed), so a solution that only fits these cases will not pass.\n",
+    .closing = "It always exits 0 once it has checked, whatever the marks; 2 for a bad argument.\n",
+};
 
-/* One line on stderr for a bad argument, and the exit status of one. */
-static int badArgument(const char *message, const char *detail)
+/* --format F: text or json, into an int that is TRUE for json (OptionParser, options.h). */
+static int parseFormat(const char *value, void *json, char *takes, size_t takesSize)
 {
-    fprintf(stderr, "check: %s%s (./check --help lists the options)\n", message, detail);
-    return 2;
+    if (strcmp(value, "json") != 0 && strcmp(value, "text") != 0)
+        return refuseValue(takes, takesSize, "text or json");
+    *(int *)json = strcmp(value, "json") == 0;
+    return 0;
 }
 
 int main(int argc, char **argv)
 {
-    int stage = -1, json = 0, showOutput = 1, parts = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *arg = argv[i];
-        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-            fputs(HELP, stdout);
-            return 0;
-        }
-        if (strcmp(arg, "--quiet-output") == 0) {
-            showOutput = 0;
-            continue;
-        }
-        if (strcmp(arg, "--stage") != 0 && strcmp(arg, "--format") != 0 && strcmp(arg, "--part") != 0)
-            return badArgument(arg[0] == '-' ? "unknown option " : "unexpected argument ", arg);
-        if (i + 1 >= argc)
-            return badArgument(arg, " needs a value");
-        const char *value = argv[++i];
-        if (strcmp(arg, "--stage") == 0 && (stage = findStage(value)) < 0) {
-            char ids[200], message[300];
-            stageIdsOfParts(PARTS_ALL, ids, sizeof ids);
-            formatText(message, sizeof message, "--stage takes one of %s, not ", ids);
-            return badArgument(message, value);
-        }
-        if (strcmp(arg, "--part") == 0 && (parts = parsePart(value)) < 0)
-            return badArgument("--part takes 1, 2 or all, not ", value);
-        if (strcmp(arg, "--format") == 0) {
-            if (strcmp(value, "json") != 0 && strcmp(value, "text") != 0)
-                return badArgument("--format takes text or json, not ", value);
-            json = strcmp(value, "json") == 0;
-        }
-    }
+    int stage = -1, json = 0, quietOutput = 0, parts = 0;
+    /* Every option of ./check, once: reading them, --help and their errors all come from here. */
+    const Option table[] = {
+        {OPTION_HEADING, .help = "Options:"},
+        {OPTION_PARSED, "--part", .value = "P", .parse = parsePartOption, .field = &parts,
+         .help = "1 (linalg setup rotation rayinit steps raycast), 2 (renderer.c:\n"
+                 "height untextured textured texcol) or all; by default Part 1, and\n"
+                 "Part 2 as well once your renderer.c is no longer the skeleton's"},
+        {OPTION_PARSED, "--stage", .value = "ID", .parse = parseStageOption, .field = &stage,
+         .help = "one stage (of either part)"},
+        {OPTION_PARSED, "--format", .value = "F", .parse = parseFormat, .field = &json,
+         .help = "text (default) or json"},
+        {OPTION_FLAG, "--quiet-output", .field = &quietOutput,
+         .help = "do not show what your code printed while it was checked"},
+        {OPTION_HELP, "--help", .alias = "-h", .help = "this help"},
+    };
+    const CommandLine line = {&CHECK_PROGRAM, table, sizeof table / sizeof table[0], NULL, NULL};
+    int read = readCommandLine(&line, argc, argv);
+    if (read != OPTIONS_READ)
+        return read == OPTIONS_HELP_SHOWN ? 0 : 2;
     char kit[1024], vectors[1200], probe[1200];
     if (programDirectory(argv[0], kit, sizeof kit) != 0) {
         fprintf(stderr, "check: cannot find the kit's folder\n");
@@ -128,7 +117,7 @@ int main(int argc, char **argv)
     }
     result.submission = json ? "." : "your files";
     Text out = {0};
-    TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), showOutput, 1,
+    TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), !quietOutput, 1,
                               "make compare, then open compare/walk-and-turn/diff-scene.png (red columns: rays "
                               "that differ), diff-map.png and rays.csv (every ray beside the reference's)"};
     if (json)

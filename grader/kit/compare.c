@@ -8,6 +8,7 @@
 #include <string.h>
 #include "compile/compile.h"
 #include "compare/diff.h"
+#include "core/options.h"
 #include "core/paths.h"
 #include "compare/stored.h"
 #include "compile/stubs.h"
@@ -15,18 +16,28 @@
 
 static RenderRun studentRun, referenceRun;
 
+static const Program COMPARE_PROGRAM = {
+    .name = "compare",
+    .afterError = " (usage: make compare)\n",
+    .about = "usage: make compare\n"
+             "\n"
+             "Plays the kit's key scripts with your files and with the reference (stored in the kit),\n"
+             "and writes for each into compare/NAME/: both frames of both views, diff pictures\n"
+             "(magenta: pixels that differ; the band over the scene: red columns' rays differ) and\n"
+             "rays.csv, then says which stage's function most likely makes the difference.\n"
+             "The 3D scene is compared once renderer.c is no longer the skeleton's (Part 2 started).\n",
+};
+
 int main(int argc, char **argv)
 {
-    if (argc > 1) {
-        int help = strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0;
-        fprintf(help ? stdout : stderr,
-                "usage: make compare\n\nPlays the kit's key scripts with your files and with the reference (stored in "
-                "the kit),\nand writes for each into compare/NAME/: both frames of both views, diff pictures\n"
-                "(magenta: pixels that differ; the band over the scene: red columns' rays differ) and\nrays.csv, "
-                "then says which stage's function most likely makes the difference.\nThe 3D scene is compared "
-                "once renderer.c is no longer the skeleton's (Part 2 started).\n");
-        return help ? 0 : 2;
-    }
+    const Option table[] = {
+        {OPTION_HEADING, .help = "Options:"},
+        {OPTION_HELP, "--help", .alias = "-h", .help = "this help"},
+    };
+    const CommandLine line = {&COMPARE_PROGRAM, table, sizeof table / sizeof table[0], NULL, NULL};
+    int read = readCommandLine(&line, argc, argv);
+    if (read != OPTIONS_READ)
+        return read == OPTIONS_HELP_SHOWN ? 0 : 2;
     char kit[1024], probe[1200], error[1024];
     if (programDirectory(argv[0], kit, sizeof kit) != 0) {
         fprintf(stderr, "compare: cannot find the kit's folder\n");
