@@ -31,6 +31,104 @@ expect_status 2 $grade README.md
 expect_output "not a folder"
 ok "bad arguments: a usage line (or a one-line reason) and exit 2"
 
+# --- The options table (grader/grade.c's parseOptions) is the one list of grade's options ----------------
+# The table's entries, read from the source: every one must be in --help, and --help must list no other.
+table_names=$(option_names grader/grade.c)
+table_options=$( (printf '%s\n' "$table_names"; option_aliases grader/grade.c) | sort)
+[ "$(printf '%s\n' "$table_options" | wc -l)" -ge 25 ] || fail "found only $(echo $table_options) in grade.c's options table"
+$grade --help >"$work/help.txt" 2>"$work/help.err" || fail "--help failed"
+[ -s "$work/help.err" ] && fail "--help wrote to stderr: $(cat "$work/help.err")"
+# Each option line of --help, as "OPTION VALUE" (VALUE "-" for a flag); "-h, --help" gives both.
+python3 - "$work/help.txt" >"$work/help-options.txt" <<'PY' || fail "cannot read --help's options"
+import re, sys
+for line in open(sys.argv[1]):
+    found = re.match(r"  (?:(-\w), )?(--?[a-z][a-z-]*)(?: ([A-Z][A-Z/.]*))?(?: |$)", line.rstrip("\n"))
+    if found:
+        alias, name, value = found.groups()
+        for option in filter(None, (alias, name)):
+            print(option, value or "-")
+PY
+help_options=$(cut -d' ' -f1 "$work/help-options.txt" | sort)
+[ "$help_options" = "$table_options" ] ||
+    fail "--help lists $(echo $help_options) but the table holds $(echo $table_options)"
+usage_options=$(sed -n '/^usage:/,/^$/p' "$work/help.txt" | grep -o -- '-\{1,2\}[a-z][a-z-]*' | sort -u)
+for option in $usage_options; do
+    printf '%s\n' "$table_options" | grep -qx -- "$option" || fail "the usage lines show $option, which is no option"
+done
+# The instructors' guide documents each (the README shows the commonest, and points to it): -h is --help.
+for option in $table_names; do
+    grep -qE -- "(^|[^a-z-])$option([^a-z-]|$)" handout/instructors.md ||
+        fail "handout/instructors.md does not document $option (grade --help lists it)"
+done
+ok "--help lists each of the $(printf '%s\n' "$table_options" | wc -l) entries of the options table, no other; the usage lines name only them; handout/instructors.md documents each"
+
+# A usage error: exit 2, nothing on stdout, one line saying what is wrong, then the usage and where to look.
+$grade >/dev/null 2>"$work/no-arguments.err"
+tail -n +2 "$work/no-arguments.err" >"$work/usage-tail.txt"
+grep -q "^usage: grade " "$work/usage-tail.txt" || fail "a usage error does not show the usage: $(cat "$work/no-arguments.err")"
+# usage_error LINE ARGS...: grade ARGS is a usage error whose line is LINE (a glob pattern).
+usage_error() {
+    line=$1
+    shift
+    $grade "$@" >"$work/usage.out" 2>"$work/usage.err"
+    status=$?
+    [ "$status" -eq 2 ] || fail "grade $* exited $status, wanted 2"
+    [ -s "$work/usage.out" ] && fail "grade $* wrote to stdout: $(head -n 3 "$work/usage.out")"
+    # shellcheck disable=SC2254
+    case $(head -n 1 "$work/usage.err") in
+    $line) ;;
+    *) fail "grade $*: wanted the line '$line', got: $(head -n 1 "$work/usage.err")" ;;
+    esac
+    tail -n +2 "$work/usage.err" | cmp -s - "$work/usage-tail.txt" ||
+        fail "grade $*: more than one line before the usage: $(cat "$work/usage.err")"
+}
+usage_error "grade: unknown option --frobnicate" --frobnicate "$correct"
+usage_error "grade: unknown option -x" -x "$correct"
+usage_error "grade: unknown option --PART" --PART 1 "$correct"
+# Every option that takes a value, given without one (last).
+grep -v ' -$' "$work/help-options.txt" | while read -r option value; do
+    usage_error "grade: $option needs a value" "$correct" "$option"
+done || exit 1
+# A flag alone is an option grade knows: whatever it says, it is not "unknown".
+grep ' -$' "$work/help-options.txt" | while read -r option value; do
+    $grade "$option" >/dev/null 2>"$work/flag.err"
+    if grep -q "unknown option" "$work/flag.err"; then fail "grade $option: $(head -n 1 "$work/flag.err")"; fi
+done || exit 1
+# A bad value for each option whose value is checked: every OPTION_PARSED entry must have one here.
+bad_values="--format yaml|--stage nosuch|--part 3|--seed -4|--seed 12x|--shard 0/4|--shard 5/4|-j 0|-j 65|-j two|--similarity-threshold 1.5"
+for option in $(checked_options grader/grade.c); do
+    printf '%s\n' "$bad_values" | tr '|' '\n' | grep -q -- "^$option " ||
+        fail "the checked option $option has no bad value in this test"
+done
+printf '%s\n' "$bad_values" | tr '|' '\n' | while read -r option value; do
+    usage_error "grade: $option takes *, not $value" "$option" "$value" "$correct"
+done || exit 1
+usage_error "grade: --format takes text, json, gradescope or prairielearn, not yaml" --format yaml "$correct"
+usage_error "grade: --stage takes one of linalg * texcol, not nosuch" --stage nosuch "$correct"
+usage_error "grade: -j takes a number of jobs from 1 to 64, not 65" -j 65 "$correct"
+ok "unknown options, each valued option without its value, a bad value for each checked option: exit 2, one line, the usage"
+
+# The rules between options: each broken once, with its own line (grade.c's checkCombination).
+mkdir -p "$work/out-folder"
+usage_error "grade: which submission? give a folder (DIR), --batch DIR or --compare DIR" --part 2
+usage_error "grade: one submission folder at a time; extra argument $buggy" "$correct" "$buggy"
+usage_error "grade: --similarity needs the folders to compare (DIR...) or --batch DIR" --similarity --out "$work/x"
+usage_error "grade: give one of DIR, --batch, --merge, --compare, --similarity, --list-checks" --list-checks "$correct"
+usage_error "grade: --compare needs --out OUT" --compare "$correct"
+usage_error "grade: --merge needs --out OUT" --merge "$work/out-folder"
+usage_error "grade: --merge needs the shards' output folders: *" --merge --out "$work/x"
+usage_error "grade: --shard goes with --batch" --shard 1/2 "$correct"
+usage_error "grade: --report-dir goes with a single submission DIR" --report-dir "$work/x" --batch "$samples" --out "$work/x"
+usage_error "grade: --out goes with --batch, --merge, --compare or --similarity" --out "$work/x" "$correct"
+usage_error "grade: --frames goes with --batch" --frames "$correct"
+usage_error "grade: --similarity-threshold goes with --similarity" --similarity-threshold 0.5 "$correct"
+usage_error "grade: --keys and --map go with --compare" --map tests/maps/good-custom.txt "$correct"
+usage_error "grade: give the seed once: --seed N or --seed-file FILE" --seed 5 --seed 6 "$correct"
+usage_error "grade: --public-cases grades on the kit's public cases, *: drop --seed" --public-cases --seed 5 "$correct"
+usage_error "grade: --reveal-hidden changes what students see: *" --reveal-hidden --format json "$correct"
+usage_error "grade: --stage names a stage of the other part: height" --stage height --part 1 "$correct"
+ok "each rule between options, broken: exit 2 and its own line"
+
 # JSON: SPEC's shape exactly, and the marks the sample deserves.
 $grade --format json $correct >"$work/correct.json" || fail "grading the correct sample failed"
 $grade --format json $buggy >"$work/buggy.json" || fail "grading a buggy sample failed"

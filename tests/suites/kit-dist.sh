@@ -83,19 +83,37 @@ ok "the reference's four files get 20/20 in ./check --format json (Part 2 joins 
 
 (cd "$kit" && ./check --stage nosuch >/dev/null 2>&1)
 [ $? -eq 2 ] || fail "./check --stage nosuch did not exit 2"
-(cd "$kit" && ./check --help | grep -q -- "--stage") || fail "./check --help"
+(cd "$kit" && ./check --help >"$work/check-help.txt") || fail "./check --help"
+# --help lists every entry of ./check's options table (grader/kit/check.c), each as an option line.
+check_options=$(option_names grader/kit/check.c)
+[ "$(printf '%s\n' "$check_options" | wc -l)" -ge 5 ] || fail "found only $(echo $check_options) in check.c's options table"
+for option in $check_options $(option_aliases grader/kit/check.c); do
+    grep -qE -- "^  (-[a-z], )?$option([ ,]|$)" "$work/check-help.txt" || fail "./check --help does not list $option"
+done
 # Every bad argument: one line, exit 2, wherever it stands; a flag works as the last argument.
-for args in "--quiet" "--stage" "--format" "--stage linalg --nonsense" "stray" "--format yaml"; do
+bad_values="--stage nosuch|--part 3|--format yaml"
+for option in $(checked_options grader/kit/check.c); do
+    printf '%s\n' "$bad_values" | tr '|' '\n' | grep -q -- "^$option " || fail "./check's $option has no bad value here"
+done
+{
+    printf '%s\n' "--quiet" "--stage" "--format" "--part" "--stage linalg --nonsense" "stray"
+    printf '%s\n' "$bad_values" | tr '|' '\n'
+} | while read -r args; do
     # shellcheck disable=SC2086
     said=$(cd "$kit" && ./check $args 2>&1 >/dev/null)
     status=$?
     [ "$status" -eq 2 ] || fail "./check $args exited $status, wanted 2"
     [ "$(printf '%s\n' "$said" | wc -l)" -eq 1 ] || fail "./check $args said more than one line: $said"
-done
+done || exit 1
+printf '%s\n' "$bad_values" | tr '|' '\n' | while read -r option value; do
+    said=$(cd "$kit" && ./check "$option" "$value" 2>&1 >/dev/null)
+    printf '%s' "$said" | grep -q -- "^check: $option takes .*, not $value (" ||
+        fail "./check $option $value does not say what $option takes: $said"
+done || exit 1
 (cd "$kit" && ./check --quiet 2>&1 | grep -q "unknown option --quiet") || fail "./check --quiet is not called unknown"
 (cd "$kit" && ./check --stage 2>&1 | grep -q "needs a value") || fail "./check --stage does not say it needs a value"
 (cd "$kit" && ./check --stage linalg --quiet-output >/dev/null) || fail "./check --stage linalg --quiet-output failed"
-ok "./check: --help; a bad argument anywhere gets one line and exit 2; flags work last"
+ok "./check: --help lists its options; a bad argument anywhere gets one line and exit 2 (a bad value: what it takes); flags work last"
 
 # --stage on a file whose only bug is in that stage: the stages it calls are run, pass, and take no blame.
 for sample in buggy-rays-mirrored buggy-rotation-transpose buggy-steps-no-wall-size buggy-raycast-longer; do

@@ -40,3 +40,15 @@ assembled_samples() {
     make -s samples >"$samples_log" 2>&1 || fail "make samples failed: $(tail -n 5 "$samples_log")"
     echo build/samples
 }
+
+# The options of a program's table (grader/core/options.h), read from its source FILE: every entry's
+# name, the aliases, or the names of those whose value is checked (OPTION_PARSED).
+option_names() {
+    sed -n 's/^ *{OPTION_[A-Z]*, "\(-[^"]*\)".*/\1/p' "$1"
+}
+option_aliases() {
+    sed -n 's/.*\.alias = "\(-[^"]*\)".*/\1/p' "$1"
+}
+checked_options() {
+    sed -n 's/^ *{OPTION_PARSED, "\(-[^"]*\)".*/\1/p' "$1"
+}
