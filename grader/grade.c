@@ -98,7 +98,7 @@ static int parseWhole(const char *text, unsigned long long *value)
 static int parseFormat(const char *value, void *format, char *takes, size_t takesSize)
 {
     static const char *const names[] = {"text", "json", "gradescope", "prairielearn"};
-    for (int i = 0; i < 4; i++)
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
         if (strcmp(value, names[i]) == 0) {
             *(Format *)format = (Format)i;
             return 0;
@@ -188,7 +188,11 @@ static int refuseBrokenRule(const Rule *rules, size_t count)
     return 0;
 }
 
-/* The folders the options name exist (a submission or a class may come as an archive; shards' outputs are folders). Returns 0 or 2. */
+/*
+ * Checks that the folders the options name exist: a submission or a class
+ * may come as an archive, the shards' outputs are folders. Returns 0, or 2
+ * after saying which is not.
+ */
 static int checkFolders(const Options *options)
 {
     const char *dir = options->dir ? options->dir : options->batchDir ? options->batchDir : options->compareDir;
@@ -221,6 +225,7 @@ static int checkCombination(Options *options)
     int comparing = options->similarity && !options->batchDir;
     int modes = !!options->batchDir + !!options->compareDir + !!options->dir + options->listChecks +
                 !!options->vectorsPath + !!options->fixturesPath + options->merging;
+    /* The commands that write into --out: by the rules that need it, one at most (modes > 1 is refused first). */
     int writing = options->batchDir || options->compareDir || options->merging || comparing;
     const Rule anyCommand[] = {
         {comparing && !options->dir, "--similarity needs the folders to compare (DIR...) or --batch DIR", NULL},
