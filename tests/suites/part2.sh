@@ -73,15 +73,23 @@ assert [s["id"] for s in two["stages"]] == ["height", "untextured", "textured", 
 assert two["max_score"] == 10 and [s["max_score"] for s in two["stages"]] == [3, 2, 3, 2], two["stages"]
 PY
     fail "--part all or --part 2 has the wrong stages or marks"
-python3 - "$work" <<'PY' || fail "a sample's Part 2 differs between --part 2 and --part all"
+python3 - "$work" "$samples" <<'PY' || fail "a sample's Part 2 differs between --part 2 and --part all"
 import json, os, sys
-work = sys.argv[1]
+work, samples = sys.argv[1:]
 for name in os.listdir(os.path.join(work, "class")):
     two, both = (json.load(open(os.path.join(work, "batch-" + p, name, "result.json"))) for p in ("2", "all"))
-    assert two["stages"] == both["stages"][6:], name
+    expect = open(os.path.join(samples, name, "EXPECT")).read().split("\n")
+    if "status timeout" not in expect and "status crashed" not in expect:
+        assert two["stages"] == both["stages"][6:], name
+        continue
+    # A sample that hangs or crashes (and so is restarted) spends the stage's time on the clock: in which
+    # case that time ran out, and so each message, depends on how busy the machine is; the marks do not.
+    def scores(stages):
+        return [(s["id"], s["score"], [(c["name"], c["score"], c["passed"]) for c in s["checks"]]) for s in stages]
+    assert scores(two["stages"]) == scores(both["stages"][6:]), name
 PY
 ok "--part all: Part 1's stages first, then Part 2's, 20 marks; --part 2 alone: height 3, untextured 2, textured 3, texcol 2"
-ok "every sample's Part 2 stages are the same, check for check and message for message, under --part 2 and --part all"
+ok "every sample's Part 2 stages are the same, check for check and message for message (one that hangs or crashes: mark for mark), under --part 2 and --part all"
 
 # --- The batches' marks.csv: SPEC's columns, and each sample's status ---------------------------------
 python3 - "$work" "$samples" <<'PY' || fail "a batch's marks.csv is wrong"
