@@ -1,47 +1,55 @@
 #!/usr/bin/env python3
-"""Assembles the sample submissions from what each one changes in the reference.
+"""Assembles the sample submissions from what each one changes in the reference (or in another sample).
 
 usage: assemble_samples.py SAMPLES_DIR OUT_DIR [--reference DIR]
        assemble_samples.py --self-test
 
 Every folder of SAMPLES_DIR with an EXPECT file is a sample. It keeps only
-what differs from the reference (tests/submissions/README.md says why and
-how); this writes OUT_DIR/NAME/ with its EXPECT and its student files, each
+what differs from the file it starts from, its base file: reference/NAME.c,
+or, when EXPECT says `based-on SAMPLE`, that sample's assembled NAME.c (that
+sample is assembled first; tests/submissions/README.md says why and how).
+This writes OUT_DIR/NAME/ with its EXPECT and its student files, each
 student file (linalg.c, player.c, raycaster.c, renderer.c) made so:
 
   NAME.c          the sample's own file, copied as it is (bytes, or the
                   symbolic link, made to point at the same file);
-  NAME.changes.c  reference/NAME.c with the functions this file holds in
-                  place of the reference's (see CHANGES below);
-  neither         reference/NAME.c, unless EXPECT says `missing NAME.c`;
+  NAME.changes.c  the base file with the functions this file holds in
+                  place of the base file's (see CHANGES below);
+  neither         the base file (none when the base sample has none),
+                  unless EXPECT says `missing NAME.c`;
 
 and then padded as EXPECT's `pad NAME.c BYTES` says. The EXPECT grammar is
 tests/check_expectations.py's.
 
 CHANGES. A NAME.changes.c file is read as C at file scope (comments, strings
 and character literals skipped), item by item:
-  - a function definition that is not static replaces the reference's
+  - a function definition that is not static replaces the base file's
     function of that name, which must exist (a misspelt name fails loudly);
-    a static one replaces the reference's static function of that name, or
-    is added when the reference has none;
+    a static one replaces the function of that name when there is one, and
+    is added when there is none;
   - the comment directly above a function (no blank line between) replaces
-    the reference's comment above it; with none, the reference's stays (the
+    the base file's comment above it; with none, the base file's stays (the
     comment directly above anything added goes with it);
-  - #include lines go after the reference's last #include (unless it has the
-    same line already);
+  - #include lines go after the base file's last #include (unless it has
+    the same line already);
   - anything else (declarations, variables, other preprocessor lines) is
     added, and so are new static functions: each goes just before the
     replaced function that follows it in NAME.changes.c, or at the end of the
     file when none follows;
   - a comment that is not directly above a function (the file's own header)
     is left out.
+Nothing can be taken out or moved: a sample that drops an #include or a
+function of its base file, or puts a declaration above the globals, keeps
+that file whole as NAME.c.
 
 Refused, with FILE:LINE and exit status 1: a sample file that is a
-byte-identical copy of the reference's, a changes file that changes nothing
-or holds a function exactly as the reference has it, a function replaced
-twice, both NAME.c and NAME.changes.c, a file both present and missing, any
-other file whose name ends in .c, and C the scanner cannot follow (an
-unterminated comment, unbalanced braces).
+byte-identical copy of its base file or of the reference's, a changes file
+that changes nothing or holds a function exactly as the base file has it, a
+function replaced twice, both NAME.c and NAME.changes.c, a file both present
+and missing, a changes file for a file the base sample lacks, any other file
+whose name ends in .c, C the scanner cannot follow (an unterminated comment,
+unbalanced braces), and a `based-on` that names no sample, goes round in a
+loop or names a sample that could not be assembled.
 
 OUT_DIR is replaced as a whole (so that a renamed or removed sample leaves
 nothing behind), and only when it is a folder this tool made (it holds the
@@ -301,16 +309,17 @@ def scan(text, where):
 
 # --- Applying a changes file ------------------------------------------------------
 
-def apply_changes(reference, changes, reference_where, changes_where):
-    """Takes the texts of reference/NAME.c and NAME.changes.c; returns the assembled text."""
-    reference_items = scan(reference, reference_where)
+def apply_changes(base, changes, base_where, changes_where):
+    """Takes the texts of the file the sample starts from (reference/NAME.c, or its base sample's NAME.c)
+    and of NAME.changes.c; returns the assembled text."""
+    base_items = scan(base, base_where)
     change_items = scan(changes, changes_where)
     functions = {}
-    for item in reference_items:
+    for item in base_items:
         if item.kind == "definition":
             functions.setdefault(item.name, item)
     includes = []
-    edits = []    # (start, end, text): reference[start:end] becomes text
+    edits = []    # (start, end, text): base[start:end] becomes text
     waiting = []  # the texts of added items not yet placed
     replaced = {}
     for item in change_items:
@@ -328,7 +337,7 @@ def apply_changes(reference, changes, reference_where, changes_where):
         if original is None:
             if not item.is_static:
                 raise SampleError(f"{changes_where}:{item.line}: {item.name} is not a function of "
-                                  f"{reference_where} (a function the reference lacks must be static: "
+                                  f"{base_where} (a function it lacks must be static: "
                                   "is the name misspelt?)")
             waiting.append(with_comment)
             continue
@@ -336,30 +345,31 @@ def apply_changes(reference, changes, reference_where, changes_where):
             raise SampleError(f"{changes_where}:{item.line}: {item.name} is replaced twice (first on line "
                               f"{replaced[item.name]})")
         replaced[item.name] = item.line
-        if body == reference[original.start:original.end]:
-            raise SampleError(f"{changes_where}:{item.line}: {item.name} is exactly the reference's: leave it out")
+        if body == base[original.start:original.end]:
+            raise SampleError(f"{changes_where}:{item.line}: {item.name} is exactly as "
+                              f"{base_where} has it: leave it out")
         if item.comment_start == item.start:
-            with_comment = reference[original.comment_start:original.start] + body
+            with_comment = base[original.comment_start:original.start] + body
         added = "".join(text + "\n\n" for text in waiting)
         waiting = []
         edits.append((original.comment_start, original.end, added + with_comment))
     if waiting:
-        kept = len(reference.rstrip("\n"))
-        edits.append((kept, len(reference), "\n\n" + "\n\n".join(waiting) + "\n"))
-    present = {reference[item.start:item.end] for item in reference_items if item.kind == "directive"}
+        kept = len(base.rstrip("\n"))
+        edits.append((kept, len(base), "\n\n" + "\n\n".join(waiting) + "\n"))
+    present = {base[item.start:item.end] for item in base_items if item.kind == "directive"}
     new_includes = "".join(line + "\n" for line in includes if line not in present)
     if new_includes:
-        reference_includes = [item for item in reference_items
-                              if item.kind == "directive" and is_include(reference[item.start:item.end])]
-        at = reference_includes[-1].end + 1 if reference_includes else 0
+        base_includes = [item for item in base_items
+                         if item.kind == "directive" and is_include(base[item.start:item.end])]
+        at = base_includes[-1].end + 1 if base_includes else 0
         edits.append((at, at, new_includes))
-    assembled = reference
+    assembled = base
     # From the end backwards, so that each edit's offsets still hold; an insertion at
     # the start of a replaced span sorts after it, and so lands before it.
     for start, end, text in sorted(edits, reverse=True):
         assembled = assembled[:start] + text + assembled[end:]
-    if assembled == reference:
-        raise SampleError(f"{changes_where}:1: it changes nothing in {reference_where}")
+    if assembled == base:
+        raise SampleError(f"{changes_where}:1: it changes nothing in {base_where}")
     return assembled
 
 
@@ -381,25 +391,35 @@ def read_text(path):
         raise SampleError(f"{path}:1: not UTF-8 text ({error.reason})") from None
 
 
-def assemble_sample(sample_dir, out_dir, reference_dir):
-    """Writes out_dir (which must not exist) from sample_dir; raises SampleError."""
+def read_expect(sample_dir):
+    """Takes a sample's folder; returns its parsed EXPECT; raises SampleError."""
     expect_path = os.path.join(sample_dir, "EXPECT")
     try:
-        expect = check_expectations.parse_expect(expect_path, read_text(expect_path))
+        return check_expectations.parse_expect(expect_path, read_text(expect_path))
     except check_expectations.ExpectError as error:
         raise SampleError(str(error)) from None
+
+
+def assemble_sample(sample_dir, expect, out_dir, reference_dir, base_dir=None, base_shown=None):
+    """Takes a sample's folder and parsed EXPECT, and base_dir, the assembled folder of the sample it is
+    based on (None: it starts from reference_dir), named base_shown in messages (where it will be once
+    every sample is assembled); writes out_dir (which must not exist); raises SampleError."""
+    expect_path = os.path.join(sample_dir, "EXPECT")
     entries = sorted(os.listdir(sample_dir))
     known = set(STUDENT_FILES) | {name[:-2] + CHANGES_SUFFIX for name in STUDENT_FILES}
     for entry in entries:
         if entry.endswith(".c") and entry not in known:
             raise SampleError(f"{os.path.join(sample_dir, entry)}:1: not a student file "
                               f"({', '.join(STUDENT_FILES)}) nor a changes file (NAME{CHANGES_SUFFIX})")
+    start_dir = base_dir or reference_dir
+    comes_from = f"its base, {os.path.basename(base_dir)}" if base_dir else "the reference"
     os.mkdir(out_dir)
     shutil.copyfile(expect_path, os.path.join(out_dir, "EXPECT"))
     for name in STUDENT_FILES:
         own = os.path.join(sample_dir, name)
         changes = os.path.join(sample_dir, name[:-2] + CHANGES_SUFFIX)
-        reference = os.path.join(reference_dir, name)
+        start = os.path.join(start_dir, name)
+        start_shown = os.path.join(base_shown, name) if base_dir else start
         target = os.path.join(out_dir, name)
         has_own, has_changes = os.path.lexists(own), os.path.lexists(changes)
         if has_own and has_changes:
@@ -415,13 +435,25 @@ def assemble_sample(sample_dir, out_dir, reference_dir):
             continue
         if has_own:
             data = read_bytes(own)
-            if os.path.isfile(reference) and data == read_bytes(reference):
-                raise SampleError(f"{own}:1: a byte-identical copy of {reference}: leave it out "
-                                  "(a student file the sample lacks comes from the reference)")
+            # Never a copy of what it starts from, nor (when that is a base sample) of the reference.
+            reference = os.path.join(reference_dir, name)
+            for copied, shown in dict.fromkeys(((start, start_shown), (reference, reference))):
+                if os.path.isfile(copied) and data == read_bytes(copied):
+                    raise SampleError(f"{own}:1: a byte-identical copy of {shown}: leave it out "
+                                      f"(a student file the sample lacks comes from {comes_from})")
+        elif not os.path.lexists(start):
+            if has_changes:
+                raise SampleError(f"{changes}:1: {comes_from} has no {name} to change (its EXPECT says "
+                                  f"missing {name})")
+            continue  # missing in the base sample, so missing here too
         elif has_changes:
-            data = apply_changes(read_text(reference), read_text(changes), reference, changes).encode("utf-8")
+            data = apply_changes(read_text(start), read_text(changes), start_shown, changes).encode("utf-8")
+        elif os.path.islink(start):
+            # The base's link points from a sibling folder, so the same link text points at the same file here.
+            os.symlink(os.readlink(start), target)
+            continue
         else:
-            data = read_bytes(reference)
+            data = read_bytes(start)
         if name in expect["pad"]:
             lines = max(0, -(-(expect["pad"][name] - len(data)) // len(PADDING_LINE)))
             data += (PADDING_LINE * lines).encode("ascii")
@@ -432,6 +464,47 @@ def assemble_sample(sample_dir, out_dir, reference_dir):
 def samples_in(samples_dir):
     return sorted(entry for entry in os.listdir(samples_dir)
                   if os.path.isfile(os.path.join(samples_dir, entry, "EXPECT")))
+
+
+def assemble_into(samples_dir, names, fresh, out_dir, reference_dir):
+    """Assembles every sample of names into the folder fresh (which becomes out_dir), each sample's base
+    (based-on) before it; returns the list of problems (empty on success)."""
+    problems = []
+    assembled = {}  # name: whether it was assembled
+
+    def assemble_after_base(name, chain):
+        """Takes a sample's name and the samples based on it that wait for it (chain, name last); returns
+        whether it was assembled."""
+        if name in assembled:
+            return assembled[name]
+        sample_dir = os.path.join(samples_dir, name)
+        try:
+            expect = read_expect(sample_dir)
+            base_dir = base_shown = None
+            if expect["based_on"] is not None:
+                base, line = expect["based_on"]
+                where = f"{os.path.join(sample_dir, 'EXPECT')}:{line}"
+                if base not in names:
+                    raise SampleError(f"{where}: based-on {base}: no such sample in {samples_dir}")
+                if base in chain:
+                    loop = " -> ".join(chain[chain.index(base):] + [base])
+                    raise SampleError(f"{where}: based-on goes round in a loop: {loop}")
+                if not assemble_after_base(base, chain + [base]):
+                    raise SampleError(f"{where}: based-on {base}, which could not be assembled")
+                base_dir, base_shown = os.path.join(fresh, base), os.path.join(out_dir, base)
+            assemble_sample(sample_dir, expect, os.path.join(fresh, name), reference_dir, base_dir, base_shown)
+            assembled[name] = True
+        except SampleError as error:
+            problems.append(str(error))
+            assembled[name] = False
+        except OSError as error:
+            problems.append(f"{sample_dir}: {error}")
+            assembled[name] = False
+        return assembled[name]
+
+    for name in names:
+        assemble_after_base(name, [name])
+    return problems
 
 
 def assemble_all(samples_dir, out_dir, reference_dir):
@@ -445,15 +518,8 @@ def assemble_all(samples_dir, out_dir, reference_dir):
     parent = os.path.dirname(os.path.abspath(out_dir))
     os.makedirs(parent, exist_ok=True)
     fresh = tempfile.mkdtemp(prefix=os.path.basename(out_dir) + ".partial-", dir=parent)
-    problems = []
     try:
-        for name in names:
-            try:
-                assemble_sample(os.path.join(samples_dir, name), os.path.join(fresh, name), reference_dir)
-            except SampleError as error:
-                problems.append(str(error))
-            except OSError as error:
-                problems.append(f"{os.path.join(samples_dir, name)}: {error}")
+        problems = assemble_into(samples_dir, names, fresh, out_dir, reference_dir)
         if problems:
             return problems
         with open(os.path.join(fresh, MARKER), "w", encoding="utf-8") as handle:
@@ -530,7 +596,7 @@ def self_test():
         ("a misspelt function fails loudly", "int frist(int x)\n{\n    return x;\n}\n", [], [],
          "frist is not a function of"),
         ("a function exactly as the reference's is refused",
-         "static int helper(int x)\n{\n    return x * 2;\n}\n", [], [], "exactly the reference's"),
+         "static int helper(int x)\n{\n    return x * 2;\n}\n", [], [], "is exactly as r.c has it"),
         ("a function replaced twice", "int first(int x)\n{\n    return 1;\n}\nint first(int x)\n{\n    return 2;\n}\n",
          [], [], "replaced twice"),
         ("a changes file that changes nothing", "/* only a comment */\n", [], [], "changes nothing"),
@@ -604,6 +670,59 @@ def self_test():
         problems = assemble_all(samples, out, reference_dir)
         checks.append(("a renamed sample replaces the old folder",
                        not problems and sorted(os.listdir(out)) == [MARKER, "good", "renamed"], problems))
+        # based-on: a sample named before its base starts from the base's assembled files.
+        sample("z-base", {"player.changes.c": "int first(int x)\n{\n    return 5;\n}\n", "linalg.c": "int own;\n"},
+               "missing renderer.c\n")
+        sample("a-derived", {"player.changes.c": "const char *second(void)\n{\n    return \"derived\";\n}\n"},
+               "based-on z-base\nmissing raycaster.c\n")
+        problems = assemble_all(samples, out, reference_dir)
+        checks.append(("a sample based on another assembles", not problems, problems))
+        if not problems:
+            derived = os.path.join(out, "a-derived")
+            made = sorted(os.listdir(derived))
+            checks.append(("its files: the base's, less its own missing and the base's missing",
+                           made == ["EXPECT", "linalg.c", "player.c"], made))
+            checks.append(("a file it lacks is the base's", read_text(os.path.join(derived, "linalg.c")) == "int own;\n",
+                           ""))
+            player = read_text(os.path.join(derived, "player.c"))
+            checks.append(("its changes apply to the base's file",
+                           "return 5;" in player and "return \"derived\";" in player and "a brace" not in player, player))
+
+        def refused(name, text):
+            """Takes a sample's name and part of a problem; returns whether the run refuses that sample so."""
+            where = os.path.join(samples, name) + os.sep
+            return any(p.startswith(where) and text in p for p in problems)
+
+        refusals = [
+            ("a copy of the base's file", "copy-of-base", {"linalg.c": "int own;\n"}, "based-on z-base\n",
+             f"linalg.c:1: a byte-identical copy of {os.path.join(out, 'z-base', 'linalg.c')}: leave it out"),
+            ("a function exactly as the base has it", "same-as-base",
+             {"player.changes.c": "int first(int x)\n{\n    return 5;\n}\n"}, "based-on z-base\n",
+             "player.changes.c:1: first is exactly as"),
+            ("changes to a file the base lacks", "changes-missing",
+             {"renderer.changes.c": "int first(int x)\n{\n    return 6;\n}\n"}, "based-on z-base\n",
+             "renderer.changes.c:1: its base, z-base has no renderer.c to change"),
+            ("an unknown base", "unknown-base", {}, "based-on nowhere\n",
+             "EXPECT:8: based-on nowhere: no such sample"),
+            ("a sample based on itself", "self-loop", {}, "based-on self-loop\n",
+             "EXPECT:8: based-on goes round in a loop: self-loop -> self-loop"),
+            # The first of a loop (by name) waits for the second, which finds the loop.
+            ("a loop of two", "loop-two", {}, "based-on loop-one\n",
+             "EXPECT:8: based-on goes round in a loop: loop-one -> loop-two -> loop-one"),
+            ("the loop's other sample", "loop-one", {}, "based-on loop-two\n",
+             "EXPECT:8: based-on loop-two, which could not be assembled"),
+            ("a base that could not be assembled", "on-broken", {}, "based-on broken\n",
+             "EXPECT:8: based-on broken, which could not be assembled"),
+        ]
+        sample("broken", {"linalg.changes.c": "int frist(void)\n{\n    return 0;\n}\n"})
+        for _, name, files, extra, _ in refusals:
+            sample(name, files, extra)
+        problems = assemble_all(samples, out, reference_dir)
+        checks.append(("the broken base is refused", refused("broken", "frist is not a function"), problems))
+        for what, name, _, _, text in refusals:
+            checks.append((f"{what} is refused", refused(name, text), problems))
+        for name in ["broken", "z-base", "a-derived"] + [refusal[1] for refusal in refusals]:
+            shutil.rmtree(os.path.join(samples, name))
         foreign = os.path.join(scratch, "foreign")
         os.mkdir(foreign)
         problems = assemble_all(samples, foreign, reference_dir)

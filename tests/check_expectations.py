@@ -122,10 +122,15 @@ def parse_mark(word, where):
     raise ExpectError(f"{where}: '{word}' is not a mark: full, lost, zero or score=N")
 
 
+def is_sample_name(word):
+    """A folder's name beside the sample's own: no path, not . or .."""
+    return "/" not in word and word not in (".", "..")
+
+
 def parse_expect(path, text):
     """Parses an EXPECT file's text; returns a dict; raises ExpectError."""
     expect = {"marks": {}, "fails": [], "hints": [], "status": None, "described": False, "missing": [],
-              "pad": {}, "part": None}
+              "pad": {}, "part": None, "based_on": None}
     for number, line in enumerate(text.splitlines(), 1):
         where = f"{path}:{number}"
         if line.lstrip().startswith("#") and line.strip() != "#":
@@ -183,8 +188,15 @@ def parse_expect(path, text):
             if expect["part"] is not None:
                 raise ExpectError(f"{where}: 'part' is given twice")
             expect["part"] = args[0][1]
+        elif keyword == "based-on":
+            if len(args) != 1 or args[0][0] or not is_sample_name(args[0][1]):
+                raise ExpectError(f"{where}: usage: based-on SAMPLE (the name of another sample's folder)")
+            if expect["based_on"] is not None:
+                raise ExpectError(f"{where}: 'based-on' is given twice")
+            expect["based_on"] = (args[0][1], number)
         else:
-            raise ExpectError(f"{where}: unknown keyword '{keyword}' (part, stage ids, fails, hint, status, missing, pad)")
+            raise ExpectError(f"{where}: unknown keyword '{keyword}' "
+                              "(part, stage ids, fails, hint, status, missing, pad, based-on)")
     expect["part"] = expect["part"] or "1"
     stages = PART_STAGES[expect["part"]]
     for stage, (_, number) in expect["marks"].items():
@@ -421,6 +433,12 @@ def self_test():
          ":9: 'linalg.c' is padded twice"),
         ("pad a missing file", make_result(), ALL_FULL + "missing linalg.c\npad linalg.c 10\n", 2,
          "linalg.c is both missing and padded"),
+        ("based-on is read and not compared", make_result(), ALL_FULL + "based-on correct-2015-kit\n", 0, "ok "),
+        ("based-on without a sample", make_result(), ALL_FULL + "based-on\n", 2, ":8: usage: based-on SAMPLE"),
+        ("based-on two samples", make_result(), ALL_FULL + "based-on a b\n", 2, ":8: usage: based-on SAMPLE"),
+        ("based-on a path", make_result(), ALL_FULL + "based-on ../reference\n", 2, ":8: usage: based-on SAMPLE"),
+        ("based-on the parent folder", make_result(), ALL_FULL + "based-on ..\n", 2, ":8: usage: based-on SAMPLE"),
+        ("based-on twice", make_result(), ALL_FULL + "based-on a\nbased-on b\n", 2, ":9: 'based-on' is given twice"),
         ("missing stage", make_result(), ALL_FULL.replace("rayinit full\n", ""), 2, ": every stage of part 1 must be listed"),
         ("stage twice", make_result(), ALL_FULL + "setup full\n", 2, ":8: stage 'setup' is listed twice"),
         ("unknown keyword", make_result(), ALL_FULL + "expect full\n", 2, ":8: unknown keyword 'expect'"),
