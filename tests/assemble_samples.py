@@ -245,6 +245,10 @@ class Scanner:
                 continue
             if c in "=[,;" and name is None and last_word is not None:
                 name = last_word
+            if c == "[":
+                at = self.skip_group(at)  # an array's size, as in rays[VIEWPLANE_LENGTH]
+                last_word = None
+                continue
             if c == ";":
                 return Item("declaration", start, at + 1, self.line_of(start), name, is_static)
             if c == "{":
@@ -591,6 +595,8 @@ def self_test():
         ("declarations with nothing after them go at the end",
          "__attribute__((constructor)) static void early(void)\n{\n}\nextern int counter;\n",
          ["}\n\n__attribute__((constructor)) static void early(void)\n{\n}\n\nextern int counter;\n"], [], None),
+        ("an array at file scope is one declaration", "Ray rays[VIEWPLANE_LENGTH];\nint grid[2][3] = {{0}};\n",
+         ["}\n\nRay rays[VIEWPLANE_LENGTH];\n\nint grid[2][3] = {{0}};\n"], [], None),
         ("a comment on an added line's own line goes with it", "extern int counter; /* never defined */\n",
          ["extern int counter; /* never defined */\n"], [], None),
         ("a misspelt function fails loudly", "int frist(int x)\n{\n    return x;\n}\n", [], [],
