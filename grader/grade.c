@@ -17,6 +17,7 @@
 #include "compare/comparison.h"
 #include "checks/generate.h"
 #include "intake/locate.h"
+#include "core/memory.h"
 #include "core/options.h"
 #include "core/paths.h"
 #include "core/stage_options.h"
@@ -196,6 +197,11 @@ static int refuseBrokenRule(const Rule *rules, size_t count)
 static int checkFolders(const Options *options)
 {
     const char *dir = options->dir ? options->dir : options->batchDir ? options->batchDir : options->compareDir;
+    char tooLong[256];
+    if (dir && checkPathRoom(dir, 0, tooLong, sizeof tooLong) != 0) {
+        fprintf(stderr, "grade: %s\n", tooLong);
+        return 2;
+    }
     struct stat status;
     int archive = dir && stat(dir, &status) == 0 && S_ISREG(status.st_mode) && isArchiveName(dir);
     if (dir && !archive && !isDirectory(dir)) {
@@ -275,16 +281,12 @@ static int parseOptions(int argc, char **argv, Options *options)
 {
     static const char *noDirs[1];
     memset(options, 0, sizeof *options);
-    options->mergeDirs = argc > 1 ? calloc((size_t)argc, sizeof *options->mergeDirs) : noDirs;
+    options->mergeDirs = argc > 1 ? allocateZeroed((size_t)argc, sizeof *options->mergeDirs) : noDirs;
     options->stage = -1;
     options->parts = PART_1;
     options->seed = DEFAULT_SEED;
     options->similarityThreshold = SIMILARITY_THRESHOLD;
-    options->dirs = calloc((size_t)argc + 1, sizeof *options->dirs);
-    if (!options->dirs) {
-        fputs("grade: out of memory\n", stderr);
-        return 2;
-    }
+    options->dirs = allocateZeroed((size_t)argc + 1, sizeof *options->dirs);
     /* Every option of grade, once: reading them, --help and their usage errors all come from here. */
     const Option table[] = {
         {OPTION_HEADING, .help = "What is graded:"},

@@ -283,4 +283,6 @@ deeper=$(python3 tests/deep_folder.py "$work/deeper" 4090 reference/linalg.c) ||
 expect_status 1 $grade "$deeper"
 [ "$(printf '%s\n' "$OUT" | wc -l)" -eq 1 ] || fail "a too-deep submission said more than one line: $(printf '%s' "$OUT" | tail -c 300)"
 expect_output "the path is 4090 characters, and with the names put below it more than the grader's limit of 4095"
-ok "a 1600-character path is graded; one too long for its files: one line, exit 1"
+expect_status 2 $grade "$deeper/$(printf 'n%.0s' $(seq 1 20))"
+expect_output "the path is 4111 characters, more than the grader's limit of 4095"
+ok "a 1600-character path is graded; one too long for its files: one line, exit 1; a DIR beyond the limit: exit 2"
