@@ -1,11 +1,14 @@
 /*
  * summary.c - a class's numbers, and summary.txt.
  */
+#include <assert.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "core/files.h"
 #include "batch/summary.h"
+#include "core/memory.h"
+#include "core/paths.h"
 
 const char *const SUBMISSION_STATUSES[STATUS_KINDS] = {"graded", "no-files", "compile-error", "timeout", "crashed"};
 
@@ -28,10 +31,10 @@ static FailureCount *findFailure(FailureCount **counts, int *used, int *capacity
         if (strcmp((*counts)[k].name, name) == 0)
             return &(*counts)[k];
     if (*used == *capacity)
-        *counts = realloc(*counts, sizeof **counts * (size_t)(*capacity *= 2));
+        *counts = reallocate(*counts, (size_t)(*capacity = GROW_CAPACITY(*capacity, 64)), sizeof **counts);
     FailureCount *failure = &(*counts)[(*used)++];
     memset(failure, 0, sizeof *failure);
-    failure->name = strdup(name);
+    failure->name = copyText(name);
     return failure;
 }
 
@@ -42,8 +45,8 @@ static void countHint(FailureCount *failure, const char *hint)
             failure->hints[h].count++;
             return;
         }
-    failure->hints = realloc(failure->hints, sizeof *failure->hints * (size_t)(failure->hintCount + 1));
-    failure->hints[failure->hintCount].hint = strdup(hint);
+    failure->hints = reallocate(failure->hints, (size_t)failure->hintCount + 1, sizeof *failure->hints);
+    failure->hints[failure->hintCount].hint = copyText(hint);
     failure->hints[failure->hintCount++].count = 1;
 }
 
@@ -51,10 +54,11 @@ static void countHint(FailureCount *failure, const char *hint)
 static void countFailures(ClassSummary *summary)
 {
     int used = 0, capacity = 64;
-    FailureCount *counts = calloc((size_t)capacity, sizeof *counts);
+    FailureCount *counts = allocateZeroed((size_t)capacity, sizeof *counts);
+
     for (int i = 0; i < summary->count; i++) {
-        char path[4200];
-        formatText(path, sizeof path, "%s/marks.txt", summary->members[i].reportDir);
+        char path[PATH_LIMIT];
+        formatPath(path, sizeof path, "%s/marks.txt", summary->members[i].reportDir);
         char *record = readWholeFile(path, MARKS_RECORD_LIMIT, NULL);
         for (char *line = record ? strtok(record, "\n") : NULL; line; line = strtok(NULL, "\n")) {
             if (strncmp(line, "failed ", 7) == 0) {
@@ -78,7 +82,9 @@ static void countFailures(ClassSummary *summary)
 static void countHistogram(ClassSummary *summary)
 {
     double max = summary->max;
-    summary->bins = max > 0 && max <= HISTOGRAM_BINS_LIMIT ? (int)max : 10;
+    /* A bin per mark; below one mark in all, (int)max would be no bin at all. */
+    summary->bins = max >= 1 && max <= HISTOGRAM_BINS_LIMIT ? (int)max : HISTOGRAM_BINS_DEFAULT;
+    assert(summary->bins >= 1 && summary->bins <= HISTOGRAM_BINS_LIMIT);
     summary->binWidth = max > 0 ? max / summary->bins : 1;
     for (int i = 0; i < summary->count; i++) {
         if (!summary->members[i].haveMarks)

@@ -10,11 +10,13 @@
 #include <unistd.h>
 #include "core/files.h"
 #include "core/text_buffer.h"
+#include "core/memory.h"
+#include "core/paths.h"
 
 int writeFileAtomically(const char *path, const char *data, size_t length)
 {
-    char temporary[4096];
-    if (formatText(temporary, sizeof temporary, "%s.partial-%ld", path, (long)getpid()) < 0) {
+    char temporary[PATH_LIMIT];
+    if (formatPath(temporary, sizeof temporary, "%s.partial-%ld", path, (long)getpid()) < 0) {
         errno = ENAMETOOLONG;
         return -1;
     }
@@ -48,9 +50,10 @@ char *readWholeFile(const char *path, size_t limit, size_t *length)
     FILE *file = fopen(path, "rb");
     if (!file)
         return NULL;
-    char *data = malloc(limit + 1);
-    size_t got = data ? fread(data, 1, limit, file) : 0;
-    int failed = !data || ferror(file) || fgetc(file) != EOF;
+    char *data = allocate(limit + 1);
+    size_t got = fread(data, 1, limit, file);
+    int failed = ferror(file) || fgetc(file) != EOF;
+
     fclose(file);
     if (failed) {
         free(data);
@@ -64,8 +67,8 @@ char *readWholeFile(const char *path, size_t limit, size_t *length)
 
 int makeDirectories(const char *path)
 {
-    char partial[4096];
-    if (formatText(partial, sizeof partial, "%s", path) < 0) {
+    char partial[PATH_LIMIT];
+    if (formatPath(partial, sizeof partial, "%s", path) < 0) {
         errno = ENAMETOOLONG;
         return -1;
     }

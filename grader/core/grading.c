@@ -1,12 +1,15 @@
 /*
  * grading.c - build, run, judge, add up.
  */
+#include <assert.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "core/grading.h"
 #include "core/text_buffer.h"
+#include "core/memory.h"
+#include "core/paths.h"
 
 #define OUTPUT_KEPT 4096
 
@@ -161,6 +164,8 @@ static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckRes
     for (int i = 0; i < check->caseCount && shown < 0; i++)
         if (verdicts[i].failed && (!hint || fitsHint(&verdicts[i], hint)))
             shown = i;
+    /* A case failed (failures > 0), and the best hint, when there is one, came from a failed case's own hints. */
+    assert(shown >= 0);
     const CaseOutcome *outcome = &outcomes[shown];
     const TestCase *test = &check->cases[shown];
     if (outcome->status == CASE_ANSWERED) {
@@ -218,15 +223,15 @@ static int runFunction(const GradeOptions *options, FunctionId function, const C
         return 0;
     }
     const char *libraries[STUDENT_FILE_COUNT];
-    char probe[1200];
+    char probe[PATH_LIMIT];
     RunOptions run;
     memset(&run, 0, sizeof run);
     run.libraryCount = buildLibraries(&result->build, libraries, STUDENT_FILE_COUNT);
     run.libraries = libraries;
     if (options->probeDir)
-        formatText(probe, sizeof probe, "%s/%s", options->probeDir, STUDENT_FUNCTIONS[function].name);
+        joinPath(probe, sizeof probe, options->probeDir, STUDENT_FUNCTIONS[function].name);
     else
-        formatText(probe, sizeof probe, "%s", options->probePath);
+        formatPath(probe, sizeof probe, "%s", options->probePath);
     run.probePath = probe;
     run.workDir = result->build.workDir;
     run.caseSeconds = options->caseSeconds > 0 ? options->caseSeconds : 0.5;
@@ -248,8 +253,9 @@ static void shareMarks(const MarkScheme *scheme, StageResult *stage, double mark
         totalWeight += stage->checks[c].weight = checkWeight(scheme, stage->checks[c].check);
     long given = 0;
     size_t count = stage->checkCount > 0 ? (size_t)stage->checkCount : 1;
-    double *remainders = calloc(count, sizeof(double));
-    long *parts = calloc(count, sizeof(long));
+    double *remainders = allocateZeroed(count, sizeof(double));
+    long *parts = allocateZeroed(count, sizeof(long));
+
     for (int c = 0; c < stage->checkCount && totalWeight > 0; c++) {
         double exact = hundredths * stage->checks[c].weight / totalWeight;
         parts[c] = (long)floor(exact);

@@ -18,6 +18,8 @@
 #include <sys/stat.h>
 #include "intake/crc32.h"
 #include "core/files.h"
+#include "core/memory.h"
+#include "core/paths.h"
 
 #define DOS_DATE ((0 << 9) | (1 << 5) | 1) /* 1980-01-01, the earliest a zip can say */
 #define MADE_BY_UNIX ((3 << 8) | 20)
@@ -64,11 +66,11 @@ static int byName(const void *a, const void *b)
 static int addMember(Zip *zip, const char *name, uint32_t mode, const char *data, uint32_t size)
 {
     if (zip->count == zip->capacity) {
-        zip->capacity = zip->capacity ? zip->capacity * 2 : 128;
-        zip->members = realloc(zip->members, sizeof *zip->members * (size_t)zip->capacity);
+        zip->capacity = GROW_CAPACITY(zip->capacity, 128);
+        zip->members = reallocate(zip->members, (size_t)zip->capacity, sizeof *zip->members);
     }
     Member *member = &zip->members[zip->count++];
-    member->name = strdup(name);
+    member->name = copyText(name);
     member->mode = mode;
     member->size = size;
     member->crc = crc32Update(0, data, size);
@@ -91,9 +93,8 @@ static int addMember(Zip *zip, const char *name, uint32_t mode, const char *data
 /* Adds everything under folder/relative (relative is "" at the top), sorted by name. */
 static int addTree(Zip *zip, const char *folder, const char *relative)
 {
-    char path[4096];
-    snprintf(path, sizeof path, "%s%s%s", folder, relative[0] ? "/" : "", relative);
-    DIR *dir = opendir(path);
+    char path[PATH_LIMIT];
+    DIR *dir = formatPath(path, sizeof path, "%s%s%s", folder, relative[0] ? "/" : "", relative) == 0 ? opendir(path) : NULL;
     if (!dir) {
         fprintf(stderr, "zipfolder: %s: %s\n", path, strerror(errno));
         return -1;
@@ -105,23 +106,26 @@ static int addTree(Zip *zip, const char *folder, const char *relative)
         if (strcmp(item->d_name, ".") == 0 || strcmp(item->d_name, "..") == 0)
             continue;
         if (count == capacity)
-            names = realloc(names, sizeof *names * (size_t)(capacity = capacity ? capacity * 2 : 32));
-        names[count++] = strdup(item->d_name);
+            names = reallocate(names, (size_t)(capacity = GROW_CAPACITY(capacity, 32)), sizeof *names);
+        names[count++] = copyText(item->d_name);
     }
     closedir(dir);
     qsort(names, (size_t)count, sizeof *names, byName);
     int failed = 0;
     for (int i = 0; i < count && !failed; i++) {
-        char inner[4096], full[8200];
-        snprintf(inner, sizeof inner, "%s%s%s", relative, relative[0] ? "/" : "", names[i]);
-        snprintf(full, sizeof full, "%s/%s", folder, inner);
+        char inner[PATH_LIMIT], full[PATH_LIMIT], entry[PATH_LIMIT];
+        if (formatPath(inner, sizeof inner, "%s%s%s", relative, relative[0] ? "/" : "", names[i]) != 0 ||
+            joinPath(full, sizeof full, folder, inner) != 0 || formatPath(entry, sizeof entry, "%s/", inner) != 0) {
+            fprintf(stderr, "zipfolder: %s/%s/%s: the path is longer than %d characters\n", folder, relative, names[i],
+                    PATH_LIMIT - 1);
+            failed = 1;
+            break;
+        }
         struct stat status;
         if (lstat(full, &status) != 0 || (!S_ISREG(status.st_mode) && !S_ISDIR(status.st_mode))) {
             fprintf(stderr, "zipfolder: %s: not a plain file or folder (links are not packed)\n", full);
             failed = 1;
         } else if (S_ISDIR(status.st_mode)) {
-            char entry[4200];
-            snprintf(entry, sizeof entry, "%s/", inner);
             failed = addMember(zip, entry, S_IFDIR | (status.st_mode & 0777), "", 0) != 0 ||
                      addTree(zip, folder, inner) != 0;
         } else {
@@ -178,10 +182,9 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: zipfolder OUT.zip FOLDER\n");
         return 2;
     }
-    char partial[4200];
-    snprintf(partial, sizeof partial, "%s.partial", argv[1]);
+    char partial[PATH_LIMIT];
     Zip zip = {0};
-    zip.out = fopen(partial, "wb");
+    zip.out = formatPath(partial, sizeof partial, "%s.partial", argv[1]) == 0 ? fopen(partial, "wb") : NULL;
     if (!zip.out) {
         fprintf(stderr, "zipfolder: cannot write %s: %s\n", partial, strerror(errno));
         return 1;

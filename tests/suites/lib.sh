@@ -65,3 +65,15 @@ unit() {
     grep -q '^0 failed$' "$scratchdir/$name.log" || fail "$name did not finish: $(tail -n 5 "$scratchdir/$name.log")"
     ok "$name: $(grep -c '^ok' "$scratchdir/$name.log") checks pass"
 }
+
+# The options of a program's table (grader/core/options.h), read from its source FILE: every entry's
+# name, the aliases, or the names of those whose value is checked (OPTION_PARSED).
+option_names() {
+    sed -n 's/^ *{OPTION_[A-Z]*, "\(-[^"]*\)".*/\1/p' "$1"
+}
+option_aliases() {
+    sed -n 's/.*\.alias = "\(-[^"]*\)".*/\1/p' "$1"
+}
+checked_options() {
+    sed -n 's/^ *{OPTION_PARSED, "\(-[^"]*\)".*/\1/p' "$1"
+}
