@@ -15,6 +15,10 @@
  * (CRC-32, Adler-32, deflate's length and distance bases) are the formats'
  * own constants, written out in the engine (which a student builds without
  * the grader) and in the grader.
+ *
+ * Its memory is the exception core/memory.h names: a picture's size is what
+ * an untrusted file claims, so running out fails that one picture with a
+ * message rather than the grader.
  */
 #include "compare/png_decode.h"
 #include "core/inflate.h"

@@ -13,6 +13,10 @@
  * is handed on and only the last WINDOW_SIZE bytes, as far back as a
  * back-reference reaches, are kept; so memory stays small whatever an
  * archive holds.
+ *
+ * Its memory is the exception core/memory.h names: how much it needs is
+ * what an untrusted file says, so running out fails that one stream
+ * (INFLATE_NO_MEMORY) rather than the grader.
  */
 #include "core/inflate.h"
 
