@@ -45,7 +45,7 @@ for dir in build/samples/hostile-infinite-loop build/samples/hostile-ignore-sign
     end=$(date +%s.%N)
     printf '  %-40s %.2f\n' "$(basename "$dir")" "$(awk "BEGIN { print $end - $start }")"
 done
-for dir in tests/submissions-part2/hostile-textured-loops tests/submissions-part2/hostile-untextured-writes-off-screen; do
+for dir in build/samples/hostile-textured-loops build/samples/hostile-untextured-writes-off-screen; do
     start=$(date +%s.%N)
     build/grade --part 2 --format json "$dir" >/dev/null || exit 1
     end=$(date +%s.%N)

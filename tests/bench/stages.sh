@@ -6,6 +6,8 @@
 # stage that lost marks (target: only the hostile function's stage), and the
 # time each stage took (--timings).
 cd "$(dirname "$0")/../.." || exit 1
+# The sample submissions, assembled from what each changes in the reference.
+make -s samples >/dev/null || exit 1
 median() { sort -n | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
 log=build/bench-stages.log
 : >"$log"
@@ -14,7 +16,7 @@ log=build/bench-stages.log
 grade_three() {
     for i in 1 2 3; do
         start=$(date +%s.%N)
-        build/grade --timings --format json "tests/submissions/$1" >build/bench-stages.json 2>build/bench-stages.err ||
+        build/grade --timings --format json "build/samples/$1" >build/bench-stages.json 2>build/bench-stages.err ||
             { echo "grading $1 failed" >&2; exit 1; }
         end=$(date +%s.%N)
         awk "BEGIN { print $end - $start }"
