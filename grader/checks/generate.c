@@ -205,11 +205,11 @@ static void addCheckFromSpec(Generator *generator, const CheckSpec *spec)
     spec->fill(generator, check);
 }
 
-/* Every stage's table, in report order. */
-static const StageChecks *const STAGES_CHECKS[] = {
+const StageChecks *const STAGE_TABLES[] = {
     &LINALG_CHECKS, &SETUP_CHECKS, &ROTATION_CHECKS, &RAY_DIRECTION_CHECKS, &STEP_CHECKS, &RAYCAST_CHECKS,
     &HEIGHT_CHECKS, &UNTEXTURED_CHECKS, &TEXTURED_CHECKS, &TEXTURE_COLUMN_CHECKS,
 };
+const int STAGE_TABLE_COUNT = (int)(sizeof STAGE_TABLES / sizeof STAGE_TABLES[0]);
 
 void generateChecks(CheckSet *set, uint64_t seed, int publicOnly, int parts)
 {
@@ -218,8 +218,8 @@ void generateChecks(CheckSet *set, uint64_t seed, int publicOnly, int parts)
     generator.set = set;
     generator.seed = seed;
     generator.publicOnly = publicOnly;
-    for (size_t s = 0; s < sizeof STAGES_CHECKS / sizeof STAGES_CHECKS[0]; s++) {
-        const StageChecks *stage = STAGES_CHECKS[s];
+    for (int s = 0; s < STAGE_TABLE_COUNT; s++) {
+        const StageChecks *stage = STAGE_TABLES[s];
         if (!(STUDENT_FUNCTIONS[stage->specs[0].function].part & parts))
             continue;
         for (int at = 0; at < stage->count; at++) {

@@ -108,6 +108,10 @@ double floatTolerance(double magnitude);
 extern const StageChecks LINALG_CHECKS, SETUP_CHECKS, ROTATION_CHECKS, RAY_DIRECTION_CHECKS, STEP_CHECKS,
     RAYCAST_CHECKS, HEIGHT_CHECKS, UNTEXTURED_CHECKS, TEXTURED_CHECKS, TEXTURE_COLUMN_CHECKS;
 
+/* All of them, in report order: what generateChecks walks. */
+extern const StageChecks *const STAGE_TABLES[];
+extern const int STAGE_TABLE_COUNT;
+
 /* Every check of every stage of the parts (PART_ flags), in report order. Each check's cases depend only on
    the seed and its own id, so the checks of one part are the same whether the other's are made or not. */
 void generateChecks(CheckSet *set, uint64_t seed, int publicOnly, int parts);

@@ -47,11 +47,10 @@ static void expectFault(CheckSpec second, const char *fault, const char *what)
 
 int main(void)
 {
-    const StageChecks *tables[] = {&LINALG_CHECKS, &SETUP_CHECKS, &ROTATION_CHECKS, &RAY_DIRECTION_CHECKS,
-                                   &STEP_CHECKS, &RAYCAST_CHECKS, &HEIGHT_CHECKS, &UNTEXTURED_CHECKS,
-                                   &TEXTURED_CHECKS, &TEXTURE_COLUMN_CHECKS};
-    int total = 0, wellFormed = 1, dependencies = 0;
-    for (size_t t = 0; t < sizeof tables / sizeof tables[0]; t++) {
+    const StageChecks *const *tables = STAGE_TABLES;
+    int total = 0, wellFormed = 1, dependencies = 0, stagesInOrder = STAGE_TABLE_COUNT == STAGE_COUNT;
+    for (int t = 0; t < STAGE_TABLE_COUNT; t++) {
+        stagesInOrder &= (int)STUDENT_FUNCTIONS[tables[t]->specs[0].function].stage == t;
         for (int at = 0; at < tables[t]->count; at++) {
             const char *fault = checkSpecFault(tables[t], at);
             if (fault) {
@@ -62,6 +61,7 @@ int main(void)
         }
         total += tables[t]->count;
     }
+    check(stagesInOrder, "there is one table for each stage, in the stages' order");
     check(wellFormed, "every entry of every stage's table is well formed");
     check(dependencies > 10, "the tables' dependencies were among what was checked");
 
@@ -72,7 +72,7 @@ int main(void)
         initCheckSet(&set, &arena);
         generateChecks(&set, 1, publicOnly, PARTS_ALL);
         int inOrder = set.count == total, at = 0;
-        for (size_t t = 0; t < sizeof tables / sizeof tables[0] && inOrder; t++)
+        for (int t = 0; t < STAGE_TABLE_COUNT && inOrder; t++)
             for (int i = 0; i < tables[t]->count && inOrder; i++, at++)
                 inOrder = strcmp(set.checks[at].id, tables[t]->specs[i].id) == 0 &&
                           set.checks[at].caseCount ==
