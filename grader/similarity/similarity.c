@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include "core/files.h"
+#include "intake/locate.h"
 #include "similarity/pairs.h"
 #include "similarity/similarity.h"
 #include "similarity/writers.h"
@@ -60,19 +61,6 @@ int findSimilarities(const SimilaritySubmission *submissions, int count, const S
     freePairTable(&table);
     freeCorpus(&corpus);
     return status;
-}
-
-/* TRUE if the folder holds one of the student files at its top: then it is one submission. */
-static int holdsStudentFiles(const char *dir)
-{
-    for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
-        char path[PATH_LIMIT];
-        struct stat status;
-        joinPath(path, sizeof path, dir, STUDENT_FILE_NAMES[f]);
-        if (lstat(path, &status) == 0)
-            return 1;
-    }
-    return 0;
 }
 
 typedef struct {

@@ -7,6 +7,12 @@ cd "$(dirname "$0")/../.." || exit 1
 # The sample submissions, assembled from what each changes in the reference.
 make -s samples >/dev/null || exit 1
 median() { sort -n | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
+# print_parts LOG: the median of each part of --timings' lines in LOG.
+print_parts() {
+    for part in compile link runs total; do
+        printf '  %-8s median %s\n' "$part" "$(sed -n "s/.* $part \([0-9.]*\) s.*/\1/p" "$1" | median)"
+    done
+}
 runs=5
 log=build/bench-grader.log
 : >"$log"
@@ -14,10 +20,7 @@ for i in $(seq $runs); do
     build/grade --timings --format json build/samples/correct-reference-copy 2>>"$log" >/dev/null || exit 1
 done
 echo "grading the correct solution, $runs runs (seconds):"
-for part in compile link runs total; do
-    value=$(sed -n "s/.* $part \([0-9.]*\) s.*/\1/p" "$log" | median)
-    printf '  %-8s median %s\n' "$part" "$value"
-done
+print_parts "$log"
 # Both parts: the reference's four files, graded with --part all.
 full=build/bench-full-submission
 rm -rf "$full" && mkdir -p "$full" && cp reference/linalg.c reference/player.c reference/raycaster.c reference/renderer.c "$full/"
@@ -32,10 +35,7 @@ for i in $(seq $runs); do
     awk "BEGIN { print $end - $start }" >>"$walls"
 done
 echo "grading all four files with --part all (Part 1 and Part 2, 20 marks), $runs runs (seconds):"
-for part in compile link runs total; do
-    value=$(sed -n "s/.* $part \([0-9.]*\) s.*/\1/p" "$log" | median)
-    printf '  %-8s median %s\n' "$part" "$value"
-done
+print_parts "$log"
 printf '  %-8s median %s (the whole command: making the checks, grading, the report)\n' wall "$(median <"$walls")"
 echo "hostile submissions (seconds, one run each):"
 for dir in build/samples/hostile-infinite-loop build/samples/hostile-ignore-signals \
