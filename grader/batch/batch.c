@@ -43,13 +43,14 @@ typedef struct {
     char *name;
     char source[PATH_LIMIT], out[PATH_LIMIT];
     char studentId[200], studentName[300]; /* from the platform's names or metadata */
+    char late[4];                          /* "yes", "no", or "" where the platform does not say */
     const char *note;                      /* how its files were found, or NULL */
     char problem[300];                     /* why it cannot be graded at all, or "" */
     char fingerprint[17];
     EntryState state;
     pid_t pid;
     double started;
-    char status[32];
+    char status[96];                       /* "graded", or "graded without player.c" (marks.txt's) */
     double scores[STAGE_COUNT], maxes[STAGE_COUNT], total, max;
     int haveMarks;
 } Entry;
@@ -114,6 +115,7 @@ static void fingerprint(uint64_t grading, Entry *entry)
 {
     uint64_t hash = fnv(grading, entry->studentId, strlen(entry->studentId) + 1);
     hash = fnv(hash, entry->studentName, strlen(entry->studentName) + 1);
+    hash = fnv(hash, entry->late, strlen(entry->late) + 1);
     hash = entry->note ? fnv(hash, entry->note, strlen(entry->note)) : hash;
     for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
         char path[PATH_LIMIT];
@@ -178,6 +180,7 @@ static int findSubmissions(Batch *batch, char *error, size_t errorSize)
         formatPath(entry->source, sizeof entry->source, "%s", found->source);
         formatText(entry->studentId, sizeof entry->studentId, "%s", found->studentId);
         formatText(entry->studentName, sizeof entry->studentName, "%s", found->studentName);
+        formatText(entry->late, sizeof entry->late, "%s", found->late);
         entry->note = found->note[0] ? found->note : NULL;
     }
     printf("%s: %d submission%s (%s)", options->dir, list->count, list->count == 1 ? "" : "s", list->layout);
@@ -261,9 +264,13 @@ static void gradeInWorker(Batch *batch, Entry *entry)
     int status = gradeSubmission(entry->source, batch->set, batch->grade, batch->options->seed, &result, &arena, error,
                                  sizeof error);
     if (status == 0) {
+        /* The reports name the submission as marks.csv does, not the folder its files were unpacked into. */
+        result.submission = entry->name;
+        result.filesDir = entry->source;
         result.note = entry->note;
         result.studentId = entry->studentId;
         result.studentName = entry->studentName;
+        result.late = entry->late;
         status = writeReportFolder(&result, entry->out, batch->options->revealHidden, error, sizeof error);
         freeGradeResult(&result);
     }
@@ -308,13 +315,17 @@ static void readMarks(Entry *entry)
     for (char *line = strtok(record, "\n"); line; line = strtok(NULL, "\n")) {
         char word[64];
         double score, max;
-        if (sscanf(line, "status %31s", entry->status) == 1)
+        if (strncmp(line, "status ", 7) == 0) {
+            formatText(entry->status, sizeof entry->status, "%s", line + 7);
             continue;
+        }
         /* Identities are read back only where no class listing gave them (a merge). */
         if (strncmp(line, "student_id ", 11) == 0 && !entry->studentId[0])
             formatText(entry->studentId, sizeof entry->studentId, "%s", line + 11);
         else if (strncmp(line, "student_name ", 13) == 0 && !entry->studentName[0])
             formatText(entry->studentName, sizeof entry->studentName, "%s", line + 13);
+        else if (strncmp(line, "late ", 5) == 0 && !entry->late[0])
+            formatText(entry->late, sizeof entry->late, "%s", line + 5);
         if (sscanf(line, "score %63s %lf %lf", word, &score, &max) == 3 && findStage(word) >= 0) {
             entry->scores[findStage(word)] = score;
             entry->maxes[findStage(word)] = max;
@@ -420,7 +431,7 @@ static int writeMarksTable(Batch *batch, char *error, size_t errorSize)
         if (stageInBatch(batch, s))
             textPrintf(&csv, ",%s", STAGES[s].id);
     /* SPEC fixes the columns up to total; who the student is comes after the status. */
-    textAppend(&csv, ",total,status,student_id,student_name\n");
+    textAppend(&csv, ",total,status,student_id,student_name,late\n");
     for (int i = 0; i < batch->count; i++) {
         Entry *entry = &batch->entries[i];
         textAppendCsvField(&csv, entry->name);
@@ -437,6 +448,8 @@ static int writeMarksTable(Batch *batch, char *error, size_t errorSize)
         textAppendCsvField(&csv, entry->studentId);
         textAppend(&csv, ",");
         textAppendCsvField(&csv, entry->studentName);
+        textAppend(&csv, ",");
+        textAppendCsvField(&csv, entry->late);
         textAppend(&csv, "\n");
     }
     char path[PATH_LIMIT];
@@ -455,7 +468,8 @@ static ClassMember *classMembers(const Batch *batch)
     for (int i = 0; i < batch->count; i++) {
         const Entry *entry = &batch->entries[i];
         ClassMember member = {entry->name, entry->source, entry->out, entry->status, entry->studentId,
-                              entry->studentName, {0}, {0}, entry->total, entry->max, entry->haveMarks};
+                              entry->studentName, entry->late, {0}, {0}, entry->total, entry->max,
+                              entry->haveMarks};
         memcpy(member.scores, entry->scores, sizeof member.scores);
         memcpy(member.maxes, entry->maxes, sizeof member.maxes);
         members[i] = member;

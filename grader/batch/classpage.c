@@ -186,7 +186,7 @@ static void writeStudents(Text *out, const ClassSummary *summary, int withFrames
         if (stageInParts(s, summary->parts))
             textPrintf(out, "<th class=\"number\">%s</th>", STAGES[s].id);
     textAppend(out, "<th class=\"number\">total</th><th>status</th><th>student id</th><th>student name</th>"
-                    "<th>reports</th>");
+                    "<th>late</th><th>reports</th>");
     textAppend(out, withFrames ? "<th>their frame and the reference's</th></tr>\n" : "</tr>\n");
     for (int i = 0; i < summary->count; i++) {
         const ClassMember *member = &summary->members[i];
@@ -212,6 +212,8 @@ static void writeStudents(Text *out, const ClassSummary *summary, int withFrames
         htmlText(out, member->studentId);
         textAppend(out, "</td><td>");
         htmlText(out, member->studentName);
+        textAppend(out, strcmp(member->late, "yes") == 0 ? "</td><td class=\"low\">" : "</td><td>");
+        htmlText(out, member->late);
         textAppend(out, "</td><td>");
         static const char *const reports[] = {"report.txt", "result.json"};
         for (int r = 0; r < 2; r++)

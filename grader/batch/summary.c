@@ -111,8 +111,11 @@ void summarizeClass(const ClassMember *members, int count, const char *dir, unsi
         summary->graded++;
         summary->max = member->max;
         total += member->total;
+        /* Counted by the status's first word: "graded without player.c" is graded. */
+        size_t word = strcspn(member->status, " ");
         for (int k = 0; k < STATUS_KINDS; k++)
-            summary->statusCounts[k] += strcmp(member->status, SUBMISSION_STATUSES[k]) == 0;
+            summary->statusCounts[k] += strlen(SUBMISSION_STATUSES[k]) == word &&
+                                        strncmp(member->status, SUBMISSION_STATUSES[k], word) == 0;
     }
     summary->graderErrors = count - summary->graded;
     summary->totalMean = summary->graded ? total / summary->graded : 0;

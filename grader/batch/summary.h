@@ -27,6 +27,7 @@ typedef struct {
     const char *reportDir;        /* OUT/NAME: its reports */
     const char *status;
     const char *studentId, *studentName; /* who it is, when the class download says ("" if not) */
+    const char *late;             /* "yes" or "no" when the class download says, "" if not */
     double scores[STAGE_COUNT], maxes[STAGE_COUNT], total, max;
     int haveMarks;                /* FALSE when it could not be graded */
 } ClassMember;

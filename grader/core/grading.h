@@ -87,8 +87,10 @@ typedef struct {
     SubmissionStatus status;
     int onlyStage;                   /* the one stage checked, or -1 */
     /* Set by the caller, for the reports: */
+    const char *filesDir;            /* where the graded files are, for the commands reports suggest; NULL: submission */
     const char *note;                /* where the files were found when not plainly, or why none was; or NULL */
     const char *studentId, *studentName; /* who the platform says the student is; NULL or "" if unknown */
+    const char *late;                /* "yes" or "no" where the platform says, NULL or "" where it does not */
     int parts;                       /* the parts graded: only their stages are in the result */
     double buildSeconds, runSeconds, totalSeconds;
 } GradeResult;

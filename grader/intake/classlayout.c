@@ -132,15 +132,16 @@ static int parseMoodleName(const char *text, char *name, size_t nameSize, char *
     return 1;
 }
 
-/* Canvas's "name_[LATE_]userid_subid_FILE": sets name, id, the submission's number and FILE. */
+/* Canvas's "name_[LATE_]userid_subid_FILE": sets name, id, the submission's number, whether it was late and FILE. */
 static int parseCanvasName(const char *text, char *name, size_t nameSize, char *id, size_t idSize, long long *number,
-                           const char **rest)
+                           int *late, const char **rest)
 {
     const char *underscore = strchr(text, '_');
     if (!underscore || underscore == text)
         return 0;
     const char *at = underscore + 1;
-    if (strncmp(at, "LATE_", 5) == 0)
+    *late = strncmp(at, "LATE_", 5) == 0;
+    if (*late)
         at += 5;
     const char *digits[2];
     size_t lengths[2];
@@ -191,6 +192,7 @@ typedef struct {
     long upload;              /* 0 for the first, N for "-N" */
     long long number;         /* Canvas's submission number, for ties */
     int versions;             /* how many uploads of this file there were */
+    int late;                 /* the chosen upload's name says it came after the deadline */
 } FlatChoice;
 
 typedef struct {
@@ -199,6 +201,7 @@ typedef struct {
     FlatChoice files[STUDENT_FILE_COUNT];
     char archives[4][PATH_LIMIT];
     int archiveCount;
+    int archiveLate;          /* an archive's name says it came after the deadline */
 } FlatGroup;
 
 typedef struct {
@@ -227,7 +230,8 @@ static int fileFlat(FlatGroups *groups, const char *dir, const char *entry)
     char name[300], id[200], key[520];
     const char *rest, *platform;
     long long number = 0;
-    if (parseCanvasName(entry, name, sizeof name, id, sizeof id, &number, &rest))
+    int late = 0;
+    if (parseCanvasName(entry, name, sizeof name, id, sizeof id, &number, &late, &rest))
         platform = "Canvas";
     else if (parseMoodleName(entry, name, sizeof name, id, sizeof id, &rest) && *rest)
         platform = "Moodle";
@@ -245,6 +249,7 @@ static int fileFlat(FlatGroups *groups, const char *dir, const char *entry)
     if (file < 0) {
         if (group->archiveCount < 4)
             formatText(group->archives[group->archiveCount++], PATH_LIMIT, "%s/%s", dir, entry);
+        group->archiveLate |= late;
         return 1;
     }
     FlatChoice *choice = &group->files[file];
@@ -253,6 +258,7 @@ static int fileFlat(FlatGroups *groups, const char *dir, const char *entry)
         joinPath(choice->path, sizeof choice->path, dir, entry);
         choice->upload = upload;
         choice->number = number;
+        choice->late = late;
     }
     return 1;
 }
@@ -363,10 +369,12 @@ static int addFlatGroups(Finder *finder, FlatGroups *groups, char *error, size_t
             return -1;
         }
         Text note = {0};
+        int late = group->archiveLate;
         for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
             FlatChoice *choice = &group->files[f];
             if (!choice->versions)
                 continue;
+            late |= choice->late;
             joinPath(to, sizeof to, folder, STUDENT_FILE_NAMES[f]);
             const char *base = strrchr(choice->path, '/') + 1;
             if (copyFile(choice->path, to) != 0)
@@ -384,6 +392,9 @@ static int addFlatGroups(Finder *finder, FlatGroups *groups, char *error, size_t
         ClassSubmission *item = addSubmission(finder, group->key);
         formatText(item->studentId, sizeof item->studentId, "%s", group->id);
         formatText(item->studentName, sizeof item->studentName, "%s", group->name);
+        /* Canvas marks each late upload in its name, so no mark means on time; Moodle's names never say. */
+        if (strcmp(group->platform, "Canvas") == 0)
+            formatText(item->late, sizeof item->late, "%s", late ? "yes" : "no");
         locateInto(finder, item, folder, note.data ? note.data : "");
         textFree(&note);
         finder->flatStudents++;

@@ -27,6 +27,7 @@ typedef struct {
     char source[PATH_LIMIT]; /* the folder to grade */
     char studentId[200];            /* Moodle's participant id, Canvas's user id, Gradescope's SID; "" if none */
     char studentName[300];          /* the student's name where the platform gives one; "" if none */
+    char late[4];                   /* "yes" or "no" where the platform says (Canvas's _LATE_), "" where not */
     char note[1400];                /* how the files were found, when not plainly; "" otherwise */
     char problem[300];              /* why it cannot be graded at all (its path is too long); "" when it can */
 } ClassSubmission;

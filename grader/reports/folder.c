@@ -13,7 +13,7 @@ void writeCompareHint(const GradeResult *result, char *hint, size_t size)
 {
     formatText(hint, size, "build/grade --compare %s%s --out compare-out, then open compare-out/diff-scene.png, "
                            "compare-out/diff-map.png and compare-out/rays.csv",
-               result->submission, result->parts == PART_2 ? " --part 2" : result->parts == PARTS_ALL ? " --part all" : "");
+               result->filesDir ? result->filesDir : result->submission, result->parts == PART_2 ? " --part 2" : result->parts == PARTS_ALL ? " --part all" : "");
 }
 
 int writeReportFolder(const GradeResult *result, const char *dir, int revealHidden, char *error, size_t errorSize)

@@ -179,12 +179,28 @@ void writePrairieLearnReport(const GradeResult *result, int revealHidden, Text *
     textFree(&summary);
 }
 
+/* TRUE when some function of the file is in a stage the result grades. */
+static int fileGraded(const GradeResult *result, int file)
+{
+    for (int f = 0; f < FUNCTION_COUNT; f++)
+        if ((int)STUDENT_FUNCTIONS[f].file == file && stageGraded(result, (int)STUDENT_FUNCTIONS[f].stage))
+            return 1;
+    return 0;
+}
+
 void writeMarksRecord(const GradeResult *result, Text *out)
 {
-    textPrintf(out, "status %s\n", statusName(result->status));
+    /* A file the graded parts need but the student did not hand in is named: the skeleton's stood in for it. */
+    textPrintf(out, "status %s", statusName(result->status));
+    int missing = 0;
+    for (int f = 0; f < STUDENT_FILE_COUNT && result->status != STATUS_NO_FILES; f++)
+        if (result->build.files[f].outcome == FILE_NOT_SUBMITTED && fileGraded(result, f))
+            textPrintf(out, "%s%s", missing++ ? ", " : " without ", STUDENT_FILE_NAMES[f]);
+    textAppend(out, "\n");
     /* One line each, so only line breaks need keeping out. */
-    const char *who[2][2] = {{"student_id", result->studentId}, {"student_name", result->studentName}};
-    for (int i = 0; i < 2; i++)
+    const char *who[3][2] = {{"student_id", result->studentId}, {"student_name", result->studentName},
+                             {"late", result->late}};
+    for (int i = 0; i < 3; i++)
         if (who[i][1] && who[i][1][0])
             textPrintf(out, "%s %.*s\n", who[i][0], (int)strcspn(who[i][1], "\r\n"), who[i][1]);
     for (int s = 0; s < STAGE_COUNT; s++)

@@ -36,7 +36,7 @@ void writePrairieLearnReport(const GradeResult *result, int revealHidden, Text *
 
 /*
  * The batch's record of one submission, a line a fact:
- *   status graded | student_id ID | student_name NAME | score linalg 2 | ... | total 10 |
+ *   status graded [without player.c, ...] | student_id ID | student_name NAME | late yes | score linalg 2 | ... | total 10 |
  *   failed linalg NAME OF CHECK
  *   | hint linalg NAME OF CHECK<tab>the hint it gave (after its failed line, when it gave one)
  */

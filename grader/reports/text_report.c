@@ -37,6 +37,26 @@ static void appendIndentedLines(Text *out, const char *text, size_t length, cons
     textFree(&safe);
 }
 
+/* "Student: NAME (id ID), handed in late", where the class download says who it is and when it came. */
+static void writeStudent(const GradeResult *result, Text *out)
+{
+    int named = result->studentName && result->studentName[0], numbered = result->studentId && result->studentId[0];
+    int late = result->late && strcmp(result->late, "yes") == 0;
+    if (!named && !numbered && !late)
+        return;
+    textAppend(out, "Student:");
+    if (named) {
+        textAppend(out, " ");
+        appendSafeText(out, result->studentName, strlen(result->studentName));
+    }
+    if (numbered) {
+        textAppend(out, named ? " (id " : " id ");
+        appendSafeText(out, result->studentId, strlen(result->studentId));
+        textAppend(out, named ? ")" : "");
+    }
+    textPrintf(out, "%s\n", late ? (named || numbered ? ", handed in late" : " handed in late") : "");
+}
+
 static void writeFiles(const GradeResult *result, const TextReportOptions *options, Text *out)
 {
     textAppend(out, "Files\n");
@@ -152,10 +172,13 @@ void writeTextReport(const GradeResult *result, const TextReportOptions *options
 {
     textAppend(out, options->selfCheck ? "Ray caster self-check (the public checks): " : "Ray caster grader: ");
     appendSafeText(out, result->submission, strlen(result->submission));
-    if (options->selfCheck)
+    if (options->selfCheck) {
         textAppend(out, "\n\n");
-    else
-        textPrintf(out, "  (seed %llu)\n\n", (unsigned long long)result->seed);
+    } else {
+        textPrintf(out, "  (seed %llu)\n", (unsigned long long)result->seed);
+        writeStudent(result, out);
+        textAppend(out, "\n");
+    }
     writeFiles(result, options, out);
     int anyFailed = 0;
     for (int s = 0; s < STAGE_COUNT; s++) {

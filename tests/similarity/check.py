@@ -186,7 +186,7 @@ def check_index(out):
     # Pass rates, counted again from each submission's own result.json.
     passed, graded = {}, 0
     for row in marks[1:]:
-        if row[-1] == "grader-error":
+        if row[marks[0].index("status")] == "grader-error":
             continue
         graded += 1
         folder = os.path.join(out, row[0] if row[0] not in ("marks.csv", "summary.txt") else row[0] + ".submission")

@@ -45,7 +45,7 @@ expect_status 0 $grade --merge "$work/shard-2" "$work/shard-3" "$work/shard-1" -
 expect_output "Joined 3 shards"
 cmp "$work/merged/marks.csv" "$work/whole/marks.csv" || fail "the merged marks.csv differs from the unsharded batch's"
 grep -q "^Batch of 11 submissions" "$work/merged/summary.txt" || fail "the merged summary is not the whole class's"
-grep -q "Ana Pérez_31_assignsubmission_file_,.*,31,Ana Pérez$" "$work/merged/marks.csv" ||
+grep -q "Ana Pérez_31_assignsubmission_file_,.*,31,Ana Pérez,$" "$work/merged/marks.csv" ||
     fail "the merge lost the student's id"
 ok "--merge of the three shards (in any order) writes the unsharded batch's marks.csv byte for byte, and the class's summary"
 

@@ -27,7 +27,7 @@ import csv, sys, os
 out = sys.argv[1]
 rows = list(csv.reader(open(os.path.join(out, "marks.csv"), newline="", encoding="utf-8")))
 assert rows[0] == ["submission", "linalg", "setup", "rotation", "rayinit", "steps", "raycast", "total", "status",
-                   "student_id", "student_name"], rows[0]
+                   "student_id", "student_name", "late"], rows[0]
 by = {r[0]: r for r in rows[1:]}
 assert sorted(by) == sorted(["Ana María Pérez", "o'Brien, Liam \"Lee\"", "looper", "typo", "nothing-here", "marks.csv"]), sorted(by)
 assert by["Ana María Pérez"][7:9] == ["10.00", "graded"], by["Ana María Pérez"]
@@ -88,7 +88,7 @@ cp "$samples/correct-reference-copy/raycaster.c" "$class/looper/raycaster.c"
 expect_status 0 $grade --batch "$class" --out "$out" -j 2
 expect_output "5 of them unchanged"
 [ "$(cat "$out/looper/fingerprint")" != "$before" ] || fail "the changed submission kept its fingerprint"
-grep -q "^looper,2.00,1.00,1.00,2.00,2.00,2.00,10.00,graded,,$" "$out/marks.csv" || fail "the changed submission was not regraded"
+grep -q "^looper,2.00,1.00,1.00,2.00,2.00,2.00,10.00,graded,,,$" "$out/marks.csv" || fail "the changed submission was not regraded"
 ok "a changed submission is regraded, and only it"
 
 expect_status 0 $grade --batch "$class" --out "$out" -j 2 --force

@@ -81,6 +81,8 @@ canvas += [(f"roepat_LATE_202_9002_{f}", d) for f, d in good.items() if f != "li
 canvas += [("roepat_LATE_202_9002_linalg.c", buggy["linalg.c"]), ("roepat_LATE_202_9003_linalg-1.c", buggy["linalg.c"]),
            ("roepat_LATE_202_9009_linalg-2.c", good["linalg.c"])]
 canvas += [("zedann_303_9010_project.zip", zipped((f, d) for f, d in good.items()))]
+# soloann forgot player.c.
+canvas += [(f"soloann_404_9011_{f}", d) for f, d in good.items() if f != "player.c"]
 with zipfile.ZipFile(f"{work}/canvas.zip", "w", zipfile.ZIP_DEFLATED) as z:
     for name, data in canvas:
         z.writestr(name, data)
@@ -99,14 +101,14 @@ with tarfile.open(f"{work}/folders.tar.gz", "w:gz") as t:
         t.addfile(info, io.BytesIO(d))
 PY
 
-# check_marks CSV EXPECTED: EXPECTED is python: {name: (linalg, total, status, id, student_name)}.
+# check_marks CSV EXPECTED: EXPECTED is python: {name: (linalg, total, status, id, student_name, late)}.
 check_marks() {
     python3 - "$1" "$2" <<'PY' || fail "$1 is wrong"
 import csv, sys
 rows = list(csv.reader(open(sys.argv[1], newline="", encoding="utf-8")))
 spec = ["submission", "linalg", "setup", "rotation", "rayinit", "steps", "raycast", "total"]
-assert rows[0][:8] == spec and rows[0][8:] == ["status", "student_id", "student_name"], rows[0]
-got = {r[0]: (r[1], r[7], r[8], r[9], r[10]) for r in rows[1:]}
+assert rows[0][:8] == spec and rows[0][8:] == ["status", "student_id", "student_name", "late"], rows[0]
+got = {r[0]: (r[1], r[7], r[8], r[9], r[10], r[11]) for r in rows[1:]}
 want = eval(sys.argv[2])
 assert got == want, "\n".join(f"{k}: got {got.get(k)}, want {want.get(k)}" for k in sorted(set(got) | set(want))
                               if got.get(k) != want.get(k))
@@ -116,10 +118,10 @@ PY
 expect_status 0 $grade --batch "$work/moodle.zip" --out "$work/out-moodle" -j 2
 expect_output "Moodle's folders: 4"
 check_marks "$work/out-moodle/marks.csv" "{
- 'Ana Pérez_1234_assignsubmission_file_': ('2.00', '10.00', 'graded', '1234', 'Ana Pérez'),
- 'Bob Li_5678_assignsubmission_file_': ('1.70', '9.70', 'graded', '5678', 'Bob Li'),
- 'Cy Zed_9999_assignsubmission_file_': ('2.00', '10.00', 'graded', '9999', 'Cy Zed'),
- 'Dee Ode_42_assignsubmission_file_': ('2.00', '10.00', 'graded', '42', 'Dee Ode')}"
+ 'Ana Pérez_1234_assignsubmission_file_': ('2.00', '10.00', 'graded', '1234', 'Ana Pérez', ''),
+ 'Bob Li_5678_assignsubmission_file_': ('1.70', '9.70', 'graded', '5678', 'Bob Li', ''),
+ 'Cy Zed_9999_assignsubmission_file_': ('2.00', '10.00', 'graded', '9999', 'Cy Zed', ''),
+ 'Dee Ode_42_assignsubmission_file_': ('2.00', '10.00', 'graded', '42', 'Dee Ode', '')}"
 grep -q "graded the files in project/ inside work.zip" "$work/out-moodle/Cy Zed_9999_assignsubmission_file_/report.txt" ||
     fail "the report of a submission in a zip does not say so"
 grep -q "graded the files in raycaster-work/ of the submission" "$work/out-moodle/Dee Ode_42_assignsubmission_file_/report.txt" ||
@@ -129,24 +131,32 @@ ok "Moodle's zip: a row each with the participant id and name; a zip inside and 
 expect_status 0 $grade --batch "$work/gradescope.zip" --out "$work/out-gradescope" -j 2
 expect_output "Gradescope's export: 2"
 check_marks "$work/out-gradescope/marks.csv" "{
- 'submission_111': ('2.00', '10.00', 'graded', '00123', 'Jane Doe'),
- 'submission_222': ('1.70', '9.70', 'graded', '00456; 00789', \"O'Neil, Pat; Sam Roe\")}"
+ 'submission_111': ('2.00', '10.00', 'graded', '00123', 'Jane Doe', ''),
+ 'submission_222': ('1.70', '9.70', 'graded', '00456; 00789', \"O'Neil, Pat; Sam Roe\", '')}"
 ok "Gradescope's export: the SIDs and names from submission_metadata.yml, a group's both"
 
 expect_status 0 $grade --batch "$work/canvas.zip" --out "$work/out-canvas" -j 2
-expect_output "Canvas's flat files: 3 students"
+expect_output "Canvas's flat files: 4 students"
 check_marks "$work/out-canvas/marks.csv" "{
- 'doejane_101': ('2.00', '10.00', 'graded', '101', 'doejane'),
- 'roepat_202': ('2.00', '10.00', 'graded', '202', 'roepat'),
- 'zedann_303': ('2.00', '10.00', 'graded', '303', 'zedann')}"
+ 'doejane_101': ('2.00', '10.00', 'graded', '101', 'doejane', 'no'),
+ 'roepat_202': ('2.00', '10.00', 'graded', '202', 'roepat', 'yes'),
+ 'soloann_404': ('2.00', '9.00', 'graded without player.c', '404', 'soloann', 'no'),
+ 'zedann_303': ('2.00', '10.00', 'graded', '303', 'zedann', 'no')}"
 grep -q "linalg.c is roepat_LATE_202_9009_linalg-2.c, the latest of 3 uploads" "$work/out-canvas/roepat_202/report.txt" ||
     fail "the report does not say which upload was graded"
-ok "Canvas's flat files: grouped by student, the latest upload (-2 over -1 over none) graded and named"
+grep -q '<td class="low">yes</td>' "$work/out-canvas/index.html" || fail "the class page does not show roepat's lateness"
+grep -q '<td>graded without player.c</td>' "$work/out-canvas/index.html" || fail "the class page does not say what soloann left out"
+# Each report's header names the submission and the student, never the folder the flat files were gathered in.
+[ "$(head -n 2 "$work/out-canvas/roepat_202/report.txt")" = "Ray caster grader: roepat_202  (seed 373)
+Student: roepat (id 202), handed in late" ] || fail "roepat's report header: $(head -n 2 "$work/out-canvas/roepat_202/report.txt")"
+grep -q '"submission": "doejane_101"' "$work/out-canvas/doejane_101/result.json" || fail "result.json does not name doejane_101"
+head -q -n 1 "$work/out-canvas"/*/report.txt | grep -q "unpacked" && fail "a report's header names the scratch folder"
+ok "Canvas's flat files: grouped by student, the latest upload (-2 over -1 over none) graded and named; _LATE_ kept in the late column and on the page; a missing file named in the status; each report's header names the student"
 
 expect_status 0 $grade --batch "$work/folders.tar.gz" --out "$work/out-folders" -j 2
 check_marks "$work/out-folders/marks.csv" "{
- 'alice': ('2.00', '10.00', 'graded', '', ''), 'bob': ('1.70', '9.70', 'graded', '', ''),
- 'carol': ('2.00', '10.00', 'graded', '', '')}"
+ 'alice': ('2.00', '10.00', 'graded', '', '', ''), 'bob': ('1.70', '9.70', 'graded', '', '', ''),
+ 'carol': ('2.00', '10.00', 'graded', '', '', '')}"
 ok "a .tar.gz of plain folders (looked into past the folder that wraps them, long names and all)"
 
 # The output folder inside the class.
@@ -214,7 +224,7 @@ data[100] ^= 0xff
 open(path, "wb").write(bytes(data))
 PY
 expect_status 0 $grade --batch "$hostile" --out "$work/out-hostile" -j 2
-check_marks "$work/out-hostile/marks.csv" "{name: ('0.00', '0.00', 'no-files', '', '') for name in
+check_marks "$work/out-hostile/marks.csv" "{name: ('0.00', '0.00', 'no-files', '', '', '') for name in
  ['climbs', 'absolute', 'backslash', 'twice', 'zip-link', 'tar-symlink', 'tar-hardlink', 'lying-bomb', 'big-bomb', 'damaged']}"
 note() {
     grep -qF "$2" "$work/out-hostile/$1/report.txt" || fail "$1's report does not say '$2': $(sed -n 4p "$work/out-hostile/$1/report.txt")"

@@ -101,9 +101,9 @@ for part, stages in (("2", part2), ("all", part1 + part2)):
     with open(os.path.join(work, "batch-" + part, "marks.csv")) as f:
         rows = list(csv.reader(f))
     # SPEC fixes the header's start; who the student is follows the status.
-    assert rows[0] == ["submission"] + stages + ["total", "status", "student_id", "student_name"], (part, rows[0])
+    assert rows[0] == ["submission"] + stages + ["total", "status", "student_id", "student_name", "late"], (part, rows[0])
     for row in rows[1:]:
-        row = row[:-2]
+        row = row[:rows[0].index("status") + 1]
         name, status = row[0], row[-1]
         wanted = [l.split()[1] for l in open(os.path.join(samples, name, "EXPECT")) if l.startswith("status ")]
         assert wanted and status == wanted[0], (part, name, status, wanted)
@@ -120,7 +120,7 @@ expect_status 0 $grade --batch "$work/pair" --out "$work/batch-pair" --part 2
 expect_output "2 of them unchanged since the last run"
 expect_status 0 $grade --batch "$work/pair" --out "$work/batch-pair" --part all
 printf '%s' "$OUT" | grep -q "unchanged since the last run" && fail "a batch rerun with another --part was not regraded"
-head -1 "$work/batch-pair/marks.csv" | grep -qx "submission,linalg,setup,rotation,rayinit,steps,raycast,height,untextured,textured,texcol,total,status,student_id,student_name" ||
+head -1 "$work/batch-pair/marks.csv" | grep -qx "submission,linalg,setup,rotation,rayinit,steps,raycast,height,untextured,textured,texcol,total,status,student_id,student_name,late" ||
     fail "the regraded batch's marks.csv is not --part all's"
 ok "a batch rerun skips what it graded, but not when --part changes"
 
