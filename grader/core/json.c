@@ -6,8 +6,7 @@
 #include <string.h>
 #include "core/json.h"
 
-/* Decodes one UTF-8 character at text; returns its length (0 if it is not valid UTF-8). */
-static int decodeUtf8(const unsigned char *text, size_t available, uint32_t *codepoint)
+int decodeUtf8(const unsigned char *text, size_t available, uint32_t *codepoint)
 {
     unsigned char first = text[0];
     int length = first < 0x80 ? 1 : (first & 0xE0) == 0xC0 ? 2 : (first & 0xF0) == 0xE0 ? 3

@@ -5,7 +5,12 @@
 #ifndef GRADER_JSON_H
 #define GRADER_JSON_H
 
+#include <stddef.h>
+#include <stdint.h>
 #include "core/text_buffer.h"
+
+/* Decodes one UTF-8 character at text; returns its length (0 if it is not valid UTF-8: overlong, a surrogate...). */
+int decodeUtf8(const unsigned char *text, size_t available, uint32_t *codepoint);
 
 /* Appends a JSON string literal: quotes, escapes, and U+FFFD for bytes that are not UTF-8. */
 void jsonString(Text *out, const char *value);

@@ -15,6 +15,7 @@
 #include <sys/stat.h>
 #include "intake/archive.h"
 #include "intake/classlayout.h"
+#include "intake/legacy_names.h"
 #include "core/files.h"
 #include "core/functions.h"
 #include "core/text_buffer.h"
@@ -224,16 +225,20 @@ static FlatGroup *groupFor(FlatGroups *groups, const char *key)
     return group;
 }
 
-/* Files a flat file under its student, keeping the latest upload of each student file. Returns TRUE if it was one. */
-static int fileFlat(FlatGroups *groups, const char *dir, const char *entry)
+/*
+ * Files a flat file under its student, keeping the latest upload of each
+ * student file: entry is its name on disk, spelt its name in UTF-8
+ * (legacy_names.h), which gives the student. Returns TRUE if it was one.
+ */
+static int fileFlat(FlatGroups *groups, const char *dir, const char *entry, const char *spelt)
 {
     char name[300], id[200], key[520];
     const char *rest, *platform;
     long long number = 0;
     int late = 0;
-    if (parseCanvasName(entry, name, sizeof name, id, sizeof id, &number, &late, &rest))
+    if (parseCanvasName(spelt, name, sizeof name, id, sizeof id, &number, &late, &rest))
         platform = "Canvas";
-    else if (parseMoodleName(entry, name, sizeof name, id, sizeof id, &rest) && *rest)
+    else if (parseMoodleName(spelt, name, sizeof name, id, sizeof id, &rest) && *rest)
         platform = "Moodle";
     else
         return 0;
@@ -324,17 +329,19 @@ static int isOutputFolder(const char *path, const struct stat *status, const str
     return got == sizeof start - 1 && memcmp(start, BATCH_INFO_MARK, got) == 0;
 }
 
-static void addFolder(Finder *finder, const char *root, const char *entry, const Metadata *metadata)
+/* A submission folder: entry is its name on disk, spelt its name in UTF-8 (legacy_names.h). */
+static void addFolder(Finder *finder, const char *root, const char *entry, const char *spelt,
+                      const Metadata *metadata)
 {
     char path[PATH_LIMIT];
     joinPath(path, sizeof path, root, entry);
-    ClassSubmission *item = addSubmission(finder, entry);
+    ClassSubmission *item = addSubmission(finder, spelt);
     const Submitters *submitters = findSubmitters(metadata, entry);
     if (submitters) {
-        formatText(item->studentId, sizeof item->studentId, "%s", submitters->ids);
-        formatText(item->studentName, sizeof item->studentName, "%s", submitters->names);
+        nameAsUtf8(submitters->ids, item->studentId, sizeof item->studentId);
+        nameAsUtf8(submitters->names, item->studentName, sizeof item->studentName);
         finder->gradescope++;
-    } else if (parseMoodleName(entry, item->studentName, sizeof item->studentName, item->studentId,
+    } else if (parseMoodleName(spelt, item->studentName, sizeof item->studentName, item->studentId,
                                sizeof item->studentId, NULL)) {
         finder->moodle++;
     } else {
@@ -343,11 +350,11 @@ static void addFolder(Finder *finder, const char *root, const char *entry, const
     locateInto(finder, item, path, "");
 }
 
-static void addArchive(Finder *finder, const char *root, const char *entry)
+static void addArchive(Finder *finder, const char *root, const char *entry, const char *spelt)
 {
     char path[PATH_LIMIT], name[512];
     joinPath(path, sizeof path, root, entry);
-    formatText(name, sizeof name, "%s", entry);
+    formatText(name, sizeof name, "%s", spelt);
     char *dot = strstr(name, ".tar.gz");
     if (!dot)
         dot = strrchr(name, '.');
@@ -515,11 +522,13 @@ int findClassSubmissions(const char *classPath, const char *outDir, const char *
     FlatGroups groups = {0};
     struct dirent *item;
     while ((item = readdir(dir)) != NULL) {
-        char path[PATH_LIMIT];
+        char path[PATH_LIMIT], spelt[3 * 256];
         if (isIgnoredName(item->d_name))
             continue;
+        /* Names on disk may be in a legacy encoding (a Windows zip unpacked byte for byte): shown in UTF-8. */
+        nameAsUtf8(item->d_name, spelt, sizeof spelt);
         if (joinPath(path, sizeof path, root, item->d_name) != 0) {
-            ClassSubmission *tooLong = addSubmission(&finder, item->d_name);
+            ClassSubmission *tooLong = addSubmission(&finder, spelt);
             checkPathRoom(root, 1 + strlen(item->d_name), tooLong->problem, sizeof tooLong->problem);
             continue;
         }
@@ -529,9 +538,10 @@ int findClassSubmissions(const char *classPath, const char *outDir, const char *
             if (isOutputFolder(path, &status, haveOut ? &out : NULL))
                 list->skippedOutput++;
             else
-                addFolder(&finder, root, item->d_name, &metadata);
-        } else if (S_ISREG(status.st_mode) && !fileFlat(&groups, root, item->d_name) && isArchiveName(item->d_name)) {
-            addArchive(&finder, root, item->d_name);
+                addFolder(&finder, root, item->d_name, spelt, &metadata);
+        } else if (S_ISREG(status.st_mode) && !fileFlat(&groups, root, item->d_name, spelt) &&
+                   isArchiveName(item->d_name)) {
+            addArchive(&finder, root, item->d_name, spelt);
         }
     }
     closedir(dir);

@@ -11,6 +11,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include "core/text_buffer.h"
+#include "intake/legacy_names.h"
 #include "intake/unpack.h"
 
 #define MAX_DEPTH 32
@@ -34,18 +35,24 @@ static const char *shown(const char *name, char *buffer, size_t size)
     return buffer;
 }
 
+/* Room for any name spelt in UTF-8: a byte read as cp437 takes three at most. */
+#define SPELT_NAME_LIMIT (3 * ARCHIVE_NAME_LIMIT)
+
 /*
- * Splits name into its components (into parts, NUL-separated in copy), after
- * the checks every name must pass. A backslash counts as a separator, as
- * some Windows tools write them. Returns the number of parts, or -1.
+ * Splits name into its components (into parts, NUL-separated in copy, which
+ * holds SPELT_NAME_LIMIT bytes), after the checks every name must pass. A
+ * name that is not UTF-8 is spelt in it first (legacy_names.h: a Windows
+ * zip's cp437), so that what is unpacked has a name any output can show. A
+ * backslash counts as a separator, as some Windows tools write them.
+ * Returns the number of parts, or -1.
  */
-static int splitName(Unpack *unpack, const char *name, char *copy, size_t copySize, char **parts)
+static int splitName(Unpack *unpack, const char *name, char *copy, char **parts)
 {
     char printable[200];
     size_t length = strlen(name);
-    if (length == 0 || length >= copySize)
+    if (length == 0 || length >= ARCHIVE_NAME_LIMIT)
         return unpackRefuse(unpack, "it holds a name that is empty or too long");
-    memcpy(copy, name, length + 1);
+    nameAsUtf8(name, copy, SPELT_NAME_LIMIT);
     for (char *c = copy; *c; c++) {
         if ((unsigned char)*c < 0x20 || *c == 0x7f)
             return unpackRefuse(unpack, "it holds a name with control characters (%s)",
@@ -104,8 +111,8 @@ static int openParents(Unpack *unpack, char **parts, int count)
 
 int unpackFolder(Unpack *unpack, const char *name)
 {
-    char copy[ARCHIVE_NAME_LIMIT], *parts[MAX_DEPTH];
-    int count = splitName(unpack, name, copy, sizeof copy, parts);
+    char copy[SPELT_NAME_LIMIT], *parts[MAX_DEPTH];
+    int count = splitName(unpack, name, copy, parts);
     if (count < 0 || countEntry(unpack) != 0)
         return -1;
     int parent = openParents(unpack, parts, count);
@@ -121,8 +128,8 @@ int unpackFolder(Unpack *unpack, const char *name)
 
 int unpackFileBegin(Unpack *unpack, const char *name)
 {
-    char copy[ARCHIVE_NAME_LIMIT], *parts[MAX_DEPTH], printable[200];
-    int count = splitName(unpack, name, copy, sizeof copy, parts);
+    char copy[SPELT_NAME_LIMIT], *parts[MAX_DEPTH], printable[200];
+    int count = splitName(unpack, name, copy, parts);
     if (count < 0 || countEntry(unpack) != 0)
         return -1;
     int parent = openParents(unpack, parts, count);

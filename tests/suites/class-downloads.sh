@@ -159,6 +159,61 @@ check_marks "$work/out-folders/marks.csv" "{
  'carol': ('2.00', '10.00', 'graded', '', '', '')}"
 ok "a .tar.gz of plain folders (looked into past the folder that wraps them, long names and all)"
 
+# Legacy names: a Windows zip writes them in cp437 without the UTF-8 flag, and a tool that unzips byte for
+# byte leaves them so on disk. Four folders hold the 128 bytes from 0x80 up between them (so the whole cp437
+# table is read), beside a Moodle folder and a Canvas flat file named in cp437; a class on disk holds a folder
+# whose name is no UTF-8 at all. marks.csv, the page and every report must be valid UTF-8, with cp437's names.
+python3 - "$work" <<'PY' || fail "could not make the legacy-named classes"
+import os, sys, zipfile
+work = sys.argv[1]
+good = {f: open(f"build/samples/correct-reference-copy/{f}", "rb").read() for f in ("linalg.c", "player.c", "raycaster.c")}
+raw = [bytes(range(0x80 + 32 * k, 0xA0 + 32 * k)) for k in range(4)]
+raw += [b"Jos\x82 Mar\xa1a_77_assignsubmission_file_", b"pe\xa4a_88_9020_"]
+# zipfile writes non-ASCII names as flagged UTF-8, so the entries get ASCII stand-ins of the same length,
+# swapped for the cp437 bytes afterwards (in the local headers and the central directory alike).
+stand_ins = [(b"%d" % i).ljust(len(name), b"#") for i, name in enumerate(raw)]
+with zipfile.ZipFile(f"{work}/windows.zip", "w", zipfile.ZIP_DEFLATED) as z:
+    for i, stand_in in enumerate(stand_ins):
+        for f, d in good.items():
+            if i == 5:
+                z.writestr(stand_in.decode() + f, d)
+            else:
+                z.writestr(stand_in.decode() + "/" + f, d)
+data = open(f"{work}/windows.zip", "rb").read()
+for stand_in, name in zip(stand_ins, raw):
+    assert data.count(stand_in) == 6, stand_in
+    data = data.replace(stand_in, name)
+open(f"{work}/windows.zip", "wb").write(data)
+os.makedirs(f"{work}/legacy-disk".encode() + b"/caf\xe9 \xff\xfe", exist_ok=True)
+for f, d in good.items():
+    open(f"{work}/legacy-disk/".encode() + b"caf\xe9 \xff\xfe/" + f.encode(), "wb").write(d)
+PY
+expect_status 0 $grade --batch "$work/windows.zip" --out "$work/out-windows" -j 2
+expect_status 0 $grade --batch "$work/legacy-disk" --out "$work/out-legacy-disk" -j 2
+python3 - "$work" <<'PY' || fail "legacy names did not come out as cp437's, in valid UTF-8"
+import csv, os, sys
+work = sys.argv[1]
+# Every file the batches wrote for people or programs is valid UTF-8.
+for out in ("out-windows", "out-legacy-disk"):
+    for root, dirs, files in os.walk(os.path.join(work, out)):
+        dirs[:] = [d for d in dirs if d != ".unpacked"]
+        for f in files:
+            if f.endswith((".csv", ".html", ".txt", ".json")):
+                open(os.path.join(root, f), "rb").read().decode("utf-8")
+def rows(out):
+    return {r[0]: r for r in list(csv.reader(open(os.path.join(work, out, "marks.csv"), newline="", encoding="utf-8")))[1:]}
+got = rows("out-windows")
+want = {bytes(range(0x80 + 32 * k, 0xA0 + 32 * k)).decode("cp437") for k in range(4)}
+want |= {"José María_77_assignsubmission_file_", "peña_88"}
+assert set(got) == want, (sorted(got), sorted(want))
+assert got["José María_77_assignsubmission_file_"][7:11] == ["10.00", "graded", "77", "José María"], got
+assert got["peña_88"][7:11] == ["10.00", "graded", "88", "peña"], got["peña_88"]
+page = open(os.path.join(work, "out-windows", "index.html"), encoding="utf-8").read()
+assert "José María" in page and "peña_88" in page
+assert list(rows("out-legacy-disk")) == [b"caf\xe9 \xff\xfe".decode("cp437")], rows("out-legacy-disk")
+PY
+ok "legacy names (cp437 in a Windows zip, raw bytes on disk): read as cp437's, every output valid UTF-8"
+
 # The output folder inside the class.
 class="$work/class"
 mkdir -p "$class"
