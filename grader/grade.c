@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include "intake/archive.h"
+#include "intake/empty_submission.h"
 #include "batch/batch.h"
 #include "core/files.h"
 #include "compare/comparison.h"
@@ -528,7 +529,7 @@ int main(int argc, char **argv)
     grade.build.withRenderer = (options.parts & PART_2) != 0;
 
     int status = 0;
-    char scratch[PATH_LIMIT] = "";
+    char scratch[PATH_LIMIT] = "", empty[1024] = ""; /* empty: why DIR holds nothing to grade */
     if (options.fixturesPath) {
         status = writeCompareFixtures(options.fixturesPath, here, &grade.build, error, sizeof error);
     } else if (options.vectorsPath) {
@@ -560,13 +561,19 @@ int main(int argc, char **argv)
     } else {
         GradeResult result;
         LocatedSubmission located;
-        if (locateInScratch(options.dir, scratch, sizeof scratch, &located, error, sizeof error) != 0 ||
-            gradeSubmission(located.dir, &set, &grade, options.seed, &result, &arena, error, sizeof error) != 0) {
+        /* A report of zeros helps no instructor: they are told what DIR holds; a platform's student sees why. */
+        int forStudent = options.format == FORMAT_GRADESCOPE || options.format == FORMAT_PRAIRIELEARN;
+        if (locateInScratch(options.dir, scratch, sizeof scratch, &located, error, sizeof error) != 0) {
+            status = -1;
+        } else if (isEmptySubmission(options.dir, &located, scratch, empty, sizeof empty) && !forStudent) {
+            status = 2;
+        } else if (gradeSubmission(located.dir, &set, &grade, options.seed, &result, &arena, error,
+                                   sizeof error) != 0) {
             status = -1;
         } else {
             /* The report names the submission as given, and says where in it the files were. */
             result.submission = options.dir;
-            result.note = located.note[0] ? located.note : NULL;
+            result.note = empty[0] ? empty : located.note[0] ? located.note : NULL;
             if (options.timings)
                 printTimings(&result, &set);
             if (options.reportDir) {
@@ -579,8 +586,8 @@ int main(int argc, char **argv)
             freeGradeResult(&result);
         }
     }
-    if (status < 0 || (status == 2 && options.batchDir))
-        fprintf(stderr, "grade: %s\n", error);
+    if (status < 0 || (status == 2 && (options.batchDir || empty[0])))
+        fprintf(stderr, "grade: %s\n", options.batchDir || status < 0 ? error : empty);
     if (scratch[0])
         removeTree(scratch);
     if (argc > 1)

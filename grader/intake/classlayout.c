@@ -477,8 +477,8 @@ static void describeLayout(const Finder *finder, ClassList *list)
             textPrintf(&words, parts[i].what, parts[i].count);
         }
     if (finder->flatStudents)
-        textPrintf(&words, "%s%s's flat files: %d students", words.length ? "; " : "", finder->flatPlatform,
-                   finder->flatStudents);
+        textPrintf(&words, "%s%s's flat files: %d student%s", words.length ? "; " : "", finder->flatPlatform,
+                   finder->flatStudents, finder->flatStudents == 1 ? "" : "s");
     formatText(list->layout, sizeof list->layout, "%s", words.data ? words.data : "no submissions");
     textFree(&words);
 }

@@ -212,8 +212,10 @@ grep -q "^failed" "$work/stage-only/marks.txt" && fail "--stage linalg: marks.tx
 grep -q "^total 2.00 2.00$" "$work/stage-only/marks.txt" || fail "--stage linalg: marks.txt's total is not out of 2"
 ok "--stage: the stages not run are neither failed nor part of the maximum"
 
-# The unedited skeleton (an empty folder): an unset global says so, and each answer shown is shown once.
+# The unedited skeleton (its files handed in as they are): an unset global says so, and each answer shown is
+# shown once.
 mkdir -p "$work/nothing"
+cp skeleton/linalg.c skeleton/player.c skeleton/raycaster.c skeleton/renderer.c "$work/nothing/"
 expect_status 0 $grade "$work/nothing"
 expect_output "this ray was not set: rays[] holds NaN before the call"
 expect_output "distFromViewplane was not set"
@@ -228,6 +230,40 @@ for line in sys.stdin:
 expect_status 0 $grade --stage raycast "$work/nothing"
 expect_output "expected (-32, 32), got"
 ok "a stub that sets no rays gets the hint that they were not set; alternatives shown once each"
+
+# A folder with no student file is refused in one line (exit 2), never graded to a report of zeros; one
+# that holds submissions instead (a Canvas or Moodle download, a folder of folders, a class zip) points at
+# --batch. One student file is enough to grade (the others count as the unedited skeleton's).
+mkdir -p "$work/refused/empty" "$work/refused/canvas" "$work/refused/moodle/Ana Pérez_12_assignsubmission_file_" \
+         "$work/refused/moodle/Bo Li_13_assignsubmission_file_" \
+         "$work/refused/folders/alice" "$work/refused/folders/bob" "$work/refused/notes"
+echo "my notes" >"$work/refused/notes/README.txt"
+for f in linalg.c player.c raycaster.c; do
+    cp "$correct/$f" "$work/refused/canvas/doejane_101_9001_$f"
+    cp "$correct/$f" "$work/refused/moodle/Ana Pérez_12_assignsubmission_file_/$f"
+    cp "$buggy/$f" "$work/refused/moodle/Bo Li_13_assignsubmission_file_/$f"
+    cp "$correct/$f" "$work/refused/folders/alice/$f"
+done
+cp "$buggy/linalg.c" "$work/refused/folders/bob/linalg.c"
+(cd "$work/refused/folders" && python3 -m zipfile -c ../class.zip alice bob) || fail "could not zip the class"
+refused() { # refused DIR PHRASE: exit 2, nothing on stdout, one line on stderr holding PHRASE
+    $grade "$1" >"$work/refused.out" 2>"$work/refused.err"
+    status=$?
+    [ "$status" -eq 2 ] || fail "$grade $1 exited $status, wanted 2: $(head -c 300 "$work/refused.out")"
+    [ -s "$work/refused.out" ] && fail "$grade $1 printed a report: $(head -c 300 "$work/refused.out")"
+    [ "$(wc -l <"$work/refused.err")" -eq 1 ] || fail "$grade $1 said more than one line: $(cat "$work/refused.err")"
+    grep -qF -- "$2" "$work/refused.err" || fail "$grade $1 did not say '$2': $(cat "$work/refused.err")"
+}
+refused "$work/refused/empty" "holds none of linalg.c, player.c, raycaster.c and renderer.c"
+refused "$work/refused/notes" "holds none of linalg.c"
+refused "$work/refused/canvas" "1 submission with some (Canvas's flat files: 1 student): grade it with --batch $work/refused/canvas --out OUT"
+refused "$work/refused/moodle" "2 submissions with some (Moodle's folders: 2): grade them with --batch $work/refused/moodle --out OUT"
+refused "$work/refused/folders" "2 submissions with some (a folder each: 2): grade them with --batch $work/refused/folders --out OUT"
+refused "$work/refused/class.zip" "grade them with --batch $work/refused/class.zip --out OUT"
+expect_status 0 $grade --format json "$work/refused/folders/bob"
+printf '%s' "$OUT" | python3 -c 'import json, sys; assert json.load(sys.stdin)["stages"][0]["score"] < 2' ||
+    fail "a folder with linalg.c alone was not graded"
+ok "no student file: one line and exit 2 (pointing at --batch for a class, its zip, Canvas or Moodle files); one file grades"
 
 # Mark schemes: stage marks and check weights; errors name the line.
 printf '# a scheme\nlinalg = 4\nraycast = 0\ncheck linalg.dot.ignores-z = 3   # heavier\n' >"$work/scheme.txt"

@@ -128,6 +128,20 @@ assert "inside submission.zip" in d["output"], d["output"]
 PY
 ok "a submission one folder down, or only a submission.zip, is graded from there, and the report says so"
 
+# A submission with no student file (names mistyped): the student gets 0 and is told which names to use; the
+# instructor's build/grade refuses the same folder (exit 2).
+rm -rf "$gs/submission" && mkdir -p "$gs/submission"
+cp build/samples/correct-reference-copy/linalg.c "$gs/submission/Linalg.c"
+run_one misnamed
+python3 - "$work/misnamed.results.json" <<'PY' || fail "a submission without student files was not told why"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["score"] == 0, d["score"]
+assert "holds none of linalg.c, player.c, raycaster.c and renderer.c" in d["output"], d["output"][:300]
+PY
+expect_status 2 build/grade "$gs/submission"
+ok "no student file on Gradescope: a 0 that names the files to hand in (build/grade alone refuses it)"
+
 printf 'forty-two\r\n' >"$gs/source/SEED"
 rm -f "$gs/results/results.json"
 expect_status 1 env AUTOGRADER_ROOT="$gs" "$gs/run_autograder"

@@ -49,10 +49,21 @@ failed=""
 problems="$scratchdir/problems"
 : >"$problems"
 set --
+refused=""
 while IFS= read -r dir; do
     name=$(basename "$dir")
     status=$(cat "$scratchdir/$name.status" 2>/dev/null)
-    if [ "$status" = 0 ]; then
+    if grep -qx "status no-files" "$dir/EXPECT"; then
+        # build/grade refuses a folder with no student file (exit 2, one line saying so); a batch still lists
+        # it, and its result.json there is checked against the EXPECT, the batch's status with it.
+        if [ "$status" != 2 ] || [ "$(wc -l <"$scratchdir/$name.err")" -ne 1 ] ||
+            ! grep -q "holds none of linalg.c, player.c, raycaster.c and renderer.c" "$scratchdir/$name.err"; then
+            echo "$name: $grade $dir exited ${status:-(not run)}, wanted 2 and one line: $(head -c 300 "$scratchdir/$name.err")" >>"$problems"
+        else
+            refused="$refused $name"
+            mkdir -p "$scratchdir/refused-class" && rm -rf "$scratchdir/refused-class/$name" && cp -R "$dir" "$scratchdir/refused-class/"
+        fi
+    elif [ "$status" = 0 ]; then
         set -- "$@" "$scratchdir/$name.json" "$dir/EXPECT"
     else
         echo "$name: $grade --format json $dir exited ${status:-(not run)}, wanted 0: $(head -c 300 "$scratchdir/$name.err")" >>"$problems"
@@ -61,6 +72,16 @@ done <"$list"
 checked="$scratchdir/checked"
 [ $# -eq 0 ] || python3 "$checker" "$@" >"$checked" 2>&1
 [ -f "$checked" ] || : >"$checked"
+if [ -n "$refused" ]; then
+    "$grade" --batch "$scratchdir/refused-class" --out "$scratchdir/refused-out" --force >/dev/null 2>&1
+    for name in $refused; do
+        batch_status=$(python3 -c 'import csv, sys
+rows = {r["submission"]: r for r in csv.DictReader(open(sys.argv[1], encoding="utf-8"))}
+print(rows[sys.argv[2]]["status"])' "$scratchdir/refused-out/marks.csv" "$name" 2>/dev/null)
+        python3 "$checker" "$scratchdir/refused-out/$name/result.json" "$samples/$name/EXPECT" \
+            --status "${batch_status:-none}" >>"$checked" 2>&1
+    done
+fi
 grep '^ok ' "$checked"
 grep -v '^ok ' "$checked" >>"$problems"
 while IFS= read -r dir; do
