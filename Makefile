@@ -53,8 +53,9 @@ $(BUILD)/%/raycaster: $(ENGINE_OBJECTS) $(STUDENT_FILES:%=$(BUILD)/\%/%.o)
 GRADER_INCLUDES := -Igrader \
                    $(KIT_INCLUDES)
 # Shared by the grader and the student kit's self-check.
+# compile/undefine.c is a build tool of its own (a main), not part of the grader.
 COMMON_SOURCES := $(wildcard grader/core/*.c grader/sandbox/*.c grader/reports/*.c) \
-                  grader/compile/compile.c grader/compile/objectfile.c grader/compile/stubs.c grader/kit/vectors.c \
+                  $(filter-out grader/compile/undefine.c,$(wildcard grader/compile/*.c)) grader/kit/vectors.c \
                   skeleton/tools/linkage.c
 # The grader's alone: the oracle, the generators, batches, reading class downloads, comparisons.
 GRADER_SOURCES := $(COMMON_SOURCES) $(wildcard grader/oracle/*.c grader/checks/*.c grader/batch/*.c \
@@ -154,8 +155,7 @@ grader: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES) $(RENDER_PROBE) $(REFEREN
 # the reference, the oracle or the generators.
 DIST := dist/raycaster-student
 SELFCHECK_FILES := $(wildcard grader/core/*.[ch] grader/sandbox/*.[ch] grader/reports/*.[ch]) \
-                   grader/compile/compile.c grader/compile/compile.h grader/compile/objectfile.c \
-                   grader/compile/objectfile.h grader/compile/stubs.c grader/compile/stubs.h \
+                   $(filter-out grader/compile/undefine.c,$(wildcard grader/compile/*.[ch])) \
                    grader/probe/canvas.c grader/probe/canvas.h \
                    grader/kit/vectors.c grader/kit/vectors.h grader/kit/check.c grader/kit/compare.c \
                    grader/probe/probe.c grader/probe/protocol.h grader/probe/channel.c grader/probe/channel.h \
