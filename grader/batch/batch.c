@@ -315,22 +315,19 @@ static void readMarks(Entry *entry)
     for (char *line = strtok(record, "\n"); line; line = strtok(NULL, "\n")) {
         char word[64];
         double score, max;
-        if (strncmp(line, "status ", 7) == 0) {
+        /* Identities (and lateness) are read back only where no class listing gave them (a merge). */
+        if (strncmp(line, "status ", 7) == 0)
             formatText(entry->status, sizeof entry->status, "%s", line + 7);
-            continue;
-        }
-        /* Identities are read back only where no class listing gave them (a merge). */
-        if (strncmp(line, "student_id ", 11) == 0 && !entry->studentId[0])
+        else if (strncmp(line, "student_id ", 11) == 0 && !entry->studentId[0])
             formatText(entry->studentId, sizeof entry->studentId, "%s", line + 11);
         else if (strncmp(line, "student_name ", 13) == 0 && !entry->studentName[0])
             formatText(entry->studentName, sizeof entry->studentName, "%s", line + 13);
         else if (strncmp(line, "late ", 5) == 0 && !entry->late[0])
             formatText(entry->late, sizeof entry->late, "%s", line + 5);
-        if (sscanf(line, "score %63s %lf %lf", word, &score, &max) == 3 && findStage(word) >= 0) {
+        else if (sscanf(line, "score %63s %lf %lf", word, &score, &max) == 3 && findStage(word) >= 0) {
             entry->scores[findStage(word)] = score;
             entry->maxes[findStage(word)] = max;
-        }
-        else if (sscanf(line, "total %lf %lf", &score, &max) == 2)
+        } else if (sscanf(line, "total %lf %lf", &score, &max) == 2)
             entry->total = score, entry->max = max, entry->haveMarks = 1;
     }
     free(record);
@@ -468,8 +465,7 @@ static ClassMember *classMembers(const Batch *batch)
     for (int i = 0; i < batch->count; i++) {
         const Entry *entry = &batch->entries[i];
         ClassMember member = {entry->name, entry->source, entry->out, entry->status, entry->studentId,
-                              entry->studentName, entry->late, {0}, {0}, entry->total, entry->max,
-                              entry->haveMarks};
+                              entry->studentName, entry->late, {0}, {0}, entry->total, entry->max, entry->haveMarks};
         memcpy(member.scores, entry->scores, sizeof member.scores);
         memcpy(member.maxes, entry->maxes, sizeof member.maxes);
         members[i] = member;
@@ -518,6 +514,7 @@ static int writeInfo(const Batch *batch, int merged, char *error, size_t errorSi
     info.count = options->shardCount > 1 && !merged ? options->shardCount : 1;
     info.classSize = merged ? batch->count : batch->classList.count;
     info.merged = merged;
+    info.parts = batch->grade->parts ? batch->grade->parts : PART_1;
     info.names = allocate(sizeof *info.names * (size_t)(batch->count + 1));
     for (int i = 0; i < batch->count; i++)
         info.names[info.nameCount++] = batch->entries[i].name;
@@ -543,6 +540,9 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
         return -1;
     }
     int merging = options->mergeCount > 0;
+    if (!merging && !options->force &&
+        holdsOtherParts(options->outDir, grade->parts ? grade->parts : PART_1, error, errorSize))
+        return 2;
     BatchOptions merged;
     int found = merging ? findMergedSubmissions(&batch, &merged, error, errorSize)
                         : findSubmissions(&batch, error, errorSize);
@@ -561,8 +561,7 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     Text summary = {0};
     ClassMember *members = classMembers(&batch);
     ClassSummary numbers;
-    summarizeClass(members, batch.count, options->dir,
- options->seed, batch.upToDate, &numbers);
+    summarizeClass(members, batch.count, options->dir, options->seed, batch.upToDate, &numbers);
     numbers.parts = grade->parts ? grade->parts : PART_1;
     writeSummaryText(&numbers, &summary);
     char path[PATH_LIMIT];

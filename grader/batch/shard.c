@@ -9,6 +9,7 @@
  *   shard K/N
  *   class-size N
  *   merged 0|1
+ *   part 1|2|all
  *   submission NAME        (one a submission; \\ \n \r \t escaped)
  */
 #include <errno.h>
@@ -17,6 +18,7 @@
 #include <string.h>
 #include "intake/classlayout.h"
 #include "core/files.h"
+#include "core/functions.h"
 #include "batch/shard.h"
 #include "core/text_buffer.h"
 #include "core/memory.h"
@@ -74,13 +76,19 @@ static char *unescape(const char *text)
 
 }
 
+/* The parts (PART_ flags) as --part names them: "1", "2" or "all". */
+static const char *partName(int parts)
+{
+    return parts == PARTS_ALL ? "all" : parts == PART_2 ? "2" : "1";
+}
+
 int writeBatchInfo(const char *outDir, const BatchInfo *info)
 {
     Text text = {0};
     textPrintf(&text, "%s\nclass ", BATCH_INFO_MARK);
     appendEscaped(&text, info->classPath);
-    textPrintf(&text, "\nseed %llu\ngrading %s\nshard %d/%d\nclass-size %d\nmerged %d\n", info->seed, info->grading,
-               info->index, info->count, info->classSize, info->merged);
+    textPrintf(&text, "\nseed %llu\ngrading %s\nshard %d/%d\nclass-size %d\nmerged %d\npart %s\n", info->seed,
+               info->grading, info->index, info->count, info->classSize, info->merged, partName(info->parts));
     for (int i = 0; i < info->nameCount; i++) {
         textAppend(&text, "submission ");
         appendEscaped(&text, info->names[i]);
@@ -106,8 +114,11 @@ int readBatchInfo(const char *outDir, BatchInfo *info, char *error, size_t error
         return -1;
     }
     int capacity = 0, fields = 0;
+    info->parts = PART_1; /* what every batch graded before batch.txt said */
     for (char *line = strtok(text, "\n"); line; line = strtok(NULL, "\n")) {
-        if (strncmp(line, "class ", 6) == 0) {
+        if (strncmp(line, "part ", 5) == 0 && parsePart(line + 5) > 0) {
+            info->parts = parsePart(line + 5);
+        } else if (strncmp(line, "class ", 6) == 0) {
             char *value = unescape(line + 6);
             formatPath(info->classPath, sizeof info->classPath, "%s", value ? value : "");
             free(value);
@@ -132,6 +143,20 @@ int readBatchInfo(const char *outDir, BatchInfo *info, char *error, size_t error
         return -1;
     }
     return 0;
+}
+
+int holdsOtherParts(const char *outDir, int parts, char *error, size_t errorSize)
+{
+    BatchInfo earlier;
+    char unread[300];
+    if (readBatchInfo(outDir, &earlier, unread, sizeof unread) != 0)
+        return 0;
+    freeBatchInfo(&earlier);
+    if (earlier.parts == parts)
+        return 0;
+    formatText(error, errorSize, "%s holds the marks of a --part %s batch, which this --part %s one would replace: "
+               "give another --out, or add --force to replace them", outDir, partName(earlier.parts), partName(parts));
+    return 1;
 }
 
 void freeBatchInfo(BatchInfo *info)

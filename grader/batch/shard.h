@@ -32,12 +32,20 @@ typedef struct {
     int index, count;          /* the slice, 1/1 for a whole batch */
     int classSize;             /* submissions in the whole class */
     int merged;                /* written by --merge (its reports are in the shards') */
+    int parts;                 /* the parts graded (PART_ flags); PART_1 where batch.txt does not say */
     char **names;              /* the submissions this batch holds */
     int nameCount;
 } BatchInfo;
 
 /* Writes OUT/batch.txt. Returns 0, or -1 with errno set. */
 int writeBatchInfo(const char *outDir, const BatchInfo *info);
+
+/*
+ * TRUE, with a message, when outDir holds a batch of other parts than these
+ * (PART_ flags): this batch's marks.csv would replace that one's, and a run
+ * with a --part given by mistake must not lose them (--force says it is meant).
+ */
+int holdsOtherParts(const char *outDir, int parts, char *error, size_t errorSize);
 
 /* Reads OUT/batch.txt. Returns 0, or -1 with a message. */
 int readBatchInfo(const char *outDir, BatchInfo *info, char *error, size_t errorSize);

@@ -118,11 +118,17 @@ cp -R "$work/class/correct-integer-modulo" "$work/class/buggy-texcol-no-flip" "$
 expect_status 0 $grade --batch "$work/pair" --out "$work/batch-pair" --part 2
 expect_status 0 $grade --batch "$work/pair" --out "$work/batch-pair" --part 2
 expect_output "2 of them unchanged since the last run"
-expect_status 0 $grade --batch "$work/pair" --out "$work/batch-pair" --part all
+# Another --part into the same OUT would replace the first batch's marks: refused, unless --force says so.
+cp "$work/batch-pair/marks.csv" "$work/pair-part2-marks.csv"
+expect_status 2 $grade --batch "$work/pair" --out "$work/batch-pair" --part all
+expect_output "holds the marks of a --part 2 batch, which this --part all one would replace: give another --out, or add --force"
+[ "$(printf '%s\n' "$OUT" | wc -l)" -eq 1 ] || fail "the refusal said more than one line: $OUT"
+cmp -s "$work/batch-pair/marks.csv" "$work/pair-part2-marks.csv" || fail "the refused batch changed marks.csv"
+expect_status 0 $grade --batch "$work/pair" --out "$work/batch-pair" --part all --force
 printf '%s' "$OUT" | grep -q "unchanged since the last run" && fail "a batch rerun with another --part was not regraded"
 head -1 "$work/batch-pair/marks.csv" | grep -qx "submission,linalg,setup,rotation,rayinit,steps,raycast,height,untextured,textured,texcol,total,status,student_id,student_name,late" ||
     fail "the regraded batch's marks.csv is not --part all's"
-ok "a batch rerun skips what it graded, but not when --part changes"
+ok "a batch rerun skips what it graded; another --part into the same --out is refused, and regrades all with --force"
 
 # --- The options that follow --part ------------------------------------------------------------------
 reference_dir="$work/class/correct-projection-length"
