@@ -357,7 +357,7 @@ static int parseOptions(int argc, char **argv, Options *options)
          .help = "with --batch: also compare the submissions with each other;\n"
                  "alone, --similarity DIR... --out OUT compares the submissions in\n"
                  "the DIRs (a DIR with a student file at its top is one submission,\n"
-                 "any other DIR a class whose every folder is one). Writes\n"
+                 "any other a class or its archive, read as --batch reads it). Writes\n"
                  "OUT/similarity.csv (every pair scoring " SIMILARITY_FLOOR_TEXT " or more) and\n"
                  "OUT/similarity.html (the pairs from the threshold up, their\n"
                  "matching functions side by side). Only what the students wrote\n"

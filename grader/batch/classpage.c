@@ -13,6 +13,7 @@
 
 #define HINTS_SHOWN 3       /* of one failing check: the ones given most */
 #define BAR_PIXELS 300      /* the histogram's longest bar */
+#define REFERENCE_COPY_LIMIT (8u << 20) /* a larger file is no copy of the reference's */
 
 /* The member's report folder as a path inside OUT (the batch makes it OUT/NAME). */
 static const char *insideOut(const char *outDir, const char *reportDir)
@@ -179,6 +180,57 @@ static void writeFrames(Text *out, const char *outDir, const ClassMember *member
     textAppend(out, "</td>");
 }
 
+/* TRUE when the file at path holds exactly the bytes of the one at reference. */
+static int sameBytes(const char *path, const char *reference)
+{
+    size_t length = 0, referenceLength = 0;
+    char *data = readWholeFile(path, REFERENCE_COPY_LIMIT, &length);
+    char *original = data ? readWholeFile(reference, REFERENCE_COPY_LIMIT, &referenceLength) : NULL;
+    int same = original && length == referenceLength && memcmp(data, original, length) == 0;
+    free(data);
+    free(original);
+    return same;
+}
+
+/*
+ * The submissions that hand in files of the parts byte for byte as the
+ * reference's. Similarity takes the reference out before it compares (so
+ * that students who keep the kit's code are not paired), which leaves a
+ * copy of the reference unpaired: it is named here instead.
+ */
+static void writeReferenceCopies(Text *out, const ClassSummary *summary, const char *referenceDir)
+{
+    textAppend(out, "<h2>Copies of the reference</h2>\n");
+    int shown = 0;
+    for (int i = 0; i < summary->count; i++) {
+        const ClassMember *member = &summary->members[i];
+        Text files = {0};
+        int copied = 0, handedIn = 0;
+        for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
+            char path[PATH_LIMIT], reference[PATH_LIMIT];
+            if (!fileInParts(f, summary->parts) || joinPath(path, sizeof path, member->source, STUDENT_FILE_NAMES[f]) ||
+                joinPath(reference, sizeof reference, referenceDir, STUDENT_FILE_NAMES[f]) || access(path, R_OK))
+                continue;
+            handedIn++;
+            if (sameBytes(path, reference))
+                textPrintf(&files, "%s%s", copied++ ? ", " : "", STUDENT_FILE_NAMES[f]);
+        }
+        if (copied) {
+            if (shown++ == 0)
+                textAppend(out, "<p>Files handed in byte for byte as the reference's. Similarity takes the reference "
+                                "out before it compares, so it never pairs these.</p>\n<table id=\"reference-copies\">\n"
+                                "<tr><th>submission</th><th>the reference's files</th></tr>\n");
+            textAppend(out, "<tr><td>");
+            htmlText(out, member->name);
+            textAppend(out, copied == handedIn ? "</td><td class=\"low\">all it handed in: " : "</td><td>");
+            htmlText(out, files.data);
+            textAppend(out, "</td></tr>\n");
+        }
+        textFree(&files);
+    }
+    textAppend(out, shown ? "</table>\n" : "<p>None: no submission hands in a file of the reference's as it is.</p>\n");
+}
+
 static void writeStudents(Text *out, const ClassSummary *summary, int withFrames, const char *outDir)
 {
     textAppend(out, "<h2>Submissions</h2>\n<table id=\"students\">\n<tr><th>submission</th>");
@@ -231,7 +283,7 @@ static void writeStudents(Text *out, const ClassSummary *summary, int withFrames
 }
 
 int writeClassPage(const ClassSummary *summary, const CheckSet *set, int withFrames, int similarityNow,
-                   const char *outDir, char *error, size_t errorSize)
+                   const char *referenceDir, const char *outDir, char *error, size_t errorSize)
 {
     Text out = {0};
     htmlPageStart(&out, "Class results");
@@ -253,6 +305,7 @@ int writeClassPage(const ClassSummary *summary, const CheckSet *set, int withFra
     writeFailing(&out, summary, set);
     writeChecks(&out, summary, set);
     writeStudents(&out, summary, withFrames, outDir);
+    writeReferenceCopies(&out, summary, referenceDir);
     htmlPageEnd(&out);
     formatPath(path, sizeof path, "%s/index.html", outDir);
     int failed = writeFileAtomically(path, out.data, out.length);

@@ -14,10 +14,11 @@
  * Writes outDir/index.html: the marks histogram, each stage's and each
  * check's pass rate, the most common failing checks with their hints, each
  * student's marks with links to the reports, and with withFrames their frame
- * beside the reference's. Links to similarity.html when it is there
- * (similarityNow: this run made it). Returns 0, or -1 with a message.
+ * beside the reference's, and the submissions that hand in files of the
+ * reference's (in referenceDir) as they are. Links to similarity.html when
+ * it is there (similarityNow: this run made it). Returns 0, or -1 with a message.
  */
 int writeClassPage(const ClassSummary *summary, const CheckSet *set, int withFrames, int similarityNow,
-                   const char *outDir, char *error, size_t errorSize);
+                   const char *referenceDir, const char *outDir, char *error, size_t errorSize);
 
 #endif

@@ -8,6 +8,7 @@
 #include "batch/insight.h"
 #include "similarity/similarity.h"
 #include "core/memory.h"
+#include "core/paths.h"
 
 int writeClassInsight(const ClassSummary *summary, const CheckSet *set, const GradeOptions *grade,
                       const ClassInsightOptions *options, int jobs, const char *outDir, char *error,
@@ -26,8 +27,11 @@ int writeClassInsight(const ClassSummary *summary, const CheckSet *set, const Gr
         status = findSimilarities(submissions, summary->count, &similarity, error, errorSize);
         free(submissions);
     }
+    char reference[PATH_LIMIT];
+    formatPath(reference, sizeof reference, "%s/../reference", grade->build.kitDir);
     if (status == 0)
-        status = writeClassPage(summary, set, options->frames, options->similarity, outDir, error, errorSize);
+        status = writeClassPage(summary, set, options->frames, options->similarity, reference, outDir, error,
+                                errorSize);
     if (status == 0)
         printf("Wrote %s/index.html, the class at a glance.\n", outDir);
     return status;

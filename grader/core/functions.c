@@ -99,6 +99,14 @@ int stageInParts(int stage, int parts)
     return (stagePart(stage) & parts) != 0;
 }
 
+int fileInParts(int file, int parts)
+{
+    for (int f = 0; f < FUNCTION_COUNT; f++)
+        if ((int)STUDENT_FUNCTIONS[f].file == file && stageInParts((int)STUDENT_FUNCTIONS[f].stage, parts))
+            return 1;
+    return 0;
+}
+
 int parsePart(const char *text)
 {
     return strcmp(text, "1") == 0 ? PART_1 : strcmp(text, "2") == 0 ? PART_2 : strcmp(text, "all") == 0 ? PARTS_ALL : -1;

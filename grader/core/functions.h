@@ -68,6 +68,9 @@ int stagePart(int stage);
 /* TRUE when the stage is in one of the parts (PART_ flags). */
 int stageInParts(int stage, int parts);
 
+/* TRUE when some function of the student file (a StudentFileId) is in a stage of the parts. */
+int fileInParts(int file, int parts);
+
 /* Takes "1", "2" or "all"; returns its PART_ flags, or -1. */
 int parsePart(const char *text);
 

@@ -329,6 +329,12 @@ static int isOutputFolder(const char *path, const struct stat *status, const str
     return got == sizeof start - 1 && memcmp(start, BATCH_INFO_MARK, got) == 0;
 }
 
+int isBatchOutputFolder(const char *path)
+{
+    struct stat status;
+    return stat(path, &status) == 0 && S_ISDIR(status.st_mode) && isOutputFolder(path, &status, NULL);
+}
+
 /* A submission folder: entry is its name on disk, spelt its name in UTF-8 (legacy_names.h). */
 static void addFolder(Finder *finder, const char *root, const char *entry, const char *spelt,
                       const Metadata *metadata)

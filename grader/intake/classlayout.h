@@ -57,4 +57,7 @@ void freeClassList(ClassList *list);
 #define BATCH_INFO_FILE "batch.txt"
 #define BATCH_INFO_MARK "raycaster-batch 1"
 
+/* TRUE for a folder that holds a batch's mark: an output folder, never a class or a submission. */
+int isBatchOutputFolder(const char *path);
+
 #endif

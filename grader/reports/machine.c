@@ -179,22 +179,13 @@ void writePrairieLearnReport(const GradeResult *result, int revealHidden, Text *
     textFree(&summary);
 }
 
-/* TRUE when some function of the file is in a stage the result grades. */
-static int fileGraded(const GradeResult *result, int file)
-{
-    for (int f = 0; f < FUNCTION_COUNT; f++)
-        if ((int)STUDENT_FUNCTIONS[f].file == file && stageGraded(result, (int)STUDENT_FUNCTIONS[f].stage))
-            return 1;
-    return 0;
-}
-
 void writeMarksRecord(const GradeResult *result, Text *out)
 {
     /* A file the graded parts need but the student did not hand in is named: the skeleton's stood in for it. */
     textPrintf(out, "status %s", statusName(result->status));
     int missing = 0;
     for (int f = 0; f < STUDENT_FILE_COUNT && result->status != STATUS_NO_FILES; f++)
-        if (result->build.files[f].outcome == FILE_NOT_SUBMITTED && fileGraded(result, f))
+        if (result->build.files[f].outcome == FILE_NOT_SUBMITTED && fileInParts(f, result->parts))
             textPrintf(out, "%s%s", missing++ ? ", " : " without ", STUDENT_FILE_NAMES[f]);
     textAppend(out, "\n");
     /* One line each, so only line breaks need keeping out. */

@@ -9,6 +9,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include "core/files.h"
+#include "intake/archive.h"
+#include "intake/classlayout.h"
+#include "intake/legacy_names.h"
 #include "intake/locate.h"
 #include "similarity/pairs.h"
 #include "similarity/similarity.h"
@@ -86,25 +89,21 @@ static int byName(const void *a, const void *b)
     return d ? d : strcmp(x->dir, y->dir);
 }
 
-/* The submissions of a class folder: every folder in it that is not hidden, as --batch takes them. */
-static int addClass(SubmissionList *list, const char *dir, char *error, size_t errorSize)
+/*
+ * The submissions of a class (a folder or an archive of one), read exactly
+ * as --batch reads it (classlayout.h): a learning system's download as it
+ * comes, archives unpacked into scratch. Returns 0, or -1 with a message.
+ */
+static int addClass(SubmissionList *list, const char *dir, const char *outDir, const char *scratch, char *error,
+                    size_t errorSize)
 {
-    DIR *folder = opendir(dir);
-    if (!folder) {
-        formatText(error, errorSize, "%s: cannot read: %s", dir, strerror(errno));
+    ClassList class;
+    if (findClassSubmissions(dir, outDir, scratch, &class, error, errorSize) != 0)
         return -1;
-    }
-    struct dirent *item;
-    while ((item = readdir(folder)) != NULL) {
-        char path[PATH_LIMIT];
-        struct stat status;
-        if (item->d_name[0] == '.')
-            continue;
-        joinPath(path, sizeof path, dir, item->d_name);
-        if (lstat(path, &status) == 0 && S_ISDIR(status.st_mode))
-            addToList(list, item->d_name, path);
-    }
-    closedir(folder);
+    for (int i = 0; i < class.count; i++)
+        if (!class.items[i].problem[0])
+            addToList(list, class.items[i].name, class.items[i].source);
+    freeClassList(&class);
     return 0;
 }
 
@@ -120,34 +119,54 @@ static const char *baseName(const char *path)
     return slash ? slash + 1 : path;
 }
 
-int runSimilarityCommand(const char *const *dirs, int count, const SimilarityOptions *options, char *error,
-                         size_t errorSize)
+/*
+ * Checks that each DIR can be read: a folder or a class's archive, and not
+ * a batch's output folder (its reports are no submissions). Returns 0, or 2
+ * after saying which is not.
+ */
+static int checkDirs(const char *const *dirs, int count)
 {
     for (int i = 0; i < count; i++) {
         struct stat status;
-        if (stat(dirs[i], &status) != 0 || !S_ISDIR(status.st_mode)) {
+        int found = stat(dirs[i], &status) == 0;
+        if (found && S_ISDIR(status.st_mode) && isBatchOutputFolder(dirs[i])) {
+            fprintf(stderr, "grade: %s is a batch's output folder (it holds %s), not a class: give the class it "
+                            "graded, or --batch CLASS --out %s --similarity\n", dirs[i], BATCH_INFO_FILE, dirs[i]);
+            return 2;
+        }
+        if (!found || !(S_ISDIR(status.st_mode) || (S_ISREG(status.st_mode) && isArchiveName(dirs[i])))) {
             fprintf(stderr, "grade: %s: not a folder (%s)\n", dirs[i],
-                    access(dirs[i], F_OK) == 0 ? "a file" : "no such folder");
+                    !found ? "no such folder" : "a file, not a class's archive (.zip, .tar.gz, .tgz, .tar)");
             return 2;
         }
     }
+    return 0;
+}
+
+int runSimilarityCommand(const char *const *dirs, int count, const SimilarityOptions *options, char *error,
+                         size_t errorSize)
+{
+    if (checkDirs(dirs, count) != 0)
+        return 2;
     SubmissionList list = {NULL, 0, 0};
     int status = 0;
+    char scratch[PATH_LIMIT] = "";
     for (int i = 0; i < count && status == 0; i++) {
         int before = list.count;
         if (holdsStudentFiles(dirs[i])) {
             char name[PATH_LIMIT];
-            formatText(name, sizeof name, "%s", baseName(dirs[i]));
+            nameAsUtf8(baseName(dirs[i]), name, sizeof name);
             name[strcspn(name, "/")] = '\0';
             addToList(&list, name, dirs[i]);
         } else {
-            status = addClass(&list, dirs[i], error, errorSize);
+            /* Each class's archives are unpacked into a scratch folder of its own, removed at the end. */
+            formatPath(scratch, sizeof scratch, "%s/.similarity-unpacked/%d", options->outDir, i + 1);
+            status = addClass(&list, dirs[i], options->outDir, scratch, error, errorSize);
         }
         if (status == 0 && list.count == before) {
-            formatText(error, errorSize, "%s holds no submission: neither student files (linalg.c, player.c, "
-                                         "raycaster.c, renderer.c) nor folders",
-                       dirs[i]);
-            status = -1;
+            fprintf(stderr, "grade: %s holds no submissions: neither student files (linalg.c, player.c, "
+                            "raycaster.c, renderer.c) nor submissions as --batch reads them\n", dirs[i]);
+            status = 2;
         }
     }
     /* Two submissions of the same name (from two classes) are told apart by their paths. */
@@ -171,5 +190,9 @@ int runSimilarityCommand(const char *const *dirs, int count, const SimilarityOpt
         free((char *)list.items[i].dir);
     }
     free(list.items);
+    if (scratch[0]) {
+        formatPath(scratch, sizeof scratch, "%s/.similarity-unpacked", options->outDir);
+        removeTree(scratch);
+    }
     return status;
 }

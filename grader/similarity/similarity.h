@@ -40,9 +40,11 @@ int findSimilarities(const SimilaritySubmission *submissions, int count, const S
 
 /*
  * grade --similarity DIR...: each DIR is one submission when it holds any of
- * the student files at its top, and otherwise a class, whose every folder is
- * one (as --batch takes it). Returns 0, 2 for a DIR that is not a folder,
- * or -1 with a message.
+ * the student files at its top, and otherwise a class (a folder or its
+ * archive), read exactly as --batch reads it (classlayout.h). A batch's
+ * output folder is refused: its reports are no submissions. Returns 0, 2
+ * after saying which DIR cannot be read or holds no submissions, or -1 with
+ * a message.
  */
 int runSimilarityCommand(const char *const *dirs, int count, const SimilarityOptions *options, char *error,
                          size_t errorSize);

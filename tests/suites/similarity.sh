@@ -105,10 +105,10 @@ ok "student code with </pre><script> in comments and strings stays text; $out"
 expect_status 2 $grade --similarity "$work/no-such-folder" --out "$work/bad"
 expect_output "no-such-folder: not a folder (no such folder)"
 expect_status 2 $grade --similarity tests/suites/lib.sh --out "$work/bad"
-expect_output "not a folder (a file)"
+expect_output "not a folder (a file, not a class's archive"
 mkdir -p "$work/empty-class"
-expect_status 1 $grade --similarity "$work/empty-class" --out "$work/bad"
-expect_output "holds no submission"
+expect_status 2 $grade --similarity "$work/empty-class" --out "$work/bad"
+expect_output "holds no submissions"
 expect_status 2 $grade --similarity "$work/planted-1"
 expect_output "--similarity needs --out OUT"
 expect_status 2 $grade --similarity --out "$work/bad"
@@ -165,6 +165,15 @@ grep -qF "correct-doubles,\"o'Brien, \"\"Lee\"\" <b>#1?\",1.000," "$work/batch/s
     fail "the batch's similarity missed the copy: $(cat "$work/batch/similarity.csv")"
 ok "a batch with --frames --similarity: the page's numbers are the batch's, a frame per student, every link good"
 
+# The folder named marks.csv holds the reference's own files: similarity never pairs it (the reference is taken
+# out), so the class page names it among the copies of the reference, with every file it handed in.
+grep -q '^marks.csv,\|,marks.csv,' "$work/batch/similarity.csv" && fail "similarity paired the reference's copy"
+grep -qF '<tr><td>marks.csv</td><td class="low">all it handed in: linalg.c, player.c, raycaster.c</td></tr>' \
+    "$work/batch/index.html" || fail "the class page does not list the copy of the reference: $(grep -A3 'Copies of' "$work/batch/index.html")"
+sed -n '/Copies of the reference/,$p' "$work/batch/index.html" | grep -q 'nothing-here' &&
+    fail "the empty submission is listed as a copy of the reference"
+ok "the class page lists the submissions that hand in the reference's files as they are"
+
 # A rerun renders no frame again (they are as new as the marks); a changed submission's are redrawn.
 before=$(stat -c %Y "$work/batch/correct-doubles/frames/student-scene.png")
 cp build/samples/buggy-rays-mirrored/raycaster.c "$class/correct-doubles/raycaster.c"
@@ -178,6 +187,30 @@ grep -q 'similar submissions</a> <span class="note">(from an earlier run)' "$wor
     fail "index.html does not say that similarity.html is from an earlier run"
 out=$($check index "$work/batch") || fail "after the rerun: $out"
 ok "a rerun redraws only what changed; an earlier run's similarity.html is linked as such"
+
+# --similarity reads a class exactly as --batch does: its zip, and a Canvas download's flat files; a batch's
+# output folder is no class (its report folders are no submissions) and is refused.
+zip_to=$(cd "$work" && pwd)/class.zip
+(cd "$class" && python3 -m zipfile -c "$zip_to" *) || fail "could not zip the class"
+expect_status 0 $grade --similarity "$work/class.zip" --out "$work/zip-similarity"
+expect_output "Similarity: 8 submissions, 28 pairs compared, 1 at $threshold or more"
+grep -qF "correct-doubles,\"o'Brien, \"\"Lee\"\" <b>#1?\",1.000," "$work/zip-similarity/similarity.csv" ||
+    fail "--similarity on the class's zip missed the copy: $(cat "$work/zip-similarity/similarity.csv")"
+[ -e "$work/zip-similarity/.similarity-unpacked" ] && fail "the unpacked class was left behind"
+mkdir -p "$work/canvas"
+for f in linalg.c player.c raycaster.c; do
+    cp "build/samples/correct-doubles/$f" "$work/canvas/doejane_101_9001_$f"
+    cp "$work/planted-1/planted-renamed/$f" "$work/canvas/roepat_LATE_202_9002_$f"
+    cp "build/samples/buggy-rays-mirrored/$f" "$work/canvas/zedann_303_9003_$f"
+done
+expect_status 0 $grade --similarity "$work/canvas" --out "$work/canvas-similarity"
+expect_output "Similarity: 3 submissions, 3 pairs compared"
+grep -q "^doejane_101,roepat_202,1.000," "$work/canvas-similarity/similarity.csv" ||
+    fail "--similarity on Canvas's flat files missed the copy: $(cat "$work/canvas-similarity/similarity.csv")"
+expect_status 2 $grade --similarity "$work/batch" --out "$work/batch-similarity"
+expect_output "is a batch's output folder (it holds batch.txt), not a class"
+[ "$(printf '%s\n' "$OUT" | wc -l)" -eq 1 ] || fail "the refusal said more than one line: $OUT"
+ok "--similarity reads a class's zip and Canvas's flat files as --batch does, and refuses a batch's output folder"
 
 # Without --frames and --similarity: still a page, with no frames and no link to a page that is not there.
 expect_status 0 $grade --batch "$class" --out "$work/plain" -j 2
