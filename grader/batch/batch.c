@@ -24,6 +24,8 @@
 #include <time.h>
 #include <unistd.h>
 #include "batch/batch.h"
+#include "batch/fingerprint.h"
+#include "batch/outfolder.h"
 #include "intake/classlayout.h"
 #include "core/files.h"
 #include "batch/insight.h"
@@ -75,76 +77,18 @@ static double now(void)
     return clock.tv_sec + clock.tv_nsec / 1e9;
 }
 
-static uint64_t fnv(uint64_t hash, const void *data, size_t length)
-{
-    const unsigned char *bytes = data;
-    for (size_t i = 0; i < length; i++)
-        hash = (hash ^ bytes[i]) * 1099511628211ull;
-    return hash;
-}
-
-static uint64_t hashFile(uint64_t hash, const char *path)
-{
-    size_t length = 0;
-    char *data = readWholeFile(path, 64 << 20, &length);
-    hash = fnv(hash, data ? "present" : "absent", data ? 7 : 6);
-    if (data)
-        hash = fnv(hash, data, length);
-    free(data);
-    return hash;
-}
-
-/* What every submission's marks depend on: the seed, the scheme, the checks and the grader itself. */
-static uint64_t fingerprintOfGrading(const Batch *batch)
-{
-    uint64_t hash = 1469598103934665603ull;
-    char seed[32];
-    snprintf(seed, sizeof seed, "%llu", batch->options->seed);
-    hash = fnv(hash, seed, strlen(seed));
-    if (batch->options->schemePath)
-        hash = hashFile(hash, batch->options->schemePath);
-    hash = fnv(hash, batch->options->revealHidden ? "reveal" : "hide", batch->options->revealHidden ? 6 : 4);
-    for (int i = 0; i < batch->set->count; i++)
-        hash = fnv(hash, batch->set->checks[i].id, strlen(batch->set->checks[i].id) + 1);
-    return hashFile(hash, "/proc/self/exe");
-}
-
-/* ...and on the student's files (and who they are and where the files were found, which the reports say). */
-static void fingerprint(uint64_t grading, Entry *entry)
-{
-    uint64_t hash = fnv(grading, entry->studentId, strlen(entry->studentId) + 1);
-    hash = fnv(hash, entry->studentName, strlen(entry->studentName) + 1);
-    hash = entry->note ? fnv(hash, entry->note, strlen(entry->note)) : hash;
-    for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
-        char path[PATH_LIMIT];
-        joinPath(path, sizeof path, entry->source, STUDENT_FILE_NAMES[f]);
-        struct stat status;
-        int link = lstat(path, &status) == 0 && S_ISLNK(status.st_mode);
-        hash = fnv(hash, STUDENT_FILE_NAMES[f], strlen(STUDENT_FILE_NAMES[f]) + 1);
-        hash = link ? fnv(hash, "link", 4) : hashFile(hash, path);
-    }
-    snprintf(entry->fingerprint, sizeof entry->fingerprint, "%016llx", (unsigned long long)hash);
-}
-
 static int compareEntries(const void *a, const void *b)
 {
     return strcmp(((const Entry *)a)->name, ((const Entry *)b)->name);
 }
 
-/* Our own files at the top of OUT; a submission of the same name reports beside, not over, them. */
-static int isReservedName(const char *name)
-{
-    return strcmp(name, "marks.csv") == 0 || strcmp(name, "summary.txt") == 0 || strcmp(name, BATCH_INFO_FILE) == 0;
-}
-
-/* Adds an entry whose reports go in dir/NAME (dir/NAME.submission for a name of ours). */
+/* Adds an entry whose reports go in a folder of its own in reportsIn (outfolder.h). */
 static Entry *addEntry(Batch *batch, const char *name, const char *reportsIn)
 {
     Entry *entry = &batch->entries[batch->count++];
     memset(entry, 0, sizeof *entry);
     entry->name = copyText(name);
-    if (formatPath(entry->out, sizeof entry->out, "%s/%s%s", reportsIn, name,
-                   isReservedName(name) ? ".submission" : "") != 0)
+    if (reportFolderFor(reportsIn, name, entry->out, sizeof entry->out) != 0)
         checkPathRoom(reportsIn, 1 + strlen(name) + strlen(".submission"), entry->problem, sizeof entry->problem);
     return entry;
 }
@@ -440,7 +384,7 @@ static int writeMarksTable(Batch *batch, char *error, size_t errorSize)
         textAppend(&csv, "\n");
     }
     char path[PATH_LIMIT];
-    formatPath(path, sizeof path, "%s/marks.csv", batch->options->outDir);
+    joinPath(path, sizeof path, batch->options->outDir, MARKS_TABLE_FILE);
     int failed = writeFileAtomically(path, csv.data, csv.length);
     if (failed)
         formatText(error, errorSize, "cannot write %s: %s", path, strerror(errno));
@@ -467,7 +411,9 @@ static ClassMember *classMembers(const Batch *batch)
 static int prepareEntries(Batch *batch, char *error, size_t errorSize)
 {
     removeStrayPartials(batch->options->outDir);
-    uint64_t grading = fingerprintOfGrading(batch);
+    const BatchOptions *options = batch->options;
+    uint64_t grading = fingerprintOfGrading(options->seed, options->schemePath, options->revealHidden, batch->set,
+                                            batch->grade);
     snprintf(batch->grading, sizeof batch->grading, "%016llx", (unsigned long long)grading);
     for (int i = 0; i < batch->count; i++) {
         Entry *entry = &batch->entries[i];
@@ -477,7 +423,8 @@ static int prepareEntries(Batch *batch, char *error, size_t errorSize)
             entry->state = ENTRY_FAILED;
             continue;
         }
-        fingerprint(grading, entry);
+        fingerprintSubmission(grading, entry->source, entry->studentId, entry->studentName,
+                              entry->note ? entry->note : "", entry->fingerprint);
         if (makeDirectories(entry->out) != 0) {
             formatText(error, errorSize, "%s: cannot make the folder: %s", entry->out, strerror(errno));
             return -1;
@@ -524,6 +471,9 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     batch.grade = grade;
     batch.started = now();
     batch.progress = isatty(STDERR_FILENO);
+    int refused = options->mergeCount > 0 ? 0 : checkOutFolder(options->dir, options->outDir, error, errorSize);
+    if (refused)
+        return refused;
     if (makeDirectories(options->outDir) != 0) {
         formatText(error, errorSize, "%s: cannot make the folder: %s", options->outDir, strerror(errno));
         return -1;
@@ -552,7 +502,7 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     numbers.parts = grade->parts ? grade->parts : PART_1;
     writeSummaryText(&numbers, &summary);
     char path[PATH_LIMIT];
-    formatPath(path, sizeof path, "%s/summary.txt", options->outDir);
+    joinPath(path, sizeof path, options->outDir, SUMMARY_FILE);
     if (status == 0 && writeFileAtomically(path, summary.data, summary.length) != 0) {
         formatText(error, errorSize, "cannot write %s: %s", path, strerror(errno));
         status = -1;

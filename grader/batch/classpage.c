@@ -6,6 +6,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "batch/classpage.h"
+#include "batch/outfolder.h"
 #include "core/files.h"
 #include "batch/frames.h"
 #include "batch/html.h"
@@ -252,7 +253,7 @@ int writeClassPage(const ClassSummary *summary, const CheckSet *set, int withFra
     writeChecks(&out, summary, set);
     writeStudents(&out, summary, withFrames, outDir);
     htmlPageEnd(&out);
-    formatPath(path, sizeof path, "%s/index.html", outDir);
+    joinPath(path, sizeof path, outDir, CLASS_PAGE_FILE);
     int failed = writeFileAtomically(path, out.data, out.length);
     if (failed)
         formatText(error, errorSize, "cannot write %s: %s", path, strerror(errno));

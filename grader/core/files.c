@@ -47,9 +47,20 @@ int writeFileAtomically(const char *path, const char *data, size_t length)
 
 char *readWholeFile(const char *path, size_t limit, size_t *length)
 {
-    FILE *file = fopen(path, "rb");
-    if (!file)
+    /* Only a regular file is read: a FIFO or a device a student named linalg.c would block or worse. */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    struct stat status;
+    if (fd >= 0 && (fstat(fd, &status) != 0 || !S_ISREG(status.st_mode))) {
+        close(fd);
+        errno = EINVAL;
         return NULL;
+    }
+    FILE *file = fd >= 0 ? fdopen(fd, "rb") : NULL;
+    if (!file) {
+        if (fd >= 0)
+            close(fd);
+        return NULL;
+    }
     char *data = allocate(limit + 1);
     size_t got = fread(data, 1, limit, file);
     int failed = ferror(file) || fgetc(file) != EOF;

@@ -11,7 +11,11 @@
 /* Writes data to path atomically. Returns 0, or -1 with errno set. */
 int writeFileAtomically(const char *path, const char *data, size_t length);
 
-/* Reads a whole file (at most limit bytes) into a NUL-terminated malloc'd buffer; NULL on failure. */
+/*
+ * Reads a whole regular file (at most limit bytes) into a NUL-terminated
+ * malloc'd buffer; NULL on failure, and for anything but a regular file
+ * (a FIFO or device is never read: EINVAL).
+ */
 char *readWholeFile(const char *path, size_t limit, size_t *length);
 
 /* Makes a directory and its parents; returns 0, or -1 with errno set. */

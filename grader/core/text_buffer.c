@@ -52,11 +52,15 @@ void textPrintf(Text *text, const char *format, ...)
 
 void textAppendCsvField(Text *text, const char *value)
 {
+    /* A name a student chose ("=HYPERLINK(...)") must read as text, not run (OWASP's rule for CSV injection). */
+    const char *neutralised = value[0] && strchr("=+-@\t\r", value[0]) ? "'" : "";
     if (!strpbrk(value, ",\"\r\n")) {
+        textAppend(text, neutralised);
         textAppend(text, value);
         return;
     }
     textAppend(text, "\"");
+    textAppend(text, neutralised);
     for (const char *c = value; *c; c++)
         textAppendBytes(text, *c == '"' ? "\"\"" : c, *c == '"' ? 2 : 1);
     textAppend(text, "\"");

@@ -20,7 +20,11 @@ void textAppendBytes(Text *text, const char *bytes, size_t count);
 void textPrintf(Text *text, const char *format, ...) __attribute__((format(printf, 2, 3)));
 void textFree(Text *text);
 
-/* Appends a CSV field: quoted when it holds a comma, a quote or a line break (RFC 4180). */
+/*
+ * Appends a CSV text field: quoted when it holds a comma, a quote or a line
+ * break (RFC 4180), and, when it begins with = + - @ a tab or a carriage
+ * return (what a spreadsheet would take for a formula), with a ' before it.
+ */
 void textAppendCsvField(Text *text, const char *value);
 
 /* Like snprintf; returns the length written, or -1 when the output was cut to fit. */

@@ -80,7 +80,7 @@ static void unpackInChild(const char *path, const char *dest, const UnpackLimits
     memset(&unpack, 0, sizeof unpack);
     unpack.limits = limits;
     unpack.fileFd = -1;
-    int fd = open(path, O_RDONLY | O_CLOEXEC);
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC); /* a FIFO is refused below, never waited on */
     struct stat status;
     void *data = MAP_FAILED;
     if (fd < 0 || fstat(fd, &status) != 0)

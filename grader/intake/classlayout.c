@@ -304,18 +304,24 @@ static void locateInto(Finder *finder, ClassSubmission *item, const char *handed
         formatText(item->note, sizeof item->note, "%s", notePrefix[0] ? notePrefix : located.note);
 }
 
-/* TRUE for the batch's output folder: the one it writes to, or any folder holding a batch's mark. */
+/*
+ * TRUE for the batch's output folder: the one it writes to, or a folder a
+ * batch wrote (its mark in batch.txt, a marks.csv, and no student file: a
+ * student who hands in a batch.txt of their own is still a student).
+ */
 static int isOutputFolder(const char *path, const struct stat *status, const struct stat *out)
 {
     if (out && status->st_dev == out->st_dev && status->st_ino == out->st_ino)
         return 1;
-    char marker[PATH_LIMIT], start[sizeof BATCH_INFO_MARK] = "";
+    char marker[PATH_LIMIT], marks[PATH_LIMIT];
     joinPath(marker, sizeof marker, path, BATCH_INFO_FILE);
-    FILE *file = fopen(marker, "rb");
-    size_t got = file ? fread(start, 1, sizeof start - 1, file) : 0;
-    if (file)
-        fclose(file);
-    return got == sizeof start - 1 && memcmp(start, BATCH_INFO_MARK, got) == 0;
+    joinPath(marks, sizeof marks, path, "marks.csv");
+    struct stat table;
+    char *text = readWholeFile(marker, 64u << 20, NULL); /* regular files only: never a FIFO */
+    int output = text && strncmp(text, BATCH_INFO_MARK "\n", strlen(BATCH_INFO_MARK) + 1) == 0 &&
+                 lstat(marks, &table) == 0 && S_ISREG(table.st_mode) && !holdsStudentFiles(path);
+    free(text);
+    return output;
 }
 
 static void addFolder(Finder *finder, const char *root, const char *entry, const Metadata *metadata)
@@ -348,7 +354,9 @@ static void addArchive(Finder *finder, const char *root, const char *entry)
     if (dot && dot != name)
         *dot = '\0';
     finder->archives++;
-    locateInto(finder, addSubmission(finder, name), path, "");
+    ClassSubmission *item = addSubmission(finder, name);
+    item->archive = copyText(entry);
+    locateInto(finder, item, path, "");
 }
 
 /* Makes a folder for each flat-file student, holding the latest upload of each file under its own name. */
@@ -416,27 +424,46 @@ static void lookIntoWrappers(char *root, size_t size)
     }
 }
 
+/* By name; of two of one name, the folder first, then the archives by their file names. */
 static int byName(const void *a, const void *b)
 {
-    return strcmp(((const ClassSubmission *)a)->name, ((const ClassSubmission *)b)->name);
+    const ClassSubmission *one = a, *other = b;
+    int order = strcmp(one->name, other->name);
+    if (order || (!one->archive && !other->archive))
+        return order;
+    return !one->archive ? -1 : !other->archive ? 1 : strcmp(one->archive, other->archive);
 }
 
-/* Two submissions of one name (a folder and an archive, say) would share a report folder: the later are renamed. */
+static int isNameTaken(const ClassList *list, const char *name)
+{
+    for (int i = 0; i < list->count; i++)
+        if (strcmp(list->items[i].name, name) == 0)
+            return 1;
+    return 0;
+}
+
+/*
+ * Two submissions of one name (a folder and an archive, say) would share a
+ * row and a report folder: the later are renamed, after their archive where
+ * that name is free, else "NAME (N)" with the first N no submission has.
+ */
 static void makeNamesUnique(ClassList *list)
 {
-    int run = 1, renamed = 0;
-    for (int i = 1; i < list->count; i++) {
-        if (strcmp(list->items[i].name, list->items[i - run].name) != 0) {
-            run = 1;
+    int renamed = 0;
+    for (int i = 1, first = 0; i < list->count; i++) {
+        ClassSubmission *item = &list->items[i];
+        if (strcmp(item->name, list->items[first].name) != 0) {
+            first = i;
             continue;
         }
-        const char *first = list->items[i - run].name;
         char name[600];
-        run++;
-        formatText(name, sizeof name, "%s (%d)", first, run);
-        free(list->items[i].name);
-        list->items[i].name = copyText(name);
-
+        if (item->archive && !isNameTaken(list, item->archive))
+            formatText(name, sizeof name, "%s", item->archive);
+        else
+            for (int n = 2; formatText(name, sizeof name, "%s (%d)", item->name, n) >= 0 && isNameTaken(list, name); n++)
+                continue;
+        free(item->name);
+        item->name = copyText(name);
         renamed = 1;
     }
     if (renamed)
@@ -535,8 +562,10 @@ int findClassSubmissions(const char *classPath, const char *outDir, const char *
 
 void freeClassList(ClassList *list)
 {
-    for (int i = 0; i < list->count; i++)
+    for (int i = 0; i < list->count; i++) {
         free(list->items[i].name);
+        free(list->items[i].archive);
+    }
     free(list->items);
     memset(list, 0, sizeof *list);
 }

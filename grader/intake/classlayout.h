@@ -24,6 +24,7 @@
 
 typedef struct {
     char *name;                     /* marks.csv's first column: the folder's name, or the flat files' student */
+    char *archive;                  /* an archive's own file name ("alice.zip"); NULL for the others */
     char source[PATH_LIMIT]; /* the folder to grade */
     char studentId[200];            /* Moodle's participant id, Canvas's user id, Gradescope's SID; "" if none */
     char studentName[300];          /* the student's name where the platform gives one; "" if none */
@@ -32,7 +33,8 @@ typedef struct {
 } ClassSubmission;
 
 typedef struct {
-    ClassSubmission *items;         /* sorted by name (byte order), names unique */
+    ClassSubmission *items;         /* sorted by name (byte order), names unique (a second "alice" is named
+                                       after its archive, "alice.zip", or else "alice (2)") */
     int count;
     char layout[300];               /* what was found, in words: "Canvas's flat files (25 students)" */
     int skippedOutput;              /* the output folder was inside the class's and was passed over */

@@ -44,8 +44,8 @@ int findSimilarities(const SimilaritySubmission *submissions, int count, const S
         status = -1;
     }
     char csv[PATH_LIMIT], html[PATH_LIMIT];
-    formatPath(csv, sizeof csv, "%s/similarity.csv", options->outDir);
-    formatPath(html, sizeof html, "%s/similarity.html", options->outDir);
+    joinPath(csv, sizeof csv, options->outDir, SIMILARITY_TABLE_FILE);
+    joinPath(html, sizeof html, options->outDir, SIMILARITY_PAGE_FILE);
     if (status == 0)
         status = writeSimilarityCsv(&corpus, &table, csv, error, errorSize);
     if (status == 0)

@@ -20,6 +20,9 @@
 /* Pairs scoring less are not written at all. */
 #define SIMILARITY_FLOOR 0.10
 #define SIMILARITY_FLOOR_TEXT SIMILARITY_TEXT(SIMILARITY_FLOOR)
+/* The files it writes into OUT. */
+#define SIMILARITY_TABLE_FILE "similarity.csv"
+#define SIMILARITY_PAGE_FILE "similarity.html"
 
 typedef struct {
     const char *name;         /* as the reports show it */
