@@ -81,8 +81,8 @@ canvas += [(f"roepat_LATE_202_9002_{f}", d) for f, d in good.items() if f != "li
 canvas += [("roepat_LATE_202_9002_linalg.c", buggy["linalg.c"]), ("roepat_LATE_202_9003_linalg-1.c", buggy["linalg.c"]),
            ("roepat_LATE_202_9009_linalg-2.c", good["linalg.c"])]
 canvas += [("zedann_303_9010_project.zip", zipped((f, d) for f, d in good.items()))]
-# soloann forgot player.c.
-canvas += [(f"soloann_404_9011_{f}", d) for f, d in good.items() if f != "player.c"]
+# soloann handed in linalg.c alone.
+canvas += [("soloann_404_9011_linalg.c", good["linalg.c"])]
 with zipfile.ZipFile(f"{work}/canvas.zip", "w", zipfile.ZIP_DEFLATED) as z:
     for name, data in canvas:
         z.writestr(name, data)
@@ -140,12 +140,13 @@ expect_output "Canvas's flat files: 4 students"
 check_marks "$work/out-canvas/marks.csv" "{
  'doejane_101': ('2.00', '10.00', 'graded', '101', 'doejane', 'no'),
  'roepat_202': ('2.00', '10.00', 'graded', '202', 'roepat', 'yes'),
- 'soloann_404': ('2.00', '9.00', 'graded without player.c', '404', 'soloann', 'no'),
+ 'soloann_404': ('2.00', '3.00', 'graded without player.c, raycaster.c', '404', 'soloann', 'no'),
  'zedann_303': ('2.00', '10.00', 'graded', '303', 'zedann', 'no')}"
 grep -q "linalg.c is roepat_LATE_202_9009_linalg-2.c, the latest of 3 uploads" "$work/out-canvas/roepat_202/report.txt" ||
     fail "the report does not say which upload was graded"
 grep -q '<td class="low">yes</td>' "$work/out-canvas/index.html" || fail "the class page does not show roepat's lateness"
-grep -q '<td>graded without player.c</td>' "$work/out-canvas/index.html" || fail "the class page does not say what soloann left out"
+grep -q '<td>graded without player.c, raycaster.c</td>' "$work/out-canvas/index.html" ||
+    fail "the class page does not say what soloann left out"
 # Each report's header names the submission and the student, never the folder the flat files were gathered in.
 [ "$(head -n 2 "$work/out-canvas/roepat_202/report.txt")" = "Ray caster grader: roepat_202  (seed 373)
 Student: roepat (id 202), handed in late" ] || fail "roepat's report header: $(head -n 2 "$work/out-canvas/roepat_202/report.txt")"
