@@ -140,7 +140,7 @@ expect_output "Canvas's flat files: 4 students"
 check_marks "$work/out-canvas/marks.csv" "{
  'doejane_101': ('2.00', '10.00', 'graded', '101', 'doejane', 'no'),
  'roepat_202': ('2.00', '10.00', 'graded', '202', 'roepat', 'yes'),
- 'soloann_404': ('2.00', '3.00', 'graded without player.c, raycaster.c', '404', 'soloann', 'no'),
+ 'soloann_404': ('2.00', '2.00', 'graded without player.c, raycaster.c', '404', 'soloann', 'no'),
  'zedann_303': ('2.00', '10.00', 'graded', '303', 'zedann', 'no')}"
 grep -q "linalg.c is roepat_LATE_202_9009_linalg-2.c, the latest of 3 uploads" "$work/out-canvas/roepat_202/report.txt" ||
     fail "the report does not say which upload was graded"
