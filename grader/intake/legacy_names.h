@@ -6,9 +6,10 @@
  * tool that keeps the bytes, such a name lands on disk as it is. macOS's and
  * Linux's tools write UTF-8 without setting the flag, so the flag alone
  * cannot tell: a name that is valid UTF-8 is taken as UTF-8, and any other
- * is read as cp437, in which every byte is a character. Every name the
- * grader writes anywhere (a file it unpacks, marks.csv, the class page)
- * goes through here first, so no output ever holds a byte that is not UTF-8.
+ * is read as cp437, in which every byte is a character. Every name a class
+ * or an archive gives (a file unpacked, a submission's name and student in
+ * marks.csv, on the class page and in the reports) goes through here first,
+ * so that none of them holds a byte that is not UTF-8.
  */
 #ifndef GRADER_LEGACY_NAMES_H
 #define GRADER_LEGACY_NAMES_H
