@@ -61,11 +61,17 @@ expect_status 0 $grade --batch "$class" --out "$out" -j 2
 printf '%s' "$OUT" | grep -q unchanged && fail "a full batch after --stage raycast kept its marks: $(cat "$out/marks.csv")"
 [ "$(total)" = "10.00" ] || fail "a full batch after --stage raycast: ann has $(total)"
 printf '# every check at its default weight\n' >"$work/scheme.txt"
-for change in "--seed 99" "--scheme $work/scheme.txt" "--reveal-hidden" "--part all"; do
+for change in "--seed 99" "--scheme $work/scheme.txt" "--reveal-hidden"; do
     # shellcheck disable=SC2086
     expect_status 0 $grade --batch "$class" --out "$out" -j 2 $change
     printf '%s' "$OUT" | grep -q unchanged && fail "a batch with $change kept the marks graded without it"
 done
+# Another part into the same OUT would replace its marks.csv, so batch.txt's part refuses it (without --force);
+# an OUT whose batch.txt does not say (gone here) is resumed, and the part still regrades every submission.
+expect_status 2 $grade --batch "$class" --out "$out" -j 2 --part all
+rm "$out/batch.txt"
+expect_status 0 $grade --batch "$class" --out "$out" -j 2 --part all
+printf '%s' "$OUT" | grep -q unchanged && fail "a batch with --part all kept the marks graded without it"
 printf '\n# changed\n' >>"$work/scheme.txt"
 expect_status 0 $grade --batch "$class" --out "$out" -j 2 --part all --scheme "$work/scheme.txt"
 expect_status 0 $grade --batch "$class" --out "$out" -j 2 --part all --scheme "$work/scheme.txt"
@@ -128,9 +134,9 @@ cp reference/*.c "$class/fifo-marker/"
 mkfifo "$class/fifo-marker/batch.txt" "$class/fifo-marker/marks.csv"
 expect_status 0 timeout 120 $grade --batch "$class" --out "$work/out-fifos" -j 2
 check_row() { grep -q "^$1,$2\$" "$work/out-fifos/marks.csv" || fail "$1: wanted $2, got $(grep "^$1," "$work/out-fifos/marks.csv")"; }
-check_row fine "2.00,1.00,1.00,2.00,2.00,2.00,10.00,graded,,"
-check_row fifo-marker "2.00,1.00,1.00,2.00,2.00,2.00,10.00,graded,,"
-check_row fifo-linalg "0.00,1.00,1.00,2.00,2.00,2.00,8.00,compile-error,,"
+check_row fine "2.00,1.00,1.00,2.00,2.00,2.00,10.00,graded,,,"
+check_row fifo-marker "2.00,1.00,1.00,2.00,2.00,2.00,10.00,graded,,,"
+check_row fifo-linalg "0.00,1.00,1.00,2.00,2.00,2.00,8.00,compile-error,,,"
 grep -q "linalg.c is not a regular file" "$work/out-fifos/fifo-linalg/report.txt" || fail "the report does not say why"
 ok "FIFOs named linalg.c or batch.txt: the batch finishes, each student a row, the report says why"
 
