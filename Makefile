@@ -49,16 +49,21 @@ $(BUILD)/%/raycaster: $(ENGINE_OBJECTS) $(STUDENT_FILES:%=$(BUILD)/\%/%.o)
 
 # --- The grader ---------------------------------------------------------------
 
-# One folder of the grader's headers: every grader include names its folder ("core/grading.h").
+# One folder of the grader's headers: every grader include names its folder ("grading/grading.h").
 GRADER_INCLUDES := -Igrader \
                    $(KIT_INCLUDES)
-# Shared by the grader and the student kit's self-check.
-COMMON_SOURCES := $(wildcard grader/core/*.c grader/sandbox/*.c grader/reports/*.c) \
-                  grader/compile/compile.c grader/compile/objectfile.c grader/compile/stubs.c grader/kit/vectors.c \
-                  skeleton/tools/linkage.c
-# The grader's alone: the oracle, the generators, batches, reading class downloads, comparisons.
-GRADER_SOURCES := $(COMMON_SOURCES) $(wildcard grader/oracle/*.c grader/checks/*.c grader/batch/*.c \
-                  grader/intake/*.c grader/compare/*.c grader/similarity/*.c) grader/kit/publish.c grader/grade.c
+# The grader's folders, the lowest layer first: a file includes headers of its own folder and of folders
+# before it, never after (tests/suites/layers.sh checks it). core is the base; grade.c, on top, uses them all.
+GRADER_LAYERS := core sandbox probe compile grading reports oracle checks compare kit publish html intake \
+                 similarity batch platforms tools
+# The folders the student kit's self-check ships whole (make dist), built there by grader/kit/selfcheck.mk:
+# nothing of the reference, the oracle or the generators.
+KIT_FOLDERS := core sandbox probe compile grading reports compare kit
+# Files with a main of their own, each built into its program below, not into build/grade.
+GRADER_MAINS := grader/probe/probe.c grader/compare/render_probe.c grader/kit/check.c grader/kit/compare.c
+# build/grade: every layer but the probe's, the platforms' and the build tools', which are programs of their own.
+GRADER_SOURCES := $(filter-out $(GRADER_MAINS),$(wildcard $(patsubst %,grader/%/*.c,\
+                  $(filter-out probe platforms tools,$(GRADER_LAYERS))))) skeleton/tools/linkage.c grader/grade.c
 GRADER_OBJECTS := $(patsubst skeleton/tools/%.c,$(BUILD)/tools/%.o,$(GRADER_SOURCES:grader/%.c=$(BUILD)/grader/%.o))
 
 $(BUILD)/grader/%.o: grader/%.c
@@ -70,14 +75,14 @@ $(BUILD)/tools/%.o: skeleton/tools/%.c
 	$(CC) $(CFLAGS) $(KIT_INCLUDES) -MMD -MP -c $< -o $@
 
 # The grader writes PNGs (comparisons) with the engine's encoder.
-$(BUILD)/grade: $(filter-out $(BUILD)/grader/compare/render_probe.o,$(GRADER_OBJECTS)) $(BUILD)/engine/png.o
+$(BUILD)/grade: $(GRADER_OBJECTS) $(BUILD)/engine/png.o
 	$(CC) $(CFLAGS) -o $@ $^ -ldl -lm
 
 # Probes. The probe for function F holds the reference's code for every other
 # student function, exported so that the student's library binds to it, and F
 # itself undefined, so that every call to F reaches the student's.
 UNDEFINE := $(BUILD)/grader/tools/undefine
-$(UNDEFINE): $(BUILD)/grader/compile/undefine.o $(BUILD)/grader/compile/objectfile.o $(BUILD)/grader/core/memory.o
+$(UNDEFINE): $(BUILD)/grader/tools/undefine.o $(BUILD)/grader/compile/objectfile.o $(BUILD)/grader/core/memory.o
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -o $@ $^
 
@@ -150,17 +155,9 @@ grader: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES) $(RENDER_PROBE) $(REFEREN
 
 # --- The student kit -------------------------------------------------------------
 
-# The self-check's sources: what the grader and the kit share, and nothing of
-# the reference, the oracle or the generators.
+# The self-check's sources: the kit's folders of the grader (KIT_FOLDERS).
 DIST := dist/raycaster-student
-SELFCHECK_FILES := $(wildcard grader/core/*.[ch] grader/sandbox/*.[ch] grader/reports/*.[ch]) \
-                   grader/compile/compile.c grader/compile/compile.h grader/compile/objectfile.c \
-                   grader/compile/objectfile.h grader/compile/stubs.c grader/compile/stubs.h \
-                   grader/probe/canvas.c grader/probe/canvas.h \
-                   grader/kit/vectors.c grader/kit/vectors.h grader/kit/check.c grader/kit/compare.c \
-                   grader/probe/probe.c grader/probe/protocol.h grader/probe/channel.c grader/probe/channel.h \
-                   $(addprefix grader/compare/,render.c render.h render_probe.c diff.c diff.h stored.c stored.h \
-                                               png_decode.c png_decode.h)
+SELFCHECK_FILES := $(wildcard $(patsubst %,grader/%/*.[ch],$(KIT_FOLDERS)))
 
 dist: grader
 	rm -rf $(DIST) dist/raycaster-student.tar.gz

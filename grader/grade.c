@@ -22,7 +22,7 @@
 #include "core/paths.h"
 #include "core/stage_options.h"
 #include "reports/reports.h"
-#include "kit/publish.h"
+#include "publish/publish.h"
 #include "batch/shard.h"
 #include "similarity/similarity.h"
 

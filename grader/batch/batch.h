@@ -6,7 +6,7 @@
 #ifndef GRADER_BATCH_H
 #define GRADER_BATCH_H
 
-#include "core/grading.h"
+#include "grading/grading.h"
 #include "batch/insight.h"
 
 typedef struct {

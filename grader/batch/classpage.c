@@ -8,7 +8,7 @@
 #include "batch/classpage.h"
 #include "core/files.h"
 #include "batch/frames.h"
-#include "batch/html.h"
+#include "html/html.h"
 #include "core/paths.h"
 
 #define HINTS_SHOWN 3       /* of one failing check: the ones given most */

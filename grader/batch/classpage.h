@@ -7,7 +7,7 @@
 #define GRADER_BATCH_CLASSPAGE_H
 
 #include <stddef.h>
-#include "core/check_set.h"
+#include "grading/check_set.h"
 #include "batch/summary.h"
 
 /*

@@ -7,7 +7,7 @@
 #define GRADER_BATCH_INSIGHT_H
 
 #include <stddef.h>
-#include "core/grading.h"
+#include "grading/grading.h"
 #include "batch/summary.h"
 
 typedef struct {

@@ -17,7 +17,7 @@
 #define GRADER_DRAWING_H
 
 #include "checks/generate.h"
-#include "core/pixels.h"
+#include "grading/pixels.h"
 
 /* Starts a case of a drawing function: the base state, the column's place and its split row. */
 void startColumnCase(TestCase *test, int x, double top, double length);

@@ -10,7 +10,7 @@
 #define GRADER_GENERATE_H
 
 #include <stdint.h>
-#include "core/check_set.h"
+#include "grading/check_set.h"
 #include "oracle/oracle.h"
 #include "world.h"
 

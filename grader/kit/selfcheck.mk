@@ -5,8 +5,8 @@
 SELFCHECK_SRC := selfcheck/src
 SELFCHECK_INCLUDES := -I. -Iengine -Itools -I$(SELFCHECK_SRC)
 # What both programs share, then each one's own main.
-SELFCHECK_COMMON := $(wildcard $(SELFCHECK_SRC)/core/*.c $(SELFCHECK_SRC)/sandbox/*.c $(SELFCHECK_SRC)/compile/*.c \
-                    $(SELFCHECK_SRC)/reports/*.c) $(SELFCHECK_SRC)/kit/vectors.c
+SELFCHECK_COMMON := $(wildcard $(patsubst %,$(SELFCHECK_SRC)/%/*.c,core sandbox compile grading reports)) \
+                    $(SELFCHECK_SRC)/kit/vectors.c
 SELFCHECK_OBJECTS := $(SELFCHECK_COMMON:%.c=%.o) build/tools/linkage.o $(SELFCHECK_SRC)/kit/check.o
 COMPARE_OBJECTS := $(SELFCHECK_COMMON:%.c=%.o) build/tools/linkage.o $(SELFCHECK_SRC)/kit/compare.o \
                    $(addprefix $(SELFCHECK_SRC)/compare/,render.o diff.o stored.o png_decode.o) build/engine/png.o

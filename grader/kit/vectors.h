@@ -14,7 +14,7 @@
 #ifndef GRADER_VECTORS_H
 #define GRADER_VECTORS_H
 
-#include "core/check_set.h"
+#include "grading/check_set.h"
 #include "core/text_buffer.h"
 
 /* Appends the set in the format above. */

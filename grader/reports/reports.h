@@ -13,7 +13,7 @@
 #ifndef GRADER_REPORTS_H
 #define GRADER_REPORTS_H
 
-#include "core/grading.h"
+#include "grading/grading.h"
 #include "core/paths.h"
 #include "core/text_buffer.h"
 

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "core/files.h"
-#include "batch/html.h"
+#include "html/html.h"
 #include "similarity/writers.h"
 #include "core/memory.h"
 

@@ -13,5 +13,5 @@ cc=${CC:-cc}
 includes="-Igrader -Iskeleton -Iskeleton/engine -Iskeleton/tools"
 pick_sanitizers "$scratchdir"
 
-unit check_tables_test grader/checks/*.c grader/oracle/*.c grader/core/functions.c grader/core/check_set.c \
-    grader/core/arena.c grader/core/memory.c grader/core/expect.c grader/core/pixels.c grader/core/text_buffer.c
+unit check_tables_test grader/checks/*.c grader/oracle/*.c grader/core/functions.c grader/grading/check_set.c \
+    grader/core/arena.c grader/core/memory.c grader/grading/expect.c grader/grading/pixels.c grader/core/text_buffer.c

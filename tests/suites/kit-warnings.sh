@@ -10,7 +10,7 @@
 scratchdir=$(scratch kit-warnings)
 flags="-std=gnu99 -O2 -Wall -Wextra -Werror"
 kit_includes="-Iskeleton -Iskeleton/engine -Iskeleton/tools"
-# As the Makefile: every grader include names its folder ("core/grading.h").
+# As the Makefile: every grader include names its folder ("grading/grading.h").
 grader_includes="-Igrader $kit_includes"
 student_files="linalg player raycaster renderer"
 

@@ -3,7 +3,7 @@
  * into words (pixels.h).
  */
 #include <math.h>
-#include "core/pixels.h"
+#include "grading/pixels.h"
 
 double pixelCode(const DrawCase *draw, uint32_t pixel)
 {

@@ -23,7 +23,7 @@
 #ifndef GRADER_PIXELS_H
 #define GRADER_PIXELS_H
 
-#include "core/expect.h"
+#include "grading/expect.h"
 #include "core/text_buffer.h"
 
 #define COLUMN_HEADER_VALUES 3

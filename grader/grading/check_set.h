@@ -8,7 +8,7 @@
 #define GRADER_CHECK_H
 
 #include "core/arena.h"
-#include "core/expect.h"
+#include "grading/expect.h"
 #include "core/functions.h"
 #include "probe/protocol.h"
 

@@ -11,7 +11,7 @@
 #ifndef GRADER_RUNNER_H
 #define GRADER_RUNNER_H
 
-#include "core/check_set.h"
+#include "grading/check_set.h"
 #include "sandbox/sandbox.h"
 
 typedef enum {

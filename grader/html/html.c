@@ -2,7 +2,7 @@
  * html.c - escaping and the frame of the instructor's pages.
  */
 #include <string.h>
-#include "batch/html.h"
+#include "html/html.h"
 
 /* The length of the valid UTF-8 sequence at bytes (at most length), or 0 if it is not one. */
 static size_t utf8Length(const unsigned char *bytes, size_t length)

@@ -9,7 +9,7 @@
 #include <string.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include "core/runner.h"
+#include "grading/runner.h"
 #include "core/text_buffer.h"
 #include "core/memory.h"
 #include "core/paths.h"

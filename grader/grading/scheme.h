@@ -14,7 +14,7 @@
 #define GRADER_SCHEME_H
 
 #include <stddef.h>
-#include "core/check_set.h"
+#include "grading/check_set.h"
 
 #define MAX_CHECK_WEIGHTS 256
 

@@ -5,8 +5,8 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include "core/expect.h"
-#include "core/pixels.h"
+#include "grading/expect.h"
+#include "grading/pixels.h"
 #include "core/text_buffer.h"
 
 typedef struct {

@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "core/grading.h"
+#include "grading/grading.h"
 #include "core/text_buffer.h"
 #include "core/memory.h"
 #include "core/paths.h"

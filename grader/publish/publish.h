@@ -4,8 +4,8 @@
 #ifndef GRADER_PUBLISH_H
 #define GRADER_PUBLISH_H
 
-#include "core/check_set.h"
-#include "core/grading.h"
+#include "grading/check_set.h"
+#include "grading/grading.h"
 
 /* Writes the set to path once the reference (repoRoot/reference) passes it as written. */
 int writePublicVectors(const char *path, const CheckSet *set, const GradeOptions *grade, const char *repoRoot,

@@ -11,10 +11,10 @@
 #define GRADER_GRADE_H
 
 #include <stdint.h>
-#include "core/check_set.h"
+#include "grading/check_set.h"
 #include "compile/compile.h"
-#include "core/runner.h"
-#include "core/scheme.h"
+#include "grading/runner.h"
+#include "grading/scheme.h"
 
 /*
  * Each stage has a time budget of its own, so that a function that hangs or

@@ -9,7 +9,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "core/files.h"
-#include "kit/publish.h"
+#include "publish/publish.h"
 #include "kit/vectors.h"
 #include "core/paths.h"
 

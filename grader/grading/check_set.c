@@ -2,7 +2,7 @@
  * check_set.c - a growable list of checks in an arena.
  */
 #include <string.h>
-#include "core/check_set.h"
+#include "grading/check_set.h"
 
 void initCheckSet(CheckSet *set, Arena *arena)
 {

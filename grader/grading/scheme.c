@@ -7,7 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "core/scheme.h"
+#include "grading/scheme.h"
 #include "core/text_buffer.h"
 #include "core/memory.h"
 
