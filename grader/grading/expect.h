@@ -14,6 +14,7 @@
 
 #include "core/arena.h"
 #include "core/functions.h"
+#include "grading/interval.h"
 #include "probe/protocol.h"
 
 #define MAX_ACCEPTED 16
@@ -39,10 +40,6 @@ typedef enum {
     ASPECT_TEXTURED_COLUMN,   /* a textured one: the same values, the wall's read as texel rows */
     ASPECT_COUNT
 } Aspect;
-
-typedef struct {
-    double low, high;
-} Interval;
 
 typedef struct {
     const char *hint;

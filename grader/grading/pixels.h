@@ -23,8 +23,9 @@
 #ifndef GRADER_PIXELS_H
 #define GRADER_PIXELS_H
 
-#include "grading/expect.h"
 #include "core/text_buffer.h"
+#include "grading/interval.h"
+#include "probe/protocol.h"
 
 #define COLUMN_HEADER_VALUES 3
 #define COLUMN_VALUES (COLUMN_HEADER_VALUES + CANVAS_COLUMN_ROWS)
