@@ -26,7 +26,7 @@
 #define GRADER_SIMILARITY_PAIRS_H
 
 #include "similarity/corpus.h"
-#include "similarity/similarity.h"
+#include "similarity/thresholds.h"
 
 #define COMMON_FRACTION 0.10
 #define COMMON_FLOOR 5

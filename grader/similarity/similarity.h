@@ -11,15 +11,7 @@
 #define GRADER_SIMILARITY_H
 
 #include <stddef.h>
-
-/* The default threshold of similarity.html, from the measurements in handout/instructors.md. */
-#define SIMILARITY_THRESHOLD 0.60
-#define SIMILARITY_QUOTE(x) #x
-#define SIMILARITY_TEXT(x) SIMILARITY_QUOTE(x)
-#define SIMILARITY_THRESHOLD_TEXT SIMILARITY_TEXT(SIMILARITY_THRESHOLD)
-/* Pairs scoring less are not written at all. */
-#define SIMILARITY_FLOOR 0.10
-#define SIMILARITY_FLOOR_TEXT SIMILARITY_TEXT(SIMILARITY_FLOOR)
+#include "similarity/thresholds.h"
 
 typedef struct {
     const char *name;         /* as the reports show it */
