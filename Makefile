@@ -63,7 +63,8 @@ KIT_FOLDERS := core sandbox probe compile grading reports compare kit
 GRADER_MAINS := grader/probe/probe.c grader/compare/render_probe.c grader/kit/check.c grader/kit/compare.c
 # build/grade: every layer but the probe's, the platforms' and the build tools', which are programs of their own.
 GRADER_SOURCES := $(filter-out $(GRADER_MAINS),$(wildcard $(patsubst %,grader/%/*.c,\
-                  $(filter-out probe platforms tools,$(GRADER_LAYERS))))) skeleton/tools/linkage.c grader/grade.c
+                  $(filter-out probe platforms tools,$(GRADER_LAYERS))))) \
+                  skeleton/tools/linkage.c grader/grade.c grader/commands.c
 GRADER_OBJECTS := $(patsubst skeleton/tools/%.c,$(BUILD)/tools/%.o,$(GRADER_SOURCES:grader/%.c=$(BUILD)/grader/%.o))
 
 $(BUILD)/grader/%.o: grader/%.c

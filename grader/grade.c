@@ -2,8 +2,8 @@
  * grade.c - build/grade, the instructor's grader.
  *
  * Its options are the table in parseOptions (grade --help lists them), the
- * rules of how they go together are checkCombination's, and main runs the
- * command they make.
+ * rules of how they go together are checkCombination's, its commands are the
+ * table COMMANDS, and main runs the one the options ask for.
  */
 #include <errno.h>
 #include <stdio.h>
@@ -12,17 +12,15 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include "intake/archive.h"
-#include "batch/batch.h"
 #include "core/files.h"
-#include "compare/comparison.h"
 #include "checks/generate.h"
 #include "intake/locate.h"
 #include "core/memory.h"
 #include "core/options.h"
 #include "core/paths.h"
 #include "core/stage_options.h"
-#include "reports/reports.h"
-#include "publish/publish.h"
+#include "commands.h"
+#include "reports/formats.h"
 #include "batch/shard.h"
 #include "similarity/similarity.h"
 
@@ -31,58 +29,97 @@
 #define TEXT_OF(number) #number
 #define NUMBER_TEXT(number) TEXT_OF(number)
 
-/* Which options go together; the options themselves are the table in parseOptions. */
-#define USAGE "usage: grade [--part 1|2|all] [--format text|json|gradescope|prairielearn] [--stage ID]\n" \
-              "             [--seed N] [--scheme FILE] [--show-output] DIR\n" \
-              "       grade --batch DIR --out OUT [--part 1|2|all] [-j N] [--force] [--shard K/N] [--seed N]\n" \
-              "                     [--scheme FILE] [--frames] [--similarity [--similarity-threshold X]]\n" \
-              "       grade --merge OUT1 OUT2 ... --out OUT\n" \
-              "       grade --compare DIR --out OUT [--part 1|2|all] [--keys KEYS] [--map FILE]\n" \
-              "       grade --similarity DIR... --out OUT [--similarity-threshold X]\n" \
-              "       grade --list-checks [--part 1|2|all] | --help\n"
+/* Which options go together, around the formats' names (formats.h); the options are the table in parseOptions. */
+#define USAGE_BEFORE_FORMATS "usage: grade [--part 1|2|all] [--format "
+#define USAGE_AFTER_FORMATS "] [--stage ID]\n" \
+                            "             [--seed N] [--scheme FILE] [--show-output] DIR\n" \
+                            "       grade --batch DIR --out OUT [--part 1|2|all] [-j N] [--force] [--shard K/N] " \
+                            "[--seed N]\n" \
+                            "                     [--scheme FILE] [--frames] [--similarity [--similarity-threshold X]]\n" \
+                            "       grade --merge OUT1 OUT2 ... --out OUT\n" \
+                            "       grade --compare DIR --out OUT [--part 1|2|all] [--keys KEYS] [--map FILE]\n" \
+                            "       grade --similarity DIR... --out OUT [--similarity-threshold X]\n" \
+                            "       grade --list-checks [--part 1|2|all] | --help\n"
+
+#define ABOUT "\n" \
+              "DIR holds a student's linalg.c, player.c, raycaster.c and renderer.c (any of them;\n" \
+              "a missing file counts as the unedited skeleton's), at its top, in a folder inside it, or in\n" \
+              "an archive in it; DIR may be an archive (.zip, .tar.gz, .tgz, .tar) itself. Each\n" \
+              "file is compiled on its own in a sandbox; each stage is checked against the\n" \
+              "reference's versions of everything else, in a time budget of its own, so a bug\n" \
+              "costs marks in its own stage only. Hidden cases are made from the seed: the same\n" \
+              "submission and seed always give the same marks.\n"
+/* The usage, --help's text before the options and what follows a usage error: describeGrade fills them. */
+static char usage[1024], about[2048], afterError[1200];
 
 static const Program GRADE_PROGRAM = {
     .name = "grade",
-    .afterError = "\n" USAGE "Try 'grade --help' for more.\n",
-    .about = "grade - marks ray caster submissions, stage by stage.\n\n" USAGE
-             "\n"
-             "DIR holds a student's linalg.c, player.c, raycaster.c and renderer.c (any of them;\n"
-             "a missing file counts as the unedited skeleton's), at its top, in a folder inside it, or in\n"
-             "an archive in it; DIR may be an archive (.zip, .tar.gz, .tgz, .tar) itself. Each\n"
-             "file is compiled on its own in a sandbox; each stage is checked against the\n"
-             "reference's versions of everything else, in a time budget of its own, so a bug\n"
-             "costs marks in its own stage only. Hidden cases are made from the seed: the same\n"
-             "submission and seed always give the same marks.\n",
+    .afterError = afterError,
+    .about = about,
     .closing = "Exit status: 0 when grading finished (whatever the marks), 2 for a usage error,\n"
                "1 when the grader itself failed.\n",
 };
 
-typedef enum { FORMAT_TEXT, FORMAT_JSON, FORMAT_GRADESCOPE, FORMAT_PRAIRIELEARN } Format;
+/* Which command the options ask for, one test each. */
+static int asksSimilarity(const Options *o) { return o->similarity && !o->batchDir; }
+static int asksOne(const Options *o) { return o->dir && !asksSimilarity(o); }
+static int asksBatch(const Options *o) { return o->batchDir != NULL; }
+static int asksMerge(const Options *o) { return o->merging; }
+static int asksCompare(const Options *o) { return o->compareDir != NULL; }
+static int asksList(const Options *o) { return o->listChecks; }
+static int asksVectors(const Options *o) { return o->vectorsPath != NULL; }
+static int asksFixtures(const Options *o) { return o->fixturesPath != NULL; }
 
-/* --shard K/N: slice index of count, 0 of 0 for the whole class. */
 typedef struct {
-    int index, count;
-} Slice;
+    const char *name;                     /* as usage errors name it */
+    int (*asked)(const Options *options); /* TRUE when the options ask for it */
+    int (*run)(Run *run);
+    int writesOut;                        /* it writes into --out OUT, which it needs */
+    int named;                            /* usage errors list it (make dist's own commands are not) */
+    int beforeScheme;                     /* it runs before --scheme is read, and needs no scheme */
+} Command;
 
-typedef struct {
-    Format format;
-    int stage;
-    int parts, partGiven;
-    unsigned long long seed;
-    const char *schemePath;
-    int showOutput;
-    const char *batchDir, *compareDir, *outDir, *keys, *mapPath, *vectorsPath, *dir, *reportDir, *fixturesPath;
-    const char *seedFile;
-    int seedGiven, revealHidden, publicCases;
-    Slice shard;
-    int merging, mergeCount;
-    const char **mergeDirs;
-    int jobs, force, listChecks, timings;
-    int frames, similarity, thresholdGiven;
-    double similarityThreshold;
-    const char **dirs;     /* every DIR given: --similarity takes several */
-    int dirCount;
-} Options;
+/* Every command of grade, once: the options ask for one of them (checkCombination), and main runs it. */
+static const Command COMMANDS[] = {
+    {"DIR", asksOne, gradeOne, .named = 1},
+    {"--batch", asksBatch, gradeClass, .writesOut = 1, .named = 1},
+    {"--merge", asksMerge, mergeShards, .writesOut = 1, .named = 1},
+    {"--compare", asksCompare, compareWithReference, .writesOut = 1, .named = 1},
+    {"--similarity", asksSimilarity, findSimilarSubmissions, .writesOut = 1, .named = 1},
+    {"--list-checks", asksList, listChecks, .named = 1, .beforeScheme = 1},
+    {"--write-public-vectors", asksVectors, writeVectors, .named = 0},
+    {"--write-compare-fixtures", asksFixtures, writeFixtures, .named = 0},
+};
+#define COMMAND_COUNT (sizeof COMMANDS / sizeof COMMANDS[0])
+
+/* The command the options ask for (the last, if several), or NULL; *count says how many they ask for. */
+static const Command *askedCommand(const Options *options, int *count)
+{
+    const Command *asked = NULL;
+    *count = 0;
+    for (size_t i = 0; i < COMMAND_COUNT; i++)
+        if (COMMANDS[i].asked(options)) {
+            asked = &COMMANDS[i];
+            ++*count;
+        }
+    return asked;
+}
+
+/* Writes the names of the commands usage errors list (only those writing into --out when writing) into text. */
+static void nameCommands(int writing, const char *separator, const char *last, char *text, size_t size)
+{
+    int count = 0, written = 0;
+    for (size_t i = 0; i < COMMAND_COUNT; i++)
+        count += COMMANDS[i].named && (!writing || COMMANDS[i].writesOut);
+    text[0] = '\0';
+    for (size_t i = 0; i < COMMAND_COUNT; i++)
+        if (COMMANDS[i].named && (!writing || COMMANDS[i].writesOut)) {
+            size_t used = strlen(text);
+            formatText(text + used, size - used, "%s%s", written == 0 ? "" : written == count - 1 ? last : separator,
+                       COMMANDS[i].name);
+            written++;
+        }
+}
 
 static int parseWhole(const char *text, unsigned long long *value)
 {
@@ -95,17 +132,6 @@ static int parseWhole(const char *text, unsigned long long *value)
 }
 
 /* The parse functions of grade's checked options (OptionParser, options.h). */
-
-static int parseFormat(const char *value, void *format, char *takes, size_t takesSize)
-{
-    static const char *const names[] = {"text", "json", "gradescope", "prairielearn"};
-    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
-        if (strcmp(value, names[i]) == 0) {
-            *(Format *)format = (Format)i;
-            return 0;
-        }
-    return refuseValue(takes, takesSize, "text, json, gradescope or prairielearn");
-}
 
 static int parseSeed(const char *value, void *seed, char *takes, size_t takesSize)
 {
@@ -228,25 +254,27 @@ static int checkFolders(const Options *options)
 static int checkCombination(Options *options)
 {
     /* --similarity without --batch compares the DIRs instead of grading one. */
-    int comparing = options->similarity && !options->batchDir;
-    int modes = !!options->batchDir + !!options->compareDir + !!options->dir + options->listChecks +
-                !!options->vectorsPath + !!options->fixturesPath + options->merging;
-    /* The commands that write into --out: by the rules that need it, one at most (modes > 1 is refused first). */
-    int writing = options->batchDir || options->compareDir || options->merging || comparing;
+    int comparing = asksSimilarity(options), modes;
+    const Command *command = askedCommand(options, &modes);
+    /* The command writes into --out: by the rules that need it, it is the one asked for (modes > 1 is refused first). */
+    int writing = command && command->writesOut;
+    char commands[256], oneOf[300], needsOut[100], writers[200], outWith[300];
+    nameCommands(0, ", ", ", ", commands, sizeof commands);
+    formatText(oneOf, sizeof oneOf, "give one of %s", commands);
+    formatText(needsOut, sizeof needsOut, "%s needs --out OUT", command ? command->name : "");
+    nameCommands(1, ", ", " or ", writers, sizeof writers);
+    formatText(outWith, sizeof outWith, "--out goes with %s", writers);
     const Rule anyCommand[] = {
         {comparing && !options->dir, "--similarity needs the folders to compare (DIR...) or --batch DIR", NULL},
         {!comparing && options->dirCount > 1, "one submission folder at a time; extra argument ", options->dirs[1]},
         {modes == 0, "which submission? give a folder (DIR), --batch DIR or --compare DIR", NULL},
-        {modes > 1, "give one of DIR, --batch, --merge, --compare, --similarity, --list-checks", NULL},
-        {options->batchDir && !options->outDir, "--batch needs --out OUT", NULL},
-        {options->merging && !options->outDir, "--merge needs --out OUT", NULL},
-        {comparing && !options->outDir, "--similarity needs --out OUT", NULL},
-        {options->compareDir && !options->outDir, "--compare needs --out OUT", NULL},
+        {modes > 1, oneOf, NULL},
+        {writing && !options->outDir, needsOut, NULL},
         {options->merging && options->mergeCount == 0,
          "--merge needs the shards' output folders: --merge OUT1 OUT2 ... --out OUT", NULL},
         {options->shard.count && !options->batchDir, "--shard goes with --batch", NULL},
         {options->reportDir && (!options->dir || comparing), "--report-dir goes with a single submission DIR", NULL},
-        {options->outDir && !writing, "--out goes with --batch, --merge, --compare or --similarity", NULL},
+        {options->outDir && !writing, outWith, NULL},
         {options->frames && !options->batchDir, "--frames goes with --batch", NULL},
         {options->thresholdGiven && !options->similarity, "--similarity-threshold goes with --similarity", NULL},
     };
@@ -254,16 +282,18 @@ static int checkCombination(Options *options)
         return 2;
     if (comparing)
         return 0; /* each DIR is checked as it is read */
-    int forStudents = options->format == FORMAT_GRADESCOPE || options->format == FORMAT_PRAIRIELEARN ||
-                      options->batchDir || options->reportDir;
+    int forStudents = options->format->studentsRead || options->batchDir || options->reportDir;
+    char studentsRead[100], alwaysFull[100], reveal[400];
+    nameReportFormats(FORMAT_FOR_GRADE, 1, ", ", " or ", studentsRead, sizeof studentsRead);
+    nameReportFormats(FORMAT_FOR_GRADE, 0, ", ", " and ", alwaysFull, sizeof alwaysFull);
+    formatText(reveal, sizeof reveal, "--reveal-hidden changes what students see: it goes with --format %s, "
+               "--report-dir or --batch (%s always show everything)", studentsRead, alwaysFull);
     const Rule grading[] = {
         {(options->keys || options->mapPath) && !options->compareDir, "--keys and --map go with --compare", NULL},
         {options->seedGiven > 1, "give the seed once: --seed N or --seed-file FILE", NULL},
         {options->publicCases && options->seedGiven,
          "--public-cases grades on the kit's public cases, which have their own seed: drop --seed", NULL},
-        {options->revealHidden && !forStudents,
-         "--reveal-hidden changes what students see: it goes with --format gradescope or prairielearn, "
-         "--report-dir or --batch (text and json always show everything)", NULL},
+        {options->revealHidden && !forStudents, reveal, NULL},
     };
     if (refuseBrokenRule(grading, sizeof grading / sizeof grading[0]))
         return 2;
@@ -276,13 +306,29 @@ static int checkCombination(Options *options)
     return checkFolders(options);
 }
 
+/* Fills the usage and --help's texts that list the formats (formats.h): --format's into formats, --report-dir's
+   into folder. */
+static void describeGrade(char *formats, size_t formatsSize, char *folder, size_t folderSize)
+{
+    char names[256];
+    nameReportFormats(FORMAT_FOR_GRADE, -1, "|", "|", names, sizeof names);
+    formatText(usage, sizeof usage, USAGE_BEFORE_FORMATS "%s" USAGE_AFTER_FORMATS, names);
+    formatText(about, sizeof about, "grade - marks ray caster submissions, stage by stage.\n\n%s" ABOUT, usage);
+    formatText(afterError, sizeof afterError, "\n%sTry 'grade --help' for more.\n", usage);
+    describeReportFormats(FORMAT_FOR_GRADE, formats, formatsSize);
+    describeReportFolder(folder, folderSize);
+}
+
 /* Returns 0 to go on, 1 after --help, or 2 after a usage error. */
 static int parseOptions(int argc, char **argv, Options *options)
 {
+    static char formats[1024], folder[512];
+    describeGrade(formats, sizeof formats, folder, sizeof folder);
     static const char *noDirs[1];
     memset(options, 0, sizeof *options);
     options->mergeDirs = argc > 1 ? allocateZeroed((size_t)argc, sizeof *options->mergeDirs) : noDirs;
     options->stage = -1;
+    options->format = defaultReportFormat(FORMAT_FOR_GRADE);
     options->parts = PART_1;
     options->seed = DEFAULT_SEED;
     options->similarityThreshold = SIMILARITY_THRESHOLD;
@@ -311,17 +357,13 @@ static int parseOptions(int argc, char **argv, Options *options)
          .help = "grade on the student kit's public cases instead of hidden ones"},
 
         {OPTION_HEADING, .help = "Reports:"},
-        {OPTION_PARSED, "--format", .value = "F", .parse = parseFormat, .field = &options->format,
-         .help = "text (default: a report to act on), json (one object, as the\n"
-                 "kit's SPEC says), gradescope or prairielearn (their results.json,\n"
-                 "which students read: hidden cases' inputs and answers left out)"},
+        {OPTION_PARSED, "--format", .value = "F", .parse = parseGradeFormat, .field = &options->format,
+         .help = formats},
         {OPTION_FLAG, "--reveal-hidden", .field = &options->revealHidden,
          .help = "let the platforms' formats show the hidden cases to students too"},
         {OPTION_FLAG, "--show-output", .field = &options->showOutput,
          .help = "show (escaped) what the student's code printed"},
-        {OPTION_TEXT, "--report-dir", .value = "OUT", .field = &options->reportDir,
-         .help = "write report.txt, result.json (this JSON), results.json (Gradescope's)\n"
-                 "and marks.txt into OUT instead of printing (what a batch does)"},
+        {OPTION_TEXT, "--report-dir", .value = "OUT", .field = &options->reportDir, .help = folder},
         {OPTION_FLAG, "--timings", .field = &options->timings,
          .help = "also print where the time went (compile, link, runs, each stage)\n"
                  "on stderr"},
@@ -393,78 +435,6 @@ static int parseOptions(int argc, char **argv, Options *options)
     return read != OPTIONS_READ ? read : checkCombination(options);
 }
 
-static void listChecks(const CheckSet *set)
-{
-    printf("%-40s %-9s %-7s %s\n", "id", "stage", "weight", "what it checks");
-    for (int i = 0; i < set->count; i++) {
-        const Check *check = &set->checks[i];
-        printf("%-40s %-9s %-7g %s\n", check->id, STAGES[STUDENT_FUNCTIONS[check->function].stage].id, check->weight,
-               check->name);
-    }
-}
-
-static int writeResult(const GradeResult *result, const Options *options)
-{
-    Text out = {0};
-    TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), options->showOutput, 0, NULL};
-    char hint[COMPARE_HINT_LIMIT];
-    writeCompareHint(result, hint, sizeof hint);
-    text.compareHint = hint;
-    switch (options->format) {
-    case FORMAT_TEXT: writeTextReport(result, &text, &out); break;
-    case FORMAT_JSON: writeJsonReport(result, &out); break;
-    case FORMAT_GRADESCOPE: writeGradescopeReport(result, options->revealHidden, &out); break;
-    case FORMAT_PRAIRIELEARN: writePrairieLearnReport(result, options->revealHidden, &out); break;
-    }
-    int failed = fwrite(out.data, 1, out.length, stdout) != out.length || fflush(stdout) != 0;
-    textFree(&out);
-    return failed ? 1 : 0;
-}
-
-/*
- * Finds the student's files in what was handed in (locate.h), unpacking an
- * archive into a scratch folder of its own (which the caller removes).
- * Returns 0, or -1 with a message when what was handed in has too long a
- * path or no scratch folder can be made.
- */
-static int locateInScratch(const char *handedIn, char *scratch, size_t scratchSize, LocatedSubmission *located,
-                           char *error, size_t errorSize)
-{
-    if (checkPathRoom(handedIn, 0, error, errorSize) != 0) {
-        scratch[0] = '\0';
-        return -1;
-    }
-    const char *tmp = getenv("TMPDIR");
-    if (formatPath(scratch, scratchSize, "%s/raycaster-submission-XXXXXX", tmp && *tmp ? tmp : "/tmp") != 0 ||
-        !mkdtemp(scratch)) {
-        formatText(error, errorSize, "cannot make a scratch folder in %s: %s", tmp && *tmp ? tmp : "/tmp",
-                   strerror(errno));
-        scratch[0] = '\0';
-        return -1;
-    }
-    char unpacked[PATH_LIMIT];
-    joinPath(unpacked, sizeof unpacked, scratch, "unpacked");
-    locateSubmission(handedIn, unpacked, located);
-    return 0;
-}
-
-/* Where the time went, on stderr: the build's phases, the runs, and each stage's share of its budget. */
-static void printTimings(const GradeResult *result, const CheckSet *set)
-{
-    fprintf(stderr, "timings: compile %.3f s, link %.3f s, runs %.3f s, total %.3f s\n",
-            result->build.compilePhaseSeconds, result->build.linkPhaseSeconds, result->runSeconds,
-            result->totalSeconds);
-    fprintf(stderr, "timings by stage (seconds used of the budget):");
-    for (int s = 0; s < STAGE_COUNT; s++) {
-        double seconds = 0;
-        for (int f = 0; f < FUNCTION_COUNT; f++)
-            if ((int)STUDENT_FUNCTIONS[f].stage == s)
-                seconds += result->runs[f].seconds;
-        fprintf(stderr, "%s %s %.3f of %.1f", s ? "," : "", STAGES[s].id, seconds, stageBudget(set, (StageId)s));
-    }
-    fputs("\n", stderr);
-}
-
 int main(int argc, char **argv)
 {
     Options options;
@@ -502,21 +472,25 @@ int main(int argc, char **argv)
     generateChecks(&all, publicCases ? PUBLIC_SEED : options.seed, publicCases,
                    options.schemePath ? PARTS_ALL : options.parts);
     keepChecksOfParts(&all, options.parts, &set);
-    if (options.listChecks) {
-        listChecks(&set);
+    GradeOptions grade;
+    memset(&grade, 0, sizeof grade);
+    static Run run; /* static: its error and scratch buffers are large */
+    run = (Run){&options, here, root, kit, &set, &grade, &arena, "", ""};
+    int asked;
+    const Command *command = askedCommand(&options, &asked);
+    if (command->beforeScheme) {
+        int status = command->run(&run);
         arenaFree(&arena);
-        return 0;
+        free(options.dirs);
+        return status;
     }
     MarkScheme scheme;
     defaultMarkScheme(&scheme);
-    char error[1024];
-    if (options.schemePath && readMarkScheme(options.schemePath, &all, &scheme, error, sizeof error) != 0) {
-        fprintf(stderr, "grade: %s\n", error);
+    if (options.schemePath && readMarkScheme(options.schemePath, &all, &scheme, run.error, sizeof run.error) != 0) {
+        fprintf(stderr, "grade: %s\n", run.error);
         return 2;
     }
 
-    GradeOptions grade;
-    memset(&grade, 0, sizeof grade);
     defaultBuildOptions(&grade.build);
     grade.build.kitDir = kit;
     grade.build.skeletonLibDir = skeletons;
@@ -527,62 +501,11 @@ int main(int argc, char **argv)
     grade.parts = options.parts;
     grade.build.withRenderer = (options.parts & PART_2) != 0;
 
-    int status = 0;
-    char scratch[PATH_LIMIT] = "";
-    if (options.fixturesPath) {
-        status = writeCompareFixtures(options.fixturesPath, here, &grade.build, error, sizeof error);
-    } else if (options.vectorsPath) {
-        status = writePublicVectors(options.vectorsPath, &set, &grade, root, error, sizeof error);
-    } else if (options.similarity && !options.batchDir) {
-        SimilarityOptions similarity = {kit, options.outDir, options.similarityThreshold, grade.build.sourceLimit, 0};
-        status = runSimilarityCommand(options.dirs, options.dirCount, &similarity, error, sizeof error);
-    } else if (options.batchDir) {
-        BatchOptions batch = {.dir = options.batchDir, .outDir = options.outDir, .jobs = options.jobs,
-                              .force = options.force, .seed = options.seed, .schemePath = options.schemePath,
-                              .revealHidden = options.revealHidden, .shardIndex = options.shard.index,
-                              .shardCount = options.shard.count,
-                              .insight = {options.frames, options.similarity, options.similarityThreshold, here}};
-        status = runBatch(&batch, &set, &grade, error, sizeof error);
-    } else if (options.merging) {
-        BatchOptions merge = {.outDir = options.outDir, .mergeDirs = options.mergeDirs, .mergeCount = options.mergeCount};
-        status = runBatch(&merge, &set, &grade, error, sizeof error);
-    } else if (options.compareDir) {
-        LocatedSubmission located;
-        if (locateInScratch(options.compareDir, scratch, sizeof scratch, &located, error, sizeof error) != 0) {
-            status = -1;
-        } else {
-            if (located.note[0])
-                fprintf(stderr, "grade: %s: %s\n", options.compareDir, located.note);
-            CompareOptions compare = {located.dir, options.outDir, options.keys, options.mapPath, here,
-                                      options.parts};
-            status = runComparison(&compare, &grade.build, error, sizeof error);
-        }
-    } else {
-        GradeResult result;
-        LocatedSubmission located;
-        if (locateInScratch(options.dir, scratch, sizeof scratch, &located, error, sizeof error) != 0 ||
-            gradeSubmission(located.dir, &set, &grade, options.seed, &result, &arena, error, sizeof error) != 0) {
-            status = -1;
-        } else {
-            /* The report names the submission as given, and says where in it the files were. */
-            result.submission = options.dir;
-            result.note = located.note[0] ? located.note : NULL;
-            if (options.timings)
-                printTimings(&result, &set);
-            if (options.reportDir) {
-                status = writeReportFolder(&result, options.reportDir, options.revealHidden, error, sizeof error);
-            } else {
-                status = writeResult(&result, &options) ? -1 : 0;
-                if (status)
-                    formatText(error, sizeof error, "cannot write the report: %s", strerror(errno));
-            }
-            freeGradeResult(&result);
-        }
-    }
+    int status = command->run(&run);
     if (status < 0 || (status == 2 && options.batchDir))
-        fprintf(stderr, "grade: %s\n", error);
-    if (scratch[0])
-        removeTree(scratch);
+        fprintf(stderr, "grade: %s\n", run.error);
+    if (run.scratch[0])
+        removeTree(run.scratch);
     if (argc > 1)
         free(options.mergeDirs);
     freeMarkScheme(&scheme);

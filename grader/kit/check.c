@@ -14,37 +14,45 @@
 #include "core/options.h"
 #include "core/paths.h"
 #include "core/stage_options.h"
-#include "reports/reports.h"
+#include "reports/formats.h"
 #include "compile/stubs.h"
 #include "kit/vectors.h"
 
-#define USAGE "usage: ./check [--part 1|2|all] [--stage ID] [--format text|json] [--quiet-output] [--help]\n"
+/* The usage line, around the names of ./check's formats (formats.h); describeCheck fills it. */
+#define USAGE_BEFORE_FORMATS "usage: ./check [--part 1|2|all] [--stage ID] [--format "
+#define USAGE_AFTER_FORMATS "] [--quiet-output] [--help]\n"
+#define ABOUT "\n" \
+              "It compiles your linalg.c, player.c, raycaster.c and renderer.c (each on its own, as the\n" \
+              "grader does), runs them in a sandbox on the public cases, and tells you for\n" \
+              "each check what was given, what was expected, what your code returned, and a\n" \
+              "hint where the mistake is a known one. The grader's own cases are different\n" \
+              "(hidden, from a seed), so a solution that only fits these cases will not pass.\n"
+static char usage[256], about[2048];
 
 static const Program CHECK_PROGRAM = {
     .name = "check",
     .afterError = " (./check --help lists the options)\n",
-    .about = "check - the public checks of your ray caster, stage by stage.\n\n" USAGE
-             "\n"
-             "It compiles your linalg.c, player.c, raycaster.c and renderer.c (each on its own, as the\n"
-             "grader does), runs them in a sandbox on the public cases, and tells you for\n"
-             "each check what was given, what was expected, what your code returned, and a\n"
-             "hint where the mistake is a known one. The grader's own cases are different\n"
-             "(hidden, from a seed), so a solution that only fits these cases will not pass.\n",
+    .about = about,
     .closing = "It always exits 0 once it has checked, whatever the marks; 2 for a bad argument.\n",
 };
 
-/* --format F: text or json, into an int that is TRUE for json (OptionParser, options.h). */
-static int parseFormat(const char *value, void *json, char *takes, size_t takesSize)
+/* Fills the usage line and --help's text before the options from the formats ./check offers, and --format's
+   help into formats. */
+static void describeCheck(char *formats, size_t size)
 {
-    if (strcmp(value, "json") != 0 && strcmp(value, "text") != 0)
-        return refuseValue(takes, takesSize, "text or json");
-    *(int *)json = strcmp(value, "json") == 0;
-    return 0;
+    char names[128];
+    nameReportFormats(FORMAT_FOR_SELF_CHECK, -1, "|", "|", names, sizeof names);
+    formatText(usage, sizeof usage, USAGE_BEFORE_FORMATS "%s" USAGE_AFTER_FORMATS, names);
+    formatText(about, sizeof about, "check - the public checks of your ray caster, stage by stage.\n\n%s" ABOUT, usage);
+    describeReportFormats(FORMAT_FOR_SELF_CHECK, formats, size);
 }
 
 int main(int argc, char **argv)
 {
-    int stage = -1, json = 0, quietOutput = 0, parts = 0;
+    int stage = -1, quietOutput = 0, parts = 0;
+    const ReportFormat *format = defaultReportFormat(FORMAT_FOR_SELF_CHECK);
+    char formats[1024];
+    describeCheck(formats, sizeof formats);
     /* Every option of ./check, once: reading them, --help and their errors all come from here. */
     const Option table[] = {
         {OPTION_HEADING, .help = "Options:"},
@@ -54,8 +62,7 @@ int main(int argc, char **argv)
                  "Part 2 as well once your renderer.c is no longer the skeleton's"},
         {OPTION_PARSED, "--stage", .value = "ID", .parse = parseStageOption, .field = &stage,
          .help = "one stage (of either part)"},
-        {OPTION_PARSED, "--format", .value = "F", .parse = parseFormat, .field = &json,
-         .help = "text (default) or json"},
+        {OPTION_PARSED, "--format", .value = "F", .parse = parseSelfCheckFormat, .field = &format, .help = formats},
         {OPTION_FLAG, "--quiet-output", .field = &quietOutput,
          .help = "do not show what your code printed while it was checked"},
         {OPTION_HELP, "--help", .alias = "-h", .help = "this help"},
@@ -86,7 +93,7 @@ int main(int argc, char **argv)
         parts = started ? PARTS_ALL : PART_1;
     if (stage >= 0 && !stageInParts(stage, parts)) {
         fprintf(stderr, "check: --stage %s is not a stage of --part %s\n%s", STAGES[stage].id,
-                parts == PART_1 ? "1" : "2", USAGE);
+                parts == PART_1 ? "1" : "2", usage);
         return 2;
     }
     Arena arena = {0};
@@ -115,16 +122,14 @@ int main(int argc, char **argv)
         fprintf(stderr, "check: %s\n", error);
         return 1;
     }
-    result.submission = json ? "." : "your files";
+    result.submission = format->forPeople ? "your files" : ".";
     Text out = {0};
     TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), !quietOutput, 1,
                               "make compare, then open compare/walk-and-turn/diff-scene.png (red columns: rays "
                               "that differ), diff-map.png and rays.csv (every ray beside the reference's)"};
-    if (json)
-        writeJsonReport(&result, &out);
-    else
-        writeTextReport(&result, &text, &out);
-    if (!json && !partAsked && !started)
+    const ReportSettings settings = {&text, 0};
+    format->write(&result, &settings, &out);
+    if (format->forPeople && !partAsked && !started)
         textAppend(&out, "\nPart 2 (renderer.c) is not checked yet: your renderer.c is still the skeleton's. "
                          "./check --part 2 checks it anyway.\n");
     fwrite(out.data, 1, out.length, stdout);

@@ -1,12 +1,12 @@
 /*
  * folder.c - every report of one submission, written into a folder as a
- * batch keeps them: report.txt, result.json, results.json and marks.txt,
- * each file atomically.
+ * batch keeps them: the file of each format that has one (formats.h), each
+ * file atomically.
  */
 #include <errno.h>
 #include <string.h>
 #include "core/files.h"
-#include "reports/reports.h"
+#include "reports/formats.h"
 #include "core/paths.h"
 
 void writeCompareHint(const GradeResult *result, char *hint, size_t size)
@@ -25,19 +25,15 @@ int writeReportFolder(const GradeResult *result, const char *dir, int revealHidd
     char hint[COMPARE_HINT_LIMIT];
     writeCompareHint(result, hint, sizeof hint);
     TextReportOptions plain = {0, 0, 0, hint};
-    static const char *const names[] = {"report.txt", "result.json", "results.json", "marks.txt"};
-    for (int i = 0; i < 4; i++) {
+    const ReportSettings settings = {&plain, revealHidden};
+    for (int i = 0; i < REPORT_FORMAT_COUNT; i++) {
+        const ReportFormat *format = &REPORT_FORMATS[i];
+        if (!format->fileName)
+            continue;
         Text out = {0};
-        if (i == 0)
-            writeTextReport(result, &plain, &out);
-        else if (i == 1)
-            writeJsonReport(result, &out);
-        else if (i == 2)
-            writeGradescopeReport(result, revealHidden, &out);
-        else
-            writeMarksRecord(result, &out);
+        format->write(result, &settings, &out);
         char path[PATH_LIMIT];
-        joinPath(path, sizeof path, dir, names[i]);
+        joinPath(path, sizeof path, dir, format->fileName);
         int failed = writeFileAtomically(path, out.data, out.length);
         textFree(&out);
         if (failed) {

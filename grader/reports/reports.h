@@ -1,11 +1,7 @@
 /*
- * reports.h - one graded submission, written for people and for programs.
- *
- *   text          the report a student acts on: every check, and for each failure
- *                 the input, the expected value, what the code returned and a hint
- *   json          SPEC's shape, exactly
- *   gradescope    the results.json Gradescope's autograder reads
- *   prairielearn  the results.json PrairieLearn's external grader reads
+ * reports.h - one graded submission, written for people and for programs:
+ * the text report a student acts on, SPEC's JSON, the results.json files of
+ * Gradescope and PrairieLearn, and a batch's record (formats.h is their table).
  *
  * Nothing the student's code printed goes into a report unescaped; in the
  * instructor's reports it is left out unless asked for.
@@ -43,8 +39,8 @@ void writePrairieLearnReport(const GradeResult *result, int revealHidden, Text *
 void writeMarksRecord(const GradeResult *result, Text *out);
 
 /*
- * Writes report.txt, result.json, results.json (Gradescope's, what students
- * may see, as above) and marks.txt into dir. Returns 0, or -1 with a message.
+ * Writes into dir the file of each format that has one (formats.h; those
+ * students read, as above). Returns 0, or -1 with a message.
  */
 int writeReportFolder(const GradeResult *result, const char *dir, int revealHidden, char *error, size_t errorSize);
 
