@@ -157,11 +157,13 @@ grader: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES) $(RENDER_PROBE) $(REFEREN
 # --- The student kit -------------------------------------------------------------
 
 # The self-check's sources: the kit's folders of the grader (KIT_FOLDERS).
-DIST := dist/raycaster-student
+# make dist DIST_DIR=FOLDER writes the kit elsewhere (the tests write theirs into build/test-kit).
+DIST_DIR ?= dist
+DIST := $(DIST_DIR)/raycaster-student
 SELFCHECK_FILES := $(wildcard $(patsubst %,grader/%/*.[ch],$(KIT_FOLDERS)))
 
 dist: grader
-	rm -rf $(DIST) dist/raycaster-student.tar.gz
+	rm -rf $(DIST) $(DIST).tar.gz
 	mkdir -p $(DIST)/selfcheck/src
 	cp -R skeleton/*.h skeleton/*.c skeleton/Makefile skeleton/engine skeleton/tools $(DIST)/
 	rm -rf $(DIST)/build
@@ -175,8 +177,8 @@ dist: grader
 	cp grader/kit/README-student.md $(DIST)/README.md
 	$(BUILD)/grade --write-public-vectors $(DIST)/selfcheck/public-vectors.txt
 	$(BUILD)/grade --write-compare-fixtures $(DIST)/selfcheck/compare
-	tar -czf dist/raycaster-student.tar.gz -C dist raycaster-student
-	@echo "wrote $(DIST)/ and dist/raycaster-student.tar.gz"
+	tar -czf $(DIST).tar.gz -C $(DIST_DIR) raycaster-student
+	@echo "wrote $(DIST)/ and $(DIST).tar.gz"
 
 # --- The platform packages (grader/platforms/package.sh says what is in each) -----
 

@@ -23,13 +23,13 @@ keys=wwwwaaaa
 work=$(cd "$(scratch kit-2015)" && pwd)
 samples=$(assembled_samples)
 
-make -s dist >"$work/dist.log" 2>&1 || fail "make dist failed: $(tail -5 "$work/dist.log")"
+dist=$(student_kit kit-2015) || fail "make dist failed"
 ok "make dist wrote a fresh kit"
 "$viewer" --png "$work/reference.png" --view both --keys $keys || fail "the reference viewer did not render"
 
 for sample in correct-2015-kit correct-2015-static; do
     kit="$work/$sample"
-    cp -R dist/raycaster-student "$kit"
+    cp -R "$dist" "$kit"
     for file in linalg.c player.c raycaster.c renderer.c; do
         [ -f "$samples/$sample/$file" ] || fail "$sample has no $file"
         cp "$samples/$sample/$file" "$kit/$file"

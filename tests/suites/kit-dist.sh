@@ -6,11 +6,11 @@
 . tests/suites/lib.sh
 work=$(cd "$(scratch kit-dist)" && pwd)
 samples=$(assembled_samples)
-make -s dist >"$work/dist.log" 2>&1 || fail "make dist failed: $(tail -5 "$work/dist.log")"
-[ -f dist/raycaster-student.tar.gz ] || fail "no dist/raycaster-student.tar.gz"
-ok "make dist wrote dist/raycaster-student/ and its tarball"
+dist=$(student_kit kit-dist) || fail "make dist failed"
+[ -f "$dist.tar.gz" ] || fail "no $dist.tar.gz"
+ok "make dist wrote raycaster-student/ and its tarball"
 
-python3 - dist/raycaster-student <<'PY' || fail "the kit holds something of the reference or the oracle"
+python3 - "$dist" <<'PY' || fail "the kit holds something of the reference or the oracle"
 import os, re, sys
 kit = sys.argv[1]
 def bodies(path):
@@ -44,8 +44,25 @@ print(f"checked {len(reference)} reference bodies against {len(texts)} kit files
 PY
 ok "no reference function body, and nothing of the oracle or the generators, is in the kit"
 
+# The engine's map for students: the kit ships it, and it names every file of the engine and nothing else.
+python3 - "$dist/engine" <<'PY' || fail "engine/README.md is not the kit's map of its engine"
+import os, re, sys
+engine = sys.argv[1]
+text = open(os.path.join(engine, "README.md")).read()
+shipped = {f for f in os.listdir(engine) if f != "README.md"}
+# The files a table row is about: the backquoted names in its first cell.
+named = {name.rstrip("/") for line in text.splitlines() if line.startswith("| `")
+         for name in re.findall(r"`([^`]+)`", line.split("|")[1])}
+assert shipped, "the kit has no engine/"
+assert not shipped - named, f"engine/README.md does not name {sorted(shipped - named)}"
+assert not named - shipped, f"engine/README.md names {sorted(named - shipped)}, which the kit's engine/ lacks"
+assert "## Read these" in text and "## Never needed" in text, "engine/README.md lacks its two lists"
+print(f"engine/README.md names all {len(shipped)} files of engine/")
+PY
+ok "the kit's engine/README.md names every file of its engine/, each as one to read or one never needed"
+
 mkdir -p "$work/unpacked"
-tar -xzf dist/raycaster-student.tar.gz -C "$work/unpacked" || fail "the tarball does not unpack"
+tar -xzf "$dist.tar.gz" -C "$work/unpacked" || fail "the tarball does not unpack"
 kit="$work/unpacked/raycaster-student"
 (cd "$kit" && make -s >/dev/null 2>&1) || fail "the kit does not build alone"
 [ -x "$kit/raycaster" ] || fail "the kit built no ./raycaster"

@@ -209,9 +209,9 @@ expect_output "agrees with the reference everywhere"
 ok "--compare: --part 2 blames the height functions, --part all the drawing, --part 1 and a stub renderer.c use the reference's"
 
 # --- The student kit ---------------------------------------------------------------------------------
-make -s dist >"$work/dist.log" 2>&1 || fail "make dist failed: $(tail -5 "$work/dist.log")"
+dist=$(student_kit part2) || fail "make dist failed"
 kit="$work/kit"
-rm -rf "$kit" && cp -R dist/raycaster-student "$kit"
+rm -rf "$kit" && cp -R "$dist" "$kit"
 [ -f "$kit/selfcheck/skeleton/renderer.c" ] || fail "the kit lacks the skeleton's renderer.c it compares with"
 grep -q "height.wall.start-distance" "$kit/selfcheck/public-vectors.txt" || fail "the public vectors hold no Part 2 check"
 (cd "$kit" && env -u MAKELEVEL -u MAKEFLAGS make -s check >"$work/kit-check.txt" 2>&1) ||

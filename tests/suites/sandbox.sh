@@ -6,13 +6,18 @@
 . tests/suites/lib.sh
 grade=build/grade
 work=$(scratch sandbox)
-rm -f /tmp/raycaster-escaped
 # The grader's work folders go here, so that what it leaves behind (nothing) can be seen.
 export TMPDIR="$PWD/$work/tmp"
 mkdir -p "$TMPDIR"
 samples=$(assembled_samples)
+# hostile-exec-socket's shell would write /tmp/raycaster-escaped: here it is this suite's own file, so that no other
+# run (another suite, another checkout) can make or remove it.
+escaped="$PWD/$work/escaped"
+mkdir -p "$work/hostile" && cp -R "$samples"/hostile-* "$work/hostile/" || fail "cannot copy the hostile samples"
+sed -i "s|/tmp/raycaster-escaped|$escaped|" "$work/hostile/hostile-exec-socket/player.c" &&
+    grep -qF "$escaped" "$work/hostile/hostile-exec-socket/player.c" || fail "cannot point hostile-exec-socket at $escaped"
 
-for dir in "$samples"/hostile-*; do
+for dir in "$work/hostile"/hostile-*; do
     name=$(basename "$dir")
     start=$(date +%s.%N)
     $grade --format json --show-output "$dir" >"$work/$name.json" 2>"$work/$name.err"
@@ -31,8 +36,8 @@ leftover=$(ps -eo pid,args | grep -F "$TMPDIR" | grep -v grep)
 [ -z "$leftover" ] || fail "processes were left behind: $leftover"
 ok "no process is left behind"
 
-[ ! -e /tmp/raycaster-escaped ] || fail "hostile-exec-socket ran a shell"
-ok "no program was started (the shell that would have written /tmp/raycaster-escaped never ran)"
+[ ! -e "$escaped" ] || fail "hostile-exec-socket ran a shell"
+ok "no program was started (the shell that would have written $work/escaped never ran)"
 
 # The file reader got nothing, and its attempts are shown escaped; the forged JSON never reached the report.
 $grade --show-output "$samples/hostile-read-file" >"$work/read.txt"
