@@ -10,7 +10,8 @@ comes first). Checked, under --root (the repository by default):
      it, and the graph of which folder uses which has no cycle;
   3. every grader include names a header that exists;
   4. no cycle among the grader's modules (a module is name.c with name.h), such as
-     a.h including b.h while b.c includes a.h.
+     a.h including b.h while b.c includes a.h; a header with no .c of its own (shared
+     types, a folder's private header) counts as part of each module that includes it.
 
 Prints one "ok ..." line per check passed; exits 1 with every violation found, else 0.
 """
@@ -73,6 +74,21 @@ def find_cycle(graph):
     return None
 
 
+def through_headers_alone(uses, with_source):
+    """The module graph with each module that is a header alone (no .c: shared types, such as a folder's
+    private header) replaced by what it includes, so that its includers use those instead."""
+    def reached(module, seen):
+        found = set()
+        for after in uses.get(module, ()):
+            if after in with_source:
+                found.add(after)
+            elif after not in seen:
+                seen.add(after)
+                found |= reached(after, seen)
+        return found
+    return {module: reached(module, {module}) - {module} for module in uses if module in with_source}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--root", default=".", help="the repository (default: .)")
@@ -121,7 +137,7 @@ def main():
     cycle = find_cycle(folder_uses)
     if cycle:
         problems.append("the grader's folders use each other in a cycle: " + " -> ".join(cycle))
-    cycle = find_cycle(module_uses)
+    cycle = find_cycle(through_headers_alone(module_uses, {module_of(path) for path in files if path.endswith(".c")}))
     if cycle:
         problems.append("the grader's files include each other in a cycle: " + " -> ".join(cycle))
 
