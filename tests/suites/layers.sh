@@ -4,7 +4,8 @@
 # own, so the base includes nothing above it and the folders use each other in
 # no cycle; no two of the grader's modules include each other, directly or
 # around a loop (tests/check_layers.py). Then the checker must catch each kind
-# of breach, put into a copy on purpose.
+# of breach, put into a copy on purpose. Last, no grader .c file but the
+# inflater and the PNG decoder is over 600 lines (small files, one job each).
 . tests/suites/lib.sh
 python=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null) && [ -n "$python" ] || fail "python3 is not installed"
 
@@ -50,3 +51,9 @@ catches "a folder outside the layers" "grader/extra/ is not one of the Makefile'
 fresh
 add_line grader/batch/batch.c '#include "batch/gone.h"'
 catches "an include of a header that does not exist" '"batch/gone.h", which does not exist'
+
+# Small files: a longer one holds more than one job.
+long=$(find grader -name '*.c' ! -path grader/core/inflate.c ! -path grader/compare/png_decode.c -exec wc -l {} + |
+       awk '$2 != "total" && $1 > 600 { print $2 " (" $1 " lines)" }')
+[ -z "$long" ] || fail "grader .c files over 600 lines: $long"
+ok "no grader .c file but core/inflate.c and compare/png_decode.c is over 600 lines"
