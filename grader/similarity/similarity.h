@@ -13,6 +13,10 @@
 #include <stddef.h>
 #include "similarity/thresholds.h"
 
+/* The files it writes into OUT. */
+#define SIMILARITY_TABLE_FILE "similarity.csv"
+#define SIMILARITY_PAGE_FILE "similarity.html"
+
 typedef struct {
     const char *name;         /* as the reports show it */
     const char *dir;          /* its files */
