@@ -11,7 +11,7 @@
 #define GRADER_BATCH_FINGERPRINT_H
 
 #include <stdint.h>
-#include "core/grading.h"
+#include "grading/grading.h"
 
 /* Takes the batch's settings; returns the hash of how every submission is graded. */
 uint64_t fingerprintOfGrading(unsigned long long seed, const char *schemePath, int revealHidden, const CheckSet *set,
