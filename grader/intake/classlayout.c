@@ -374,7 +374,7 @@ static void addArchive(Finder *finder, const char *root, const char *entry, cons
         *dot = '\0';
     finder->archives++;
     ClassSubmission *item = addSubmission(finder, name);
-    item->archive = copyText(entry);
+    item->archive = copyText(spelt);
     locateInto(finder, item, path, "");
 }
 
