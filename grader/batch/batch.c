@@ -66,6 +66,7 @@ typedef struct {
     ClassList classList;      /* the whole class, as found */
     char grading[17];         /* fingerprintOfGrading, for batch.txt */
     char mergedClass[PATH_LIMIT];   /* a merge: the class its shards graded */
+    int parts;                /* the parts graded (PART_ flags): this run's, or a merge's shards' */
     int running, finished, upToDate;
     double started;
     int progress;
@@ -165,6 +166,7 @@ static int findMergedSubmissions(Batch *batch, BatchOptions *merged, char *error
     merged->seed = shards[0].seed;
     batch->options = merged;
     formatText(batch->grading, sizeof batch->grading, "%s", shards[0].grading);
+    batch->parts = shards[0].parts; /* one grading, so one part: its fingerprint covers the part */
     for (int s = 0; s < options->mergeCount; s++)
         freeBatchInfo(&shards[s]);
     free(shards);
@@ -360,7 +362,7 @@ static void runWorkers(Batch *batch)
 /* TRUE for the stages of the parts being graded (--part), the columns of marks.csv. */
 static int stageInBatch(const Batch *batch, int stage)
 {
-    return stageInParts(stage, batch->grade->parts ? batch->grade->parts : PART_1);
+    return stageInParts(stage, batch->parts);
 }
 
 static int writeMarksTable(Batch *batch, char *error, size_t errorSize)
@@ -464,7 +466,7 @@ static int writeInfo(const Batch *batch, int merged, char *error, size_t errorSi
     info.count = options->shardCount > 1 && !merged ? options->shardCount : 1;
     info.classSize = merged ? batch->count : batch->classList.count;
     info.merged = merged;
-    info.parts = batch->grade->parts ? batch->grade->parts : PART_1;
+    info.parts = batch->parts;
     info.names = allocate(sizeof *info.names * (size_t)(batch->count + 1));
     for (int i = 0; i < batch->count; i++)
         info.names[info.nameCount++] = batch->entries[i].name;
@@ -484,6 +486,7 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     batch.set = set;
     batch.grade = grade;
     batch.started = now();
+    batch.parts = grade->parts ? grade->parts : PART_1;
     batch.progress = isatty(STDERR_FILENO);
     int refused = options->mergeCount > 0 ? 0 : checkOutFolder(options->dir, options->outDir, error, errorSize);
     if (refused)
@@ -515,7 +518,7 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     ClassMember *members = classMembers(&batch);
     ClassSummary numbers;
     summarizeClass(members, batch.count, options->dir, options->seed, batch.upToDate, &numbers);
-    numbers.parts = grade->parts ? grade->parts : PART_1;
+    numbers.parts = batch.parts;
     writeSummaryText(&numbers, &summary);
     char path[PATH_LIMIT];
     joinPath(path, sizeof path, options->outDir, SUMMARY_FILE);

@@ -49,6 +49,21 @@ grep -q "Ana Pérez_31_assignsubmission_file_,.*,31,Ana Pérez,$" "$work/merged/
     fail "the merge lost the student's id"
 ok "--merge of the three shards (in any order) writes the unsharded batch's marks.csv byte for byte, and the class's summary"
 
+# Shards of --part 2: the merge writes Part 2's columns, as the shards graded them (their batch.txt says the part).
+mkdir -p "$work/class-2"
+for sample in correct-reference-copy correct-dda buggy-dot-includes-z correct-angles; do
+    cp -R "build/samples/$sample" "$work/class-2/$sample"
+done
+expect_status 0 $grade --batch "$work/class-2" --out "$work/whole-2" --part 2 -j 2
+for k in 1 2; do
+    expect_status 0 $grade --batch "$work/class-2" --out "$work/shard-2-$k" --part 2 --shard $k/2 -j 2
+done
+expect_status 0 $grade --merge "$work/shard-2-1" "$work/shard-2-2" --out "$work/merged-part-2"
+head -n 1 "$work/merged-part-2/marks.csv" | grep -qx "submission,height,untextured,textured,texcol,total,status,student_id,student_name,late" ||
+    fail "the merge of --part 2 shards has the header $(head -n 1 "$work/merged-part-2/marks.csv")"
+cmp "$work/merged-part-2/marks.csv" "$work/whole-2/marks.csv" || fail "the merged --part 2 marks.csv differs from the batch's"
+ok "--merge of --part 2 shards writes Part 2's marks.csv, the unsharded batch's byte for byte"
+
 expect_status 1 $grade --merge "$work/shard-1" "$work/shard-2" --out "$work/merged-2"
 expect_output "slice 1 of 3, but 2 folders were given"
 expect_status 1 $grade --merge "$work/shard-1" "$work/shard-1" "$work/shard-3" --out "$work/merged-2"
