@@ -544,7 +544,8 @@ int main(int argc, char **argv)
                               .insight = {options.frames, options.similarity, options.similarityThreshold, here}};
         status = runBatch(&batch, &set, &grade, error, sizeof error);
     } else if (options.merging) {
-        BatchOptions merge = {.outDir = options.outDir, .mergeDirs = options.mergeDirs, .mergeCount = options.mergeCount};
+        BatchOptions merge = {.outDir = options.outDir, .mergeDirs = options.mergeDirs, .mergeCount = options.mergeCount,
+                              .mergeParts = options.partGiven ? options.parts : 0};
         status = runBatch(&merge, &set, &grade, error, sizeof error);
     } else if (options.compareDir) {
         LocatedSubmission located;

@@ -64,6 +64,8 @@ typedef struct {
     int count;
     ClassList classList;      /* the whole class, as found */
     char grading[17];         /* fingerprintOfGrading, for batch.txt */
+    char classNames[17];      /* classNamesHash of the whole class (shard.h) */
+    int parts;                /* the parts graded: marks.csv's columns */
     char mergedClass[PATH_LIMIT];   /* a merge: the class its shards graded */
     int running, finished, upToDate;
     double started;
@@ -111,6 +113,11 @@ static int findSubmissions(Batch *batch, char *error, size_t errorSize)
         formatText(error, errorSize, "%s holds no submissions: a batch grades each folder inside it", options->dir);
         return 2;
     }
+    char **names = allocate(sizeof *names * (size_t)list->count);
+    for (int i = 0; i < list->count; i++)
+        names[i] = list->items[i].name;
+    classNamesHash(names, list->count, batch->classNames);
+    free(names);
     batch->entries = allocateZeroed((size_t)list->count + 1, sizeof(Entry));
     for (int i = 0; i < list->count; i++) {
         const ClassSubmission *found = &list->items[i];
@@ -151,10 +158,23 @@ static int findMergedSubmissions(Batch *batch, BatchOptions *merged, char *error
         free(shards);
         return -1;
     }
+    if (options->mergeParts && options->mergeParts != shards[0].parts) {
+        formatText(error, errorSize, "the shards graded another part than --part asks for: merge them without --part");
+        for (int s = 0; s < options->mergeCount; s++)
+            freeBatchInfo(&shards[s]);
+        free(shards);
+        return -1;
+    }
+    batch->parts = shards[0].parts;
+    formatText(batch->classNames, sizeof batch->classNames, "%s", shards[0].classNames);
     batch->entries = allocateZeroed((size_t)shards[0].classSize + 1, sizeof(Entry));
     for (int s = 0; s < options->mergeCount; s++)
-        for (int i = 0; i < shards[s].nameCount; i++)
-            addEntry(batch, shards[s].names[i], options->mergeDirs[s])->state = ENTRY_UP_TO_DATE;
+        for (int i = 0; i < shards[s].nameCount; i++) {
+            Entry *entry = addEntry(batch, shards[s].names[i], options->mergeDirs[s]);
+            entry->state = ENTRY_UP_TO_DATE;
+            formatText(entry->studentId, sizeof entry->studentId, "%s", shards[s].studentIds[i]);
+            formatText(entry->studentName, sizeof entry->studentName, "%s", shards[s].studentNames[i]);
+        }
     qsort(batch->entries, (size_t)batch->count, sizeof(Entry), compareEntries);
     /* The summary names the class and seed the shards graded. */
     formatPath(batch->mergedClass, sizeof batch->mergedClass, "%s", shards[0].classPath);
@@ -254,11 +274,7 @@ static void readMarks(Entry *entry)
         double score, max;
         if (sscanf(line, "status %31s", entry->status) == 1)
             continue;
-        /* Identities are read back only where no class listing gave them (a merge). */
-        if (strncmp(line, "student_id ", 11) == 0 && !entry->studentId[0])
-            formatText(entry->studentId, sizeof entry->studentId, "%s", line + 11);
-        else if (strncmp(line, "student_name ", 13) == 0 && !entry->studentName[0])
-            formatText(entry->studentName, sizeof entry->studentName, "%s", line + 13);
+        /* Who the student is comes from the class listing (or batch.txt, in a merge): whole, line breaks and all. */
         if (sscanf(line, "score %63s %lf %lf", word, &score, &max) == 3 && findStage(word) >= 0) {
             entry->scores[findStage(word)] = score;
             entry->maxes[findStage(word)] = max;
@@ -353,7 +369,7 @@ static void runWorkers(Batch *batch)
 /* TRUE for the stages of the parts being graded (--part), the columns of marks.csv. */
 static int stageInBatch(const Batch *batch, int stage)
 {
-    return stageInParts(stage, batch->grade->parts ? batch->grade->parts : PART_1);
+    return stageInParts(stage, batch->parts);
 }
 
 static int writeMarksTable(Batch *batch, char *error, size_t errorSize)
@@ -450,14 +466,23 @@ static int writeInfo(const Batch *batch, int merged, char *error, size_t errorSi
     info.index = options->shardCount > 1 && !merged ? options->shardIndex : 1;
     info.count = options->shardCount > 1 && !merged ? options->shardCount : 1;
     info.classSize = merged ? batch->count : batch->classList.count;
+    info.parts = batch->parts;
+    formatText(info.classNames, sizeof info.classNames, "%s", batch->classNames);
     info.merged = merged;
     info.names = allocate(sizeof *info.names * (size_t)(batch->count + 1));
-    for (int i = 0; i < batch->count; i++)
+    info.studentIds = allocate(sizeof *info.studentIds * (size_t)(batch->count + 1));
+    info.studentNames = allocate(sizeof *info.studentNames * (size_t)(batch->count + 1));
+    for (int i = 0; i < batch->count; i++) {
+        info.studentIds[info.nameCount] = batch->entries[i].studentId;
+        info.studentNames[info.nameCount] = batch->entries[i].studentName;
         info.names[info.nameCount++] = batch->entries[i].name;
+    }
     int failed = writeBatchInfo(options->outDir, &info) != 0;
     if (failed)
         formatText(error, errorSize, "cannot write %s/%s: %s", options->outDir, BATCH_INFO_FILE, strerror(errno));
     free(info.names);
+    free(info.studentIds);
+    free(info.studentNames);
     return failed ? -1 : 0;
 }
 
@@ -469,6 +494,7 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     batch.options = options;
     batch.set = set;
     batch.grade = grade;
+    batch.parts = grade->parts ? grade->parts : PART_1;
     batch.started = now();
     batch.progress = isatty(STDERR_FILENO);
     int refused = options->mergeCount > 0 ? 0 : checkOutFolder(options->dir, options->outDir, error, errorSize);
@@ -499,7 +525,7 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     ClassSummary numbers;
     summarizeClass(members, batch.count, options->dir,
  options->seed, batch.upToDate, &numbers);
-    numbers.parts = grade->parts ? grade->parts : PART_1;
+    numbers.parts = batch.parts;
     writeSummaryText(&numbers, &summary);
     char path[PATH_LIMIT];
     joinPath(path, sizeof path, options->outDir, SUMMARY_FILE);

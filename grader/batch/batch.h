@@ -20,6 +20,7 @@ typedef struct {
     int shardIndex, shardCount; /* grade slice shardIndex (1-based) of shardCount; 0 and 0 for all */
     const char *const *mergeDirs; /* instead of grading: join these shards' outputs into outDir */
     int mergeCount;
+    int mergeParts;           /* a merge: the parts (PART_ flags) given with --part, which the shards' must be; 0 if none */
     ClassInsightOptions insight; /* what the instructor's pages show (index.html, frames, similarity) */
 } BatchOptions;
 

@@ -7,8 +7,9 @@
  * the slices without talking to the others, and a late submission moves no
  * other. Each batch writes batch.txt into its output folder: the class, the
  * seed, a fingerprint of the grading (seed, scheme, grader), its slice and
- * the names it graded; --merge checks that the shards fit together (the same
- * class and grading, every slice once) before it joins them.
+ * the names it graded (with who each student is); --merge checks that the
+ * shards fit together (the same class and grading, every slice once, every
+ * report there) before it joins them, or refuses, saying why.
  */
 #ifndef GRADER_SHARD_H
 #define GRADER_SHARD_H
@@ -29,12 +30,18 @@ typedef struct {
     char classPath[PATH_LIMIT];
     unsigned long long seed;
     char grading[17];          /* the fingerprint of what marks depend on, but the files */
+    int parts;                 /* the parts graded (PART_ flags): marks.csv's columns */
     int index, count;          /* the slice, 1/1 for a whole batch */
     int classSize;             /* submissions in the whole class */
+    char classNames[17];       /* classNamesHash of the whole class's names */
     int merged;                /* written by --merge (its reports are in the shards') */
-    char **names;              /* the submissions this batch holds */
+    char **names;              /* the submissions this batch holds, in name order */
+    char **studentIds, **studentNames; /* who each is, as the class listing said ("" if unknown) */
     int nameCount;
 } BatchInfo;
+
+/* Takes names in byte order; returns their hash as 16 hex digits in out (the class's, to check a merge by). */
+void classNamesHash(char *const *names, int count, char out[17]);
 
 /* Writes OUT/batch.txt. Returns 0, or -1 with errno set. */
 int writeBatchInfo(const char *outDir, const BatchInfo *info);
@@ -46,8 +53,10 @@ void freeBatchInfo(BatchInfo *info);
 
 /*
  * Reads the shards' batch.txt files and checks that they fit together: one
- * class and grading, slices 1..N each once, every submission of the class.
- * Fills shards (count of them). Returns 0, or -1 with a message.
+ * class (its path, size and names) and one grading (seed, parts, scheme,
+ * grader), slices 1..N each once, each name in its own slice, together
+ * every submission of the class, each with its reports in its shard. Fills
+ * shards (count of them). Returns 0, or -1 with a message.
  */
 int readShards(const char *const *outDirs, int count, BatchInfo *shards, char *error, size_t errorSize);
 

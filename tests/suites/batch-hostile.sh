@@ -151,3 +151,59 @@ expect_status 0 $grade --batch "$class" --out "$class/marks" -j 2
 expect_status 0 $grade --batch "$class" --out "$class/marks" -j 2
 expect_output "1 of them unchanged"
 ok "--out the class, a link to it, a submission or a folder in one, or a folder holding the class: exit 2, one line"
+
+# 3. A merge equals the unsharded run byte for byte, or refuses with the reason.
+class="$work/sliced"
+mkdir -p "$class"
+cp -R "$correct" "$class/$(printf 'Ann\nLee')"
+cp -R "$samples/buggy-texcol-no-flip" "$class/$(printf 'Bo\nKim')_77_assignsubmission_file_"
+cp -R "$samples/buggy-height-fisheye" "$class/cy"
+cp -R "$samples/buggy-rays-mirrored" "$class/dee"
+expect_status 0 $grade --batch "$class" --out "$work/sliced-whole" -j 2 --part 2
+for k in 1 2; do
+    expect_status 0 $grade --batch "$class" --out "$work/sliced-$k" -j 2 --part 2 --shard $k/2
+done
+expect_status 0 $grade --merge "$work/sliced-2" "$work/sliced-1" --out "$work/sliced-merged"
+for file in marks.csv summary.txt; do
+    cmp "$work/sliced-whole/$file" "$work/sliced-merged/$file" || fail "the merged $file differs from the unsharded run's"
+done
+python3 -c '
+import csv, sys
+rows = {r[0]: r for r in csv.reader(open(sys.argv[1], newline="", encoding="utf-8"))}
+assert rows["Bo\nKim_77_assignsubmission_file_"][-2:] == ["77", "Bo\nKim"], rows
+assert rows["Ann\nLee"][5:7] == ["10.00", "graded"], rows
+' "$work/sliced-merged/marks.csv" || fail "the merge cut a name with a line break"
+expect_status 1 $grade --merge "$work/sliced-1" "$work/sliced-2" --out "$work/sliced-bad" --part 1
+expect_output "the shards graded another part than --part asks for"
+ok "--merge of --part 2 shards: Part 2's columns, the unsharded marks.csv and summary.txt byte for byte, names with line breaks whole"
+
+# Shards of the class as it was and as it is after a late submission; a shard whose reports are gone; a cut batch.txt.
+cp -R "$correct" "$class/late"
+expect_status 0 $grade --batch "$class" --out "$work/sliced-late-1" -j 2 --part 2 --shard 1/2
+expect_status 0 $grade --batch "$class" --out "$work/sliced-late-2" -j 2 --part 2 --shard 2/2
+for pair in "$work/sliced-1 $work/sliced-late-2" "$work/sliced-late-1 $work/sliced-2" "$work/sliced-late-2 $work/sliced-1"; do
+    # shellcheck disable=SC2086
+    expect_status 1 $grade --merge $pair --out "$work/sliced-bad"
+    expect_output "was the class changed between shards?"
+done
+# The shard that holds a plain name loses that name's reports.
+for k in 1 2; do
+    victim=$(sed -n 's/^submission //p' "$work/sliced-$k/batch.txt" | grep -v '\\' | head -n 1)
+    [ -n "$victim" ] && break
+done
+other=$((3 - k))
+cp -R "$work/sliced-$k" "$work/sliced-gone"
+rm -rf "${work:?}/sliced-gone/$victim"
+expect_status 1 $grade --merge "$work/sliced-gone" "$work/sliced-$other" --out "$work/sliced-bad"
+expect_output "has no reports for $victim"
+cp -R "$work/sliced-1" "$work/sliced-cut"
+python3 - "$work/sliced-cut/batch.txt" <<'PY'
+import sys
+text = open(sys.argv[1], encoding="utf-8").read()
+cut = text.rindex("submission ") + len("submission ") + 1
+open(sys.argv[1], "w", encoding="utf-8").write(text[:cut])
+PY
+expect_status 1 $grade --merge "$work/sliced-cut" "$work/sliced-2" --out "$work/sliced-bad"
+expect_output "batch.txt is damaged (cut short"
+[ -e "$work/sliced-bad/marks.csv" ] && fail "a refused merge wrote marks.csv"
+ok "--merge refuses shards of a class changed between them (in any order), a shard's missing reports, a cut batch.txt"
