@@ -162,34 +162,13 @@ static int parseCanvasName(const char *text, char *name, size_t nameSize, char *
     return 1;
 }
 
-/* Which student file a flat file's own name is ("linalg.c", or a later upload "linalg-2.c"); -1 if none. */
-static int matchStudentFile(const char *name, long *upload)
-{
-    for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
-        const char *file = STUDENT_FILE_NAMES[f];
-        size_t base = strlen(file) - 2; /* without ".c" */
-        if (strcmp(name, file) == 0) {
-            *upload = 0;
-            return f;
-        }
-        if (strncmp(name, file, base) == 0 && name[base] == '-' && isdigit((unsigned char)name[base + 1])) {
-            char *end;
-            long n = strtol(name + base + 1, &end, 10);
-            if (strcmp(end, ".c") == 0) {
-                *upload = n;
-                return f;
-            }
-        }
-    }
-    return -1;
-}
-
 /* --- Flat files, grouped by student ------------------------------------------ */
 
 typedef struct {
     char path[PATH_LIMIT];
     long upload;              /* 0 for the first, N for "-N" */
     long long number;         /* Canvas's submission number, for ties */
+    int renamed;              /* its name was changed on the way ("Linalg.c", "linalg.c.txt") */
     int versions;             /* how many uploads of this file there were */
 } FlatChoice;
 
@@ -199,6 +178,8 @@ typedef struct {
     FlatChoice files[STUDENT_FILE_COUNT];
     char archives[4][PATH_LIMIT];
     int archiveCount;
+    Text others;              /* the names of its files that are none of the student files, for the note */
+    int otherCount;
 } FlatGroup;
 
 typedef struct {
@@ -234,25 +215,33 @@ static int fileFlat(FlatGroups *groups, const char *dir, const char *entry)
     else
         return 0;
     long upload = 0;
-    int file = matchStudentFile(rest, &upload);
-    if (file < 0 && !isArchiveName(rest))
-        return 0;
+    int renamed = 0, file = recognizeStudentFile(rest, &upload, &renamed);
     formatText(key, sizeof key, "%s_%s", name, id);
     FlatGroup *group = groupFor(groups, key);
     formatText(group->id, sizeof group->id, "%s", id);
     formatText(group->name, sizeof group->name, "%s", name);
     group->platform = platform;
-    if (file < 0) {
+    if (file < 0 && isArchiveName(rest)) {
         if (group->archiveCount < 4)
             formatText(group->archives[group->archiveCount++], PATH_LIMIT, "%s/%s", dir, entry);
         return 1;
     }
+    if (file < 0) {
+        /* Still the student's: they get their row, and the note names what was not graded. */
+        if (group->otherCount++ < 4)
+            textPrintf(&group->others, "%s%s", group->others.length ? ", " : "", rest);
+        return 1;
+    }
     FlatChoice *choice = &group->files[file];
     choice->versions++;
-    if (choice->versions == 1 || upload > choice->upload || (upload == choice->upload && number > choice->number)) {
+    /* The latest upload; of one upload, the file under its own name before a renamed copy. */
+    int later = upload > choice->upload || (upload == choice->upload && number > choice->number) ||
+                (upload == choice->upload && number == choice->number && choice->renamed && !renamed);
+    if (choice->versions == 1 || later) {
         joinPath(choice->path, sizeof choice->path, dir, entry);
         choice->upload = upload;
         choice->number = number;
+        choice->renamed = renamed;
     }
     return 1;
 }
@@ -324,6 +313,13 @@ static int isOutputFolder(const char *path, const struct stat *status, const str
     return output;
 }
 
+/* TRUE for a link to the batch's output folder (--out CLASS/link), which is passed over like the folder. */
+static int isLinkToOutput(const char *path, const struct stat *out)
+{
+    struct stat target;
+    return out && stat(path, &target) == 0 && target.st_dev == out->st_dev && target.st_ino == out->st_ino;
+}
+
 static void addFolder(Finder *finder, const char *root, const char *entry, const Metadata *metadata)
 {
     char path[PATH_LIMIT];
@@ -359,6 +355,21 @@ static void addArchive(Finder *finder, const char *root, const char *entry)
     locateInto(finder, item, path, "");
 }
 
+/*
+ * A link or a special file (a FIFO, a device) where a submission would be:
+ * never followed nor opened, but listed, so that the student has a row (with
+ * no files) and a report saying why.
+ */
+static void addUnfollowed(Finder *finder, const char *entry, const struct stat *status)
+{
+    ClassSubmission *item = addSubmission(finder, entry);
+    formatPath(item->source, sizeof item->source, "%s/students/%d", finder->scratch, ++finder->nested);
+    makeDirectories(item->source);
+    formatText(item->note, sizeof item->note, "%s is %s, which the grader does not follow: nothing of it was graded",
+               entry, S_ISLNK(status->st_mode) ? "a symbolic link" : "a special file (a FIFO, a device or a socket)");
+    finder->folders++;
+}
+
 /* Makes a folder for each flat-file student, holding the latest upload of each file under its own name. */
 static int addFlatGroups(Finder *finder, FlatGroups *groups, char *error, size_t errorSize)
 {
@@ -383,7 +394,15 @@ static int addFlatGroups(Finder *finder, FlatGroups *groups, char *error, size_t
             else if (choice->versions > 1)
                 textPrintf(&note, "%s%s is %s, the latest of %d uploads", note.length ? "; " : "",
                            STUDENT_FILE_NAMES[f], base, choice->versions);
+            else if (choice->renamed)
+                textPrintf(&note, "%sgraded %s as %s (renamed on the way)", note.length ? "; " : "", base,
+                           STUDENT_FILE_NAMES[f]);
         }
+        if (group->otherCount)
+            textPrintf(&note, "%s%d file%s not graded, as none of %s: %s%s", note.length ? "; " : "",
+                       group->otherCount, group->otherCount == 1 ? " was" : "s were", "linalg.c, player.c, "
+                       "raycaster.c, renderer.c", group->others.data, group->otherCount > 4 ? ", ..." : "");
+        textFree(&group->others);
         for (int a = 0; a < group->archiveCount; a++) {
             const char *base = strrchr(group->archives[a], '/') + 1;
             joinPath(to, sizeof to, folder, base);
@@ -546,8 +565,11 @@ int findClassSubmissions(const char *classPath, const char *outDir, const char *
                 list->skippedOutput++;
             else
                 addFolder(&finder, root, item->d_name, &metadata);
-        } else if (S_ISREG(status.st_mode) && !fileFlat(&groups, root, item->d_name) && isArchiveName(item->d_name)) {
-            addArchive(&finder, root, item->d_name);
+        } else if (S_ISREG(status.st_mode)) {
+            if (!fileFlat(&groups, root, item->d_name) && isArchiveName(item->d_name))
+                addArchive(&finder, root, item->d_name);
+        } else if (!isLinkToOutput(path, haveOut ? &out : NULL)) {
+            addUnfollowed(&finder, item->d_name, &status);
         }
     }
     closedir(dir);

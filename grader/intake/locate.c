@@ -4,7 +4,9 @@
  * it).
  */
 #define _GNU_SOURCE
+#include <ctype.h>
 #include <dirent.h>
+#include <stdlib.h>
 #include <errno.h>
 #include <ftw.h>
 #include <stdio.h>
@@ -12,6 +14,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include "intake/archive.h"
+#include "core/files.h"
 #include "core/functions.h"
 #include "intake/locate.h"
 #include "core/text_buffer.h"
@@ -22,6 +25,53 @@
 int isIgnoredName(const char *name)
 {
     return name[0] == '.' || strcmp(name, "__MACOSX") == 0;
+}
+
+#define RENAMED_LIMIT (8u << 20) /* as a flat file's: the compiler takes 1 MiB */
+
+/* TRUE when text ends with end, in any case; *stem is then its length without it. */
+static int endsWithAnyCase(const char *text, size_t length, const char *end, size_t *stem)
+{
+    size_t endLength = strlen(end);
+    if (length < endLength || strncasecmp(text + length - endLength, end, endLength) != 0)
+        return 0;
+    *stem = length - endLength;
+    return 1;
+}
+
+int recognizeStudentFile(const char *name, long *upload, int *renamed)
+{
+    size_t length = strlen(name), stem;
+    int addedTxt = endsWithAnyCase(name, length, ".txt", &stem);
+    if (addedTxt)
+        length = stem;
+    if (!endsWithAnyCase(name, length, ".c", &length))
+        return -1;
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
+        size_t base = strlen(STUDENT_FILE_NAMES[f]) - 2; /* without ".c" */
+        if (length < base || strncasecmp(name, STUDENT_FILE_NAMES[f], base) != 0)
+            continue;
+        const char *rest = name + base, *end = name + length;
+        int sameCase = strncmp(name, STUDENT_FILE_NAMES[f], base) == 0 && strncmp(end, ".c", 2) == 0;
+        char *after;
+        if (rest == end) {
+            *upload = 0;
+            *renamed = addedTxt || !sameCase;
+            return f;
+        }
+        /* "-N" (Canvas's later upload), " (N)" or "(N)" (a browser's). */
+        int dash = rest[0] == '-', paren = rest[0] == '(' || (rest[0] == ' ' && rest[1] == '(');
+        const char *digits = dash ? rest + 1 : paren ? strchr(rest, '(') + 1 : NULL;
+        if (!digits || !isdigit((unsigned char)*digits))
+            continue;
+        long n = strtol(digits, &after, 10);
+        if ((dash && after == end) || (paren && *after == ')' && after + 1 == end)) {
+            *upload = n;
+            *renamed = addedTxt || !sameCase || paren;
+            return f;
+        }
+    }
+    return -1;
 }
 
 int holdsStudentFiles(const char *dir)
@@ -162,7 +212,93 @@ static void searchArchive(const char *archive, const char *shownName, const char
                    "renderer.c", shownName);
 }
 
+/* The renamed student files at the top of dir, for those it lacks: one each, or none where two could be meant. */
+typedef struct {
+    char names[STUDENT_FILE_COUNT][256];
+    int candidates[STUDENT_FILE_COUNT];
+    int found;
+    int irregular;            /* a student file there is a link or a special file */
+} Renamed;
+
+static void findRenamed(const char *dir, Renamed *renamed)
+{
+    memset(renamed, 0, sizeof *renamed);
+    DIR *folder = opendir(dir);
+    struct dirent *item;
+    while (folder && (item = readdir(folder)) != NULL) {
+        char path[PATH_LIMIT], exact[PATH_LIMIT];
+        struct stat status;
+        long upload;
+        int isRenamed, f = isIgnoredName(item->d_name) ? -1 : recognizeStudentFile(item->d_name, &upload, &isRenamed);
+        if (f < 0 || !isRenamed || formatPath(path, sizeof path, "%s/%s", dir, item->d_name) < 0 ||
+            lstat(path, &status) != 0 || !S_ISREG(status.st_mode))
+            continue;
+        joinPath(exact, sizeof exact, dir, STUDENT_FILE_NAMES[f]);
+        if (lstat(exact, &status) == 0)
+            continue; /* the file itself is there: it is graded, and this is not */
+        if (renamed->candidates[f]++ == 0)
+            formatText(renamed->names[f], sizeof renamed->names[f], "%s", item->d_name);
+    }
+    if (folder)
+        closedir(folder);
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
+        char exact[PATH_LIMIT];
+        struct stat status;
+        joinPath(exact, sizeof exact, dir, STUDENT_FILE_NAMES[f]);
+        /* A copy would read through a link the grader refuses: such a folder is graded as it is. */
+        if (lstat(exact, &status) == 0 && !S_ISREG(status.st_mode))
+            renamed->irregular = 1;
+        renamed->found += renamed->candidates[f] == 1;
+    }
+}
+
+/* Copies dir's student files into scratch, the renamed ones under their own names; the note says which. */
+static void gradeRenamed(LocatedSubmission *located, const char *scratch)
+{
+    Renamed renamed;
+    findRenamed(located->dir, &renamed);
+    int ambiguous = 0;
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++)
+        ambiguous += renamed.candidates[f] > 1;
+    if (renamed.irregular || (!renamed.found && !ambiguous))
+        return;
+    char copies[PATH_LIMIT];
+    formatPath(copies, sizeof copies, "%s/.renamed", scratch);
+    Text note = {0};
+    textAppend(&note, located->note);
+    for (int f = 0; f < STUDENT_FILE_COUNT && renamed.found; f++) {
+        char from[PATH_LIMIT], to[PATH_LIMIT];
+        const char *name = renamed.candidates[f] == 1 ? renamed.names[f] : STUDENT_FILE_NAMES[f];
+        size_t length = 0;
+        joinPath(from, sizeof from, located->dir, name);
+        joinPath(to, sizeof to, copies, STUDENT_FILE_NAMES[f]);
+        char *data = readWholeFile(from, RENAMED_LIMIT, &length);
+        if (data && (makeDirectories(copies) != 0 || writeFileAtomically(to, data, length) != 0))
+            textPrintf(&note, "%scould not copy %s", note.length ? "; " : "", name);
+        else if (data && renamed.candidates[f] == 1)
+            textPrintf(&note, "%sgraded %s as %s (renamed on the way)", note.length ? "; " : "", name,
+                       STUDENT_FILE_NAMES[f]);
+        free(data);
+    }
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++)
+        if (renamed.candidates[f] > 1)
+            textPrintf(&note, "%s%d files could be %s (%s, ...): none was graded as it", note.length ? "; " : "",
+                       renamed.candidates[f], STUDENT_FILE_NAMES[f], renamed.names[f]);
+    if (renamed.found)
+        formatPath(located->dir, sizeof located->dir, "%s", copies);
+    formatText(located->note, sizeof located->note, "%s", note.data);
+    textFree(&note);
+}
+
+static void findFiles(const char *submission, const char *scratch, LocatedSubmission *located);
+
 void locateSubmission(const char *submission, const char *scratch, LocatedSubmission *located)
+{
+    findFiles(submission, scratch, located);
+    gradeRenamed(located, scratch);
+}
+
+static void findFiles(const char *submission, const char *scratch, LocatedSubmission *located)
 {
     memset(located, 0, sizeof *located);
     struct stat status;

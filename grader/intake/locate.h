@@ -18,11 +18,24 @@ typedef struct {
 
 /*
  * Finds the student's files in submission (a folder, or an archive file).
+ * Where a student file is missing but one file is that file renamed
+ * (recognizeStudentFile), the files are graded from a copy in scratch under
+ * their own names, and the note says which were renamed.
  * An archive is unpacked into scratch, which is made for it (the caller
  * removes it). Never fails: what could not be done is in the note, and dir
  * is then the submission itself (so that its files count as missing).
  */
 void locateSubmission(const char *submission, const char *scratch, LocatedSubmission *located);
+
+/*
+ * Which student file a file's name is, as learning systems and browsers
+ * rename them: "linalg.c" itself (upload 0), a later upload "linalg-2.c"
+ * (Canvas) or "linalg (2).c" (a browser's second download), in any case
+ * ("Linalg.c"), with ".txt" added ("linalg.c.txt"). Sets *upload (0, or N)
+ * and *renamed (TRUE for any name but "linalg.c" and "linalg-N.c"). Returns
+ * the file's index in STUDENT_FILE_NAMES, or -1 for none.
+ */
+int recognizeStudentFile(const char *name, long *upload, int *renamed);
 
 /* TRUE when dir holds any of the four student files at its top. */
 int holdsStudentFiles(const char *dir);

@@ -207,3 +207,44 @@ expect_status 1 $grade --merge "$work/sliced-cut" "$work/sliced-2" --out "$work/
 expect_output "batch.txt is damaged (cut short"
 [ -e "$work/sliced-bad/marks.csv" ] && fail "a refused merge wrote marks.csv"
 ok "--merge refuses shards of a class changed between them (in any order), a shard's missing reports, a cut batch.txt"
+
+# 5. Every student the download holds gets a row: flat files an LMS or a browser renamed, a student with no
+# student file at all, a linked folder, a FIFO, and a student who handed in a batch.txt of their own.
+class="$work/vanish"
+mkdir -p "$class" "$work/elsewhere"
+cp "$correct/linalg.c" "$class/ann_11_101_Linalg.c"
+cp "$correct/player.c" "$class/ann_11_101_player (1).c"
+cp "$correct/raycaster.c" "$class/ann_11_101_raycaster.c.txt"
+echo "my notes" >"$class/bob_12_102_notes.pdf"
+mkdir -p "$class/cy"
+cp "$correct/linalg.c" "$class/cy/LINALG.C"
+cp "$correct/player.c" "$class/cy/player.c"
+cp "$correct/raycaster.c" "$class/cy/raycaster (2).c"
+cp -R "$correct" "$work/elsewhere/dee"
+ln -s "$PWD/$work/elsewhere/dee" "$class/dee"
+mkfifo "$class/eve"
+cp -R "$samples/buggy-rays-mirrored" "$class/fay"
+cp -R "$samples/buggy-rays-mirrored" "$class/gus"
+printf 'raycaster-batch 1\nclass x\n' >"$class/fay/batch.txt"
+echo "submission,total" >"$class/fay/marks.csv"
+expect_status 0 timeout 120 $grade --batch "$class" --out "$work/out-vanish" -j 2 --similarity
+python3 - "$work/out-vanish" <<'PY' || fail "a student of the download has no row, or the wrong one"
+import csv, os, sys
+out = sys.argv[1]
+rows = {r[0]: r for r in list(csv.reader(open(os.path.join(out, "marks.csv"), newline="", encoding="utf-8")))[1:]}
+assert sorted(rows) == ["ann_11", "bob_12", "cy", "dee", "eve", "fay", "gus"], sorted(rows)
+want = {"ann_11": "10.00,graded", "bob_12": "0.00,no-files", "cy": "10.00,graded", "dee": "0.00,no-files",
+        "eve": "0.00,no-files", "fay": "8.00,graded"}
+for name, result in want.items():
+    assert ",".join(rows[name][7:9]) == result, (name, rows[name])
+def report(name):
+    return open(os.path.join(out, name, "report.txt"), encoding="utf-8").read()
+for name, says in [("ann_11", "graded ann_11_101_Linalg.c as linalg.c"), ("ann_11", "player (1).c as player.c"),
+                   ("ann_11", "raycaster.c.txt as raycaster.c"), ("bob_12", "notes.pdf"),
+                   ("cy", "graded LINALG.C as linalg.c"), ("cy", "graded raycaster (2).c as raycaster.c"),
+                   ("dee", "dee is a symbolic link"), ("eve", "eve is a special file")]:
+    assert says in report(name), (name, says, report(name)[:600])
+pairs = list(csv.reader(open(os.path.join(out, "similarity.csv"), newline="", encoding="utf-8")))[1:]
+assert any({"fay", "gus"} == {p[0], p[1]} for p in pairs), pairs
+PY
+ok "renamed flat files (Linalg.c, player (1).c, raycaster.c.txt) and folder files graded and named; no student file, a link, a FIFO, a handed-in batch.txt: a row each"
