@@ -25,6 +25,7 @@
 #include <unistd.h>
 #include "batch/batch.h"
 #include "batch/fingerprint.h"
+#include "batch/interrupt.h"
 #include "batch/outfolder.h"
 #include "intake/classlayout.h"
 #include "core/files.h"
@@ -70,6 +71,7 @@ typedef struct {
     int running, finished, upToDate;
     double started;
     int progress;
+    char workTemp[PATH_LIMIT];      /* the workers' temporary files (interrupt.h) */
 } Batch;
 
 static double now(void)
@@ -82,6 +84,17 @@ static double now(void)
 static int compareEntries(const void *a, const void *b)
 {
     return strcmp(((const Entry *)a)->name, ((const Entry *)b)->name);
+}
+
+/* Prints "what: why" on a line of its own for the terminal: what a student named shows, never acts (no ESC, no bidi). */
+static void tellVisibly(FILE *to, const char *start, const char *what, const char *why)
+{
+    Text shown = {0};
+    textAppendVisible(&shown, what);
+    textAppend(&shown, ": ");
+    textAppendVisible(&shown, why);
+    fprintf(to, "%s%s\n", start, shown.data);
+    textFree(&shown);
 }
 
 /* Adds an entry whose reports go in a folder of its own in reportsIn (outfolder.h). */
@@ -106,8 +119,10 @@ static int findSubmissions(Batch *batch, char *error, size_t errorSize)
     const BatchOptions *options = batch->options;
     char scratch[PATH_LIMIT];
     formatPath(scratch, sizeof scratch, "%s/.unpacked", options->outDir);
-    if (findClassSubmissions(options->dir, options->outDir, scratch, &batch->classList, error, errorSize) != 0)
+    if (findClassSubmissions(options->dir, options->outDir, scratch, &batch->classList, error, errorSize) != 0) {
+        removeTree(scratch); /* a refused class archive leaves nothing of what came out of it */
         return -1;
+    }
     const ClassList *list = &batch->classList;
     if (list->count == 0) {
         formatText(error, errorSize, "%s holds no submissions: a batch grades each folder inside it", options->dir);
@@ -137,7 +152,7 @@ static int findSubmissions(Batch *batch, char *error, size_t errorSize)
     printf("%s\n", list->skippedOutput ? "; the output folder inside it is not a submission" : "");
     for (int i = 0; i < batch->count; i++)
         if (batch->entries[i].note)
-            printf("  %s: %s\n", batch->entries[i].name, batch->entries[i].note);
+            tellVisibly(stdout, "  ", batch->entries[i].name, batch->entries[i].note);
     fflush(stdout);
     return 0;
 }
@@ -244,6 +259,7 @@ static void startWorker(Batch *batch, Entry *entry)
     fflush(NULL);
     pid_t pid = fork();
     if (pid == 0) {
+        enterWorker(batch->workTemp, (int)(entry - batch->entries));
         int errors = open(log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
         int nothing = open("/dev/null", O_RDWR | O_CLOEXEC);
         if (errors >= 0)
@@ -301,8 +317,12 @@ static void finishWorker(Batch *batch, Entry *entry, int status, int killed)
     }
     entry->state = ok ? ENTRY_DONE : ENTRY_FAILED;
     if (!ok) {
-        fprintf(stderr, "\ngrade: could not grade %s: %s%.*s\n", entry->name, killed ? "the worker took too long. " : "",
-                (int)(length > 300 ? 300 : length), errors ? errors : "");
+        while (length && (errors[length - 1] == '\n' || errors[length - 1] == '\r'))
+            length--; /* one line of its own; inner line breaks show as \x0a */
+        char why[400];
+        formatText(why, sizeof why, "%s%.*s", killed ? "the worker took too long. " : "",
+                   (int)(length > 300 ? 300 : length), errors ? errors : "");
+        tellVisibly(stderr, "\ngrade: could not grade ", entry->name, why);
     }
     free(errors);
 }
@@ -326,6 +346,17 @@ static void showProgress(Batch *batch)
     fflush(stderr);
 }
 
+/* Ctrl-C: the running workers and their temporary files go; the batch dies of the signal (interrupt.h). */
+static void stopRunningWorkers(Batch *batch)
+{
+    pid_t *running = allocate(sizeof *running * (size_t)(batch->count + 1));
+    int count = 0;
+    for (int i = 0; i < batch->count; i++)
+        if (batch->entries[i].state == ENTRY_RUNNING)
+            running[count++] = batch->entries[i].pid;
+    stopForInterrupt(running, count, batch->workTemp);
+}
+
 static void runWorkers(Batch *batch)
 {
     int jobs = batch->options->jobs > 0 ? batch->options->jobs : (int)sysconf(_SC_NPROCESSORS_ONLN);
@@ -342,6 +373,8 @@ static void runWorkers(Batch *batch)
         }
         if (batch->running == 0 && next >= batch->count)
             break;
+        if (interruptSignal())
+            stopRunningWorkers(batch);
         int status;
         pid_t pid = waitpid(-1, &status, WNOHANG);
         for (int i = 0; pid > 0 && i < batch->count; i++)
@@ -352,7 +385,7 @@ static void runWorkers(Batch *batch)
         for (int i = 0; i < batch->count; i++) {
             Entry *entry = &batch->entries[i];
             if (entry->state == ENTRY_RUNNING && now() - entry->started > WORKER_SECONDS) {
-                kill(entry->pid, SIGKILL);
+                killWorker(entry->pid);
                 waitpid(entry->pid, &status, 0);
                 finishWorker(batch, entry, status, 1);
             }
@@ -435,7 +468,7 @@ static int prepareEntries(Batch *batch, char *error, size_t errorSize)
         Entry *entry = &batch->entries[i];
         if (entry->problem[0]) {
             /* As a worker's failure is told; the others are graded all the same. */
-            fprintf(stderr, "grade: could not grade %s: %s\n", entry->name, entry->problem);
+            tellVisibly(stderr, "grade: could not grade ", entry->name, entry->problem);
             entry->state = ENTRY_FAILED;
             continue;
         }
@@ -511,8 +544,11 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     if (found != 0 || (!merging && prepareEntries(&batch, error, errorSize) != 0))
         return found > 0 ? found : -1;
     options = batch.options; /* a merge's names the class and seed of its shards */
-    if (!merging)
+    if (!merging) {
+        watchForInterrupt(batch.workTemp, sizeof batch.workTemp);
         runWorkers(&batch);
+        endInterruptWatch(batch.workTemp);
+    }
     int failed = 0;
     for (int i = 0; i < batch.count; i++) {
         if (!batch.entries[i].problem[0])

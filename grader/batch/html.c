@@ -1,6 +1,7 @@
 /*
  * html.c - escaping and the frame of the instructor's pages.
  */
+#include <stdio.h>
 #include <string.h>
 #include "batch/html.h"
 
@@ -36,7 +37,15 @@ void htmlEscape(Text *out, const char *bytes, size_t length)
         unsigned char c = b[i];
         const char *entity = NULL;
         size_t step = 1;
-        if (c == '&')
+        char shown[16];
+        unsigned code;
+        size_t bidi = c == 0xD8 || c == 0xE2 ? bidiControlLength(bytes + i, length - i, &code) : 0;
+        if (bidi) {
+            /* Shown, not obeyed: it would reorder the text after it ("U+202E gnp.exe" reading "exe.png"). */
+            snprintf(shown, sizeof shown, "[U+%04X]", code);
+            entity = shown;
+            step = bidi;
+        } else if (c == '&')
             entity = "&amp;";
         else if (c == '<')
             entity = "&lt;";

@@ -13,7 +13,8 @@
 /*
  * Appends bytes as HTML text (also fit for a quoted attribute): & < > " '
  * as entities, bytes that are not UTF-8 and control characters other than
- * tab and newline as U+FFFD, so that no input can end an element or the page.
+ * tab and newline as U+FFFD, so that no input can end an element or the page,
+ * and bidirectional controls as the text [U+202E], so that none reorders it.
  */
 void htmlEscape(Text *out, const char *bytes, size_t length);
 

@@ -66,6 +66,41 @@ void textAppendCsvField(Text *text, const char *value)
     textAppend(text, "\"");
 }
 
+size_t bidiControlLength(const char *bytes, size_t length, unsigned *code)
+{
+    const unsigned char *b = (const unsigned char *)bytes;
+    if (length >= 2 && b[0] == 0xD8 && b[1] == 0x9C) {
+        *code = 0x061C;
+        return 2;
+    }
+    if (length < 3 || b[0] != 0xE2 || (b[1] != 0x80 && b[1] != 0x81) || b[2] < 0x80 || b[2] > 0xBF)
+        return 0;
+    *code = 0x2000u | (unsigned)(b[1] & 0x3F) << 6 | (b[2] & 0x3F);
+    int bidi = *code == 0x200E || *code == 0x200F || (*code >= 0x202A && *code <= 0x202E) ||
+               (*code >= 0x2066 && *code <= 0x2069);
+    return bidi ? 3 : 0;
+}
+
+void textAppendVisible(Text *text, const char *value)
+{
+    size_t length = strlen(value);
+    for (size_t i = 0; i < length;) {
+        unsigned char c = (unsigned char)value[i];
+        unsigned code;
+        size_t bidi = bidiControlLength(value + i, length - i, &code);
+        if (bidi) {
+            textPrintf(text, "[U+%04X]", code);
+            i += bidi;
+            continue;
+        }
+        if ((c < 0x20 && c != '\t') || c == 0x7F)
+            textPrintf(text, "\\x%02x", c);
+        else
+            textAppendBytes(text, value + i, 1);
+        i++;
+    }
+}
+
 void textFree(Text *text)
 {
     free(text->data);

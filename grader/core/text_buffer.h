@@ -27,6 +27,21 @@ void textFree(Text *text);
  */
 void textAppendCsvField(Text *text, const char *value);
 
+/*
+ * The length of the bidirectional control character at bytes (U+061C,
+ * U+200E, U+200F, U+202A-U+202E, U+2066-U+2069: they reorder what follows
+ * them on screen, so "U+202E gnp.exe" reads "exe.png"), with *code set to
+ * it; 0 when there is none.
+ */
+size_t bidiControlLength(const char *bytes, size_t length, unsigned *code);
+
+/*
+ * Appends text for a terminal: control characters (ESC and the others, but
+ * tab) as \xHH, and bidirectional controls as [U+XXXX], so that a name shows
+ * what it is rather than acting on the screen.
+ */
+void textAppendVisible(Text *text, const char *value);
+
 /* Like snprintf; returns the length written, or -1 when the output was cut to fit. */
 int formatText(char *out, size_t size, const char *format, ...) __attribute__((format(printf, 3, 4)));
 int formatTextV(char *out, size_t size, const char *format, va_list arguments);

@@ -15,99 +15,15 @@
 #include <sys/stat.h>
 #include "intake/archive.h"
 #include "intake/classlayout.h"
+#include "intake/metadata.h"
 #include "core/files.h"
 #include "core/functions.h"
 #include "core/text_buffer.h"
 #include "core/memory.h"
 
 #define COPY_LIMIT (8u << 20)    /* a flat file larger than this is left out (the compiler takes 1 MiB) */
-#define METADATA_LIMIT (16u << 20)
 
 /* --- Identities ------------------------------------------------------------ */
-
-/* Gradescope's submission_metadata.yml: for each folder, its submitters' names and SIDs. */
-typedef struct {
-    char folder[256];
-    char ids[200], names[300];
-} Submitters;
-
-typedef struct {
-    Submitters *items;
-    int count;
-} Metadata;
-
-/* A YAML scalar as Gradescope writes them: plain, 'single' ('' for ') or "double" quoted. */
-static void yamlValue(const char *text, char *out, size_t size)
-{
-    while (*text == ' ')
-        text++;
-    size_t length = strcspn(text, "\r\n");
-    while (length && text[length - 1] == ' ')
-        length--;
-    size_t at = 0;
-    if (length >= 2 && (text[0] == '\'' || text[0] == '"') && text[length - 1] == text[0]) {
-        char quote = text[0];
-        for (size_t i = 1; i + 1 < length && at + 1 < size; i++) {
-            if (quote == '\'' && text[i] == '\'' && text[i + 1] == '\'')
-                i++;
-            else if (quote == '"' && text[i] == '\\' && i + 2 < length)
-                i++;
-            out[at++] = text[i];
-        }
-    } else {
-        for (size_t i = 0; i < length && at + 1 < size; i++)
-            out[at++] = text[i];
-    }
-    out[at] = '\0';
-}
-
-static void appendListed(char *list, size_t size, const char *value)
-{
-    if (!value[0])
-        return;
-    size_t used = strlen(list);
-    formatText(list + used, size - used, "%s%s", used ? "; " : "", value);
-}
-
-/* Reads the few keys it needs, line by line: top-level "folder:" keys, and ":name:"/":sid:" under them. */
-static void readGradescopeMetadata(const char *path, Metadata *metadata)
-{
-    memset(metadata, 0, sizeof *metadata);
-    char *text = readWholeFile(path, METADATA_LIMIT, NULL);
-    int capacity = 0;
-    Submitters *current = NULL;
-    for (char *line = text ? strtok(text, "\n") : NULL; line; line = strtok(NULL, "\n")) {
-        if (line[0] != ' ' && line[0] != '-' && line[0] != '#' && strchr(line, ':')) {
-            if (metadata->count == capacity) {
-                capacity = GROW_CAPACITY(capacity, 64);
-                metadata->items = reallocate(metadata->items, (size_t)capacity, sizeof *metadata->items);
-            }
-            current = &metadata->items[metadata->count++];
-            memset(current, 0, sizeof *current);
-            char key[256];
-            formatText(key, sizeof key, "%.*s", (int)(strrchr(line, ':') - line), line);
-            yamlValue(key, current->folder, sizeof current->folder);
-            continue;
-        }
-        char *at, value[300];
-        if (current && (at = strstr(line, ":sid:")) != NULL) {
-            yamlValue(at + 5, value, sizeof value);
-            appendListed(current->ids, sizeof current->ids, value);
-        } else if (current && (at = strstr(line, ":name:")) != NULL) {
-            yamlValue(at + 6, value, sizeof value);
-            appendListed(current->names, sizeof current->names, value);
-        }
-    }
-    free(text);
-}
-
-static const Submitters *findSubmitters(const Metadata *metadata, const char *folder)
-{
-    for (int i = 0; i < metadata->count; i++)
-        if (strcmp(metadata->items[i].folder, folder) == 0)
-            return &metadata->items[i];
-    return NULL;
-}
 
 /* Moodle's "Name_ID_assignsubmission_PLUGIN_..." (a folder, or a flat file's prefix): sets name and id. */
 static int parseMoodleName(const char *text, char *name, size_t nameSize, char *id, size_t idSize, const char **rest)
@@ -575,7 +491,7 @@ int findClassSubmissions(const char *classPath, const char *outDir, const char *
     closedir(dir);
     int result = addFlatGroups(&finder, &groups, error, errorSize);
     free(groups.items);
-    free(metadata.items);
+    freeMetadata(&metadata);
     qsort(list->items, (size_t)list->count, sizeof *list->items, byName);
     makeNamesUnique(list);
     describeLayout(&finder, list);

@@ -17,6 +17,9 @@
 
 int unpackRefuse(Unpack *unpack, const char *format, ...)
 {
+    /* The first reason is the real one: the cleanup after it (a file cut off, say) must not hide it. */
+    if (unpack->message[0])
+        return -1;
     va_list arguments;
     va_start(arguments, format);
     formatTextV(unpack->message, sizeof unpack->message, format, arguments);

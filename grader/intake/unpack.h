@@ -39,7 +39,7 @@ int unpackFileBegin(Unpack *unpack, const char *name);
 int unpackFileWrite(Unpack *unpack, const void *bytes, size_t count);
 int unpackFileEnd(Unpack *unpack);
 
-/* Stops with a message; returns -1. */
+/* Stops with a message (the first one given: a later one, from the cleanup, is dropped); returns -1. */
 int unpackRefuse(Unpack *unpack, const char *format, ...) __attribute__((format(printf, 2, 3)));
 
 /* The readers: each reads a whole archive in memory into unpack. Return 0, or -1 with the message set. */

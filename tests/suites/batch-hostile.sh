@@ -248,3 +248,119 @@ pairs = list(csv.reader(open(os.path.join(out, "similarity.csv"), newline="", en
 assert any({"fay", "gus"} == {p[0], p[1]} for p in pairs), pairs
 PY
 ok "renamed flat files (Linalg.c, player (1).c, raycaster.c.txt) and folder files graded and named; no student file, a link, a FIFO, a handed-in batch.txt: a row each"
+
+# 8. Gradescope's metadata read as the YAML it is: a name holding ":sid:" is only a name, double-quoted escapes
+# are kept (a line break, a Unicode escape), and a quoted name may run over lines.
+class="$work/gradescope"
+mkdir -p "$class"
+for n in 1 2 3 4; do cp -R "$correct" "$class/submission_$n"; done
+cat >"$class/submission_metadata.yml" <<'YML'
+---
+submission_1:
+  :submitters:
+  - :name: 'Mal :sid: 1111'
+    :sid: '2222'
+    :email: mal@example.edu
+  :created_at: 2024-03-01 10:00:00.000000000 -08:00
+submission_2:
+  :submitters:
+  - :name: "Line\nBreak \"Quoted\" Caf\u00e9"
+    :sid: "3333"
+  - :sid: '4444'
+    :name: It's ok
+submission_3:
+  :submitters:
+  - :name: "A name long enough that the YAML writer
+      folded it"
+    :sid: 5555 # a comment
+  :extra:
+    :sid: '9999'
+submission_4:
+  :submitters:
+  - :name: ":name: Fake :sid: 7777"
+    :sid: '6666'
+YML
+expect_status 0 $grade --batch "$class" --out "$work/out-gradescope" -j 2
+python3 - "$work/out-gradescope/marks.csv" <<'PY' || fail "Gradescope's metadata was misread"
+import csv, sys
+rows = {r[0]: r for r in csv.reader(open(sys.argv[1], newline="", encoding="utf-8"))}
+want = {"submission_1": ("2222", "Mal :sid: 1111"),
+        "submission_2": ("3333; 4444", 'Line\nBreak "Quoted" Café; It\'s ok'),
+        "submission_3": ("5555", "A name long enough that the YAML writer folded it"),
+        "submission_4": ("6666", ":name: Fake :sid: 7777")}
+for name, (sid, who) in want.items():
+    assert tuple(rows[name][9:11]) == (sid, who), (name, rows[name][9:11])
+PY
+ok "submission_metadata.yml: names holding :sid: set no id, double-quoted escapes and folded lines kept, other keys ignored"
+
+# 9. Smaller: a tar refused at a file entry says why (not "cut short"); a refused class archive leaves nothing
+# unpacked; names with ESC or bidi controls show them, in the terminal and in the pages.
+class="$work/small"
+mkdir -p "$class/tarred" "$class/big-tar"
+python3 - "$class" "$correct" <<'PY'
+import io, os, sys, tarfile
+root, correct = sys.argv[1], sys.argv[2]
+def tar(path, entries):
+    with tarfile.open(path, "w:gz") as t:
+        for name, data in entries:
+            info = tarfile.TarInfo(name)
+            info.size = len(data)
+            t.addfile(info, io.BytesIO(data))
+good = [(f, open(os.path.join(correct, f), "rb").read()) for f in ("linalg.c", "player.c", "raycaster.c")]
+tar(f"{root}/tarred/upload.tar.gz", good + [("../../escaped.c", b"int x;\n" * 100)])
+tar(f"{root}/big-tar/upload.tar.gz", [("linalg.c", b" " * (9 << 20))] + good[1:])
+PY
+mkdir -p "$class/$(printf 'esc\033[2Jname')"
+cp -R "$correct" "$class/$(printf 'esc\033[2Jname')/work"
+cp -R "$samples/buggy-rays-mirrored" "$class/$(printf '\342\200\256gnp.exe')"
+cp -R "$samples/buggy-rays-mirrored" "$class/twin"
+expect_status 0 $grade --batch "$class" --out "$work/out-small" -j 2 --similarity
+printf '%s' "$OUT" | grep -q "$(printf '\033')" && fail "an ESC reached the terminal: $OUT"
+printf '%s' "$OUT" | grep -q "$(printf '\342\200\256')" && fail "a bidi control reached the terminal"
+grep -qF "it holds a path that climbs out of its folder with .. (../../escaped.c)" "$work/out-small/tarred/report.txt" ||
+    fail "the tar's refusal does not say why: $(grep -F 'not opened' "$work/out-small/tarred/report.txt")"
+grep -qF "linalg.c is larger than 8 MiB" "$work/out-small/big-tar/report.txt" ||
+    fail "the tar's refusal does not say why: $(grep -F 'not opened' "$work/out-small/big-tar/report.txt")"
+for page in index.html similarity.html; do
+    grep -q "$(printf '\342\200\256')" "$work/out-small/$page" && fail "$page holds a raw U+202E"
+    grep -qF "[U+202E]gnp.exe" "$work/out-small/$page" || fail "$page does not show the U+202E"
+done
+python3 -c '
+import sys, zipfile
+with zipfile.ZipFile(sys.argv[1], "w") as z:
+    z.writestr("alice/linalg.c", "int x;\n" * 1000)
+    z.writestr("../../outside.c", "int y;")
+' "$work/evil-class.zip"
+expect_status 1 $grade --batch "$work/evil-class.zip" --out "$work/out-evil"
+[ -z "$(ls -A "$work/out-evil/.unpacked" 2>/dev/null)" ] || fail "a refused class archive left $(ls -A "$work/out-evil/.unpacked")"
+ok "a tar refused at a file entry says why; a refused class archive leaves nothing unpacked; ESC and U+202E shown, not obeyed"
+
+# Ctrl-C of a batch: the workers and their temporary folders go, and the same command finishes it.
+class="$work/interrupted"
+mkdir -p "$class" "$work/tmp"
+for i in 1 2 3 4 5 6; do cp -R "$correct" "$class/s$i"; done
+# As a terminal's Ctrl-C does: SIGINT to the whole foreground process group, once the workers are at work.
+status=$(python3 - "$grade" "$class" "$work/out-interrupted" "$PWD/$work/tmp" <<'PY'
+import glob, os, signal, subprocess, sys, time
+grade, klass, out, tmp = sys.argv[1:]
+def default_signals():
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+batch = subprocess.Popen([grade, "--batch", klass, "--out", out, "-j", "2"], env=dict(os.environ, TMPDIR=tmp),
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True,
+                         preexec_fn=default_signals)
+deadline = time.time() + 20
+while not glob.glob(os.path.join(tmp, "**", "raycaster-grade-*"), recursive=True) and time.time() < deadline:
+    time.sleep(0.02)
+os.killpg(batch.pid, signal.SIGINT)
+code = batch.wait()
+time.sleep(0.5)
+print(code, "left:" + ",".join(os.listdir(tmp)) if os.listdir(tmp) else code)
+PY
+)
+case "$status" in
+    *left:*) fail "Ctrl-C left temporary folders behind: $status" ;;
+    0) fail "an interrupted batch exited 0" ;;
+esac
+expect_status 0 $grade --batch "$class" --out "$work/out-interrupted" -j 2
+[ "$(grep -c ',10.00,graded' "$work/out-interrupted/marks.csv")" -eq 6 ] || fail "the rerun did not finish the batch"
+ok "Ctrl-C of a batch: exit $status, no temporary folder left; the same command again finishes it"
