@@ -2,28 +2,22 @@
  * batch.c - grading every submission in a folder, several at a time, into a
  * folder of reports, a marks spreadsheet and a summary.
  *
- * Each submission is graded by a worker: a child of this process (sharing
- * the checks it has made) that grades that one folder and writes its
- * reports, so that whatever goes wrong while grading one student (in the
- * grader itself, even) stays with that student. Every file
- * is written atomically, and a submission's fingerprint (its files, the seed,
- * the scheme and the grader) is written last, so a batch killed at any moment
- * is completed by running it again: what is graded and unchanged is skipped.
+ * Each submission is graded by a worker (workers.c). Every file is written
+ * atomically, and a submission's fingerprint (fingerprint.h: everything its
+ * marks depend on) is written last, so a batch killed at any moment is
+ * completed by running it again: what is graded and unchanged is skipped.
  */
 #define _GNU_SOURCE
 #include <dirent.h>
 #include <errno.h>
-#include <fcntl.h>
-#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 #include "batch/batch.h"
+#include "batch/entries.h"
 #include "batch/fingerprint.h"
 #include "batch/interrupt.h"
 #include "batch/outfolder.h"
@@ -37,64 +31,11 @@
 #include "core/memory.h"
 #include "core/paths.h"
 
-#define WORKER_SECONDS 240.0 /* a worker is the grader itself; this only guards against a grader bug */
 #define RECORD_LIMIT MARKS_RECORD_LIMIT
-
-typedef enum { ENTRY_PENDING, ENTRY_RUNNING, ENTRY_DONE, ENTRY_UP_TO_DATE, ENTRY_FAILED } EntryState;
-
-typedef struct {
-    char *name;
-    char source[PATH_LIMIT], out[PATH_LIMIT];
-    char studentId[200], studentName[300]; /* from the platform's names or metadata */
-    const char *note;                      /* how its files were found, or NULL */
-    char problem[300];                     /* why it cannot be graded at all, or "" */
-    char fingerprint[17];
-    EntryState state;
-    pid_t pid;
-    double started;
-    char status[32];
-    double scores[STAGE_COUNT], maxes[STAGE_COUNT], total, max;
-    int haveMarks;
-} Entry;
-
-typedef struct {
-    const BatchOptions *options;
-    const CheckSet *set;
-    const GradeOptions *grade;
-    Entry *entries;
-    int count;
-    ClassList classList;      /* the whole class, as found */
-    char grading[17];         /* fingerprintOfGrading, for batch.txt */
-    char classNames[17];      /* classNamesHash of the whole class (shard.h) */
-    int parts;                /* the parts graded: marks.csv's columns */
-    char mergedClass[PATH_LIMIT];   /* a merge: the class its shards graded */
-    int running, finished, upToDate;
-    double started;
-    int progress;
-    char workTemp[PATH_LIMIT];      /* the workers' temporary files (interrupt.h) */
-} Batch;
-
-static double now(void)
-{
-    struct timespec clock;
-    clock_gettime(CLOCK_MONOTONIC, &clock);
-    return clock.tv_sec + clock.tv_nsec / 1e9;
-}
 
 static int compareEntries(const void *a, const void *b)
 {
     return strcmp(((const Entry *)a)->name, ((const Entry *)b)->name);
-}
-
-/* Prints "what: why" on a line of its own for the terminal: what a student named shows, never acts (no ESC, no bidi). */
-static void tellVisibly(FILE *to, const char *start, const char *what, const char *why)
-{
-    Text shown = {0};
-    textAppendVisible(&shown, what);
-    textAppend(&shown, ": ");
-    textAppendVisible(&shown, why);
-    fprintf(to, "%s%s\n", start, shown.data);
-    textFree(&shown);
 }
 
 /* Adds an entry whose reports go in a folder of its own in reportsIn (outfolder.h). */
@@ -231,52 +172,6 @@ static int isUpToDate(const Entry *entry)
     return current;
 }
 
-/* In the worker: grades one submission into its folder; never returns. */
-static void gradeInWorker(Batch *batch, Entry *entry)
-{
-    Arena arena = {0};
-    GradeResult result;
-    char error[1024];
-    int status = gradeSubmission(entry->source, batch->set, batch->grade, batch->options->seed, &result, &arena, error,
-                                 sizeof error);
-    if (status == 0) {
-        result.note = entry->note;
-        result.studentId = entry->studentId;
-        result.studentName = entry->studentName;
-        status = writeReportFolder(&result, entry->out, batch->options->revealHidden, error, sizeof error);
-        freeGradeResult(&result);
-    }
-    if (status != 0)
-        fprintf(stderr, "%s\n", error);
-    fflush(NULL);
-    _exit(status == 0 ? 0 : 1);
-}
-
-static void startWorker(Batch *batch, Entry *entry)
-{
-    char log[PATH_LIMIT];
-    formatPath(log, sizeof log, "%s/.worker-errors", entry->out);
-    fflush(NULL);
-    pid_t pid = fork();
-    if (pid == 0) {
-        enterWorker(batch->workTemp, (int)(entry - batch->entries));
-        int errors = open(log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-        int nothing = open("/dev/null", O_RDWR | O_CLOEXEC);
-        if (errors >= 0)
-            dup2(errors, 2);
-        if (nothing >= 0) {
-            dup2(nothing, 0);
-            dup2(nothing, 1);
-        }
-        gradeInWorker(batch, entry);
-    }
-    entry->pid = pid;
-    entry->state = pid > 0 ? ENTRY_RUNNING : ENTRY_FAILED;
-    entry->started = now();
-    if (pid > 0)
-        batch->running++;
-}
-
 /* Reads a worker's marks.txt back into the entry. */
 static void readMarks(Entry *entry)
 {
@@ -299,104 +194,6 @@ static void readMarks(Entry *entry)
             entry->total = score, entry->max = max, entry->haveMarks = 1;
     }
     free(record);
-}
-
-static void finishWorker(Batch *batch, Entry *entry, int status, int killed)
-{
-    batch->running--;
-    batch->finished++;
-    char path[PATH_LIMIT];
-    formatPath(path, sizeof path, "%s/.worker-errors", entry->out);
-    size_t length = 0;
-    char *errors = readWholeFile(path, 4096, &length);
-    unlink(path);
-    int ok = !killed && WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    if (ok) {
-        formatPath(path, sizeof path, "%s/fingerprint", entry->out);
-        ok = writeFileAtomically(path, entry->fingerprint, 16) == 0;
-    }
-    entry->state = ok ? ENTRY_DONE : ENTRY_FAILED;
-    if (!ok) {
-        while (length && (errors[length - 1] == '\n' || errors[length - 1] == '\r'))
-            length--; /* one line of its own; inner line breaks show as \x0a */
-        char why[400];
-        formatText(why, sizeof why, "%s%.*s", killed ? "the worker took too long. " : "",
-                   (int)(length > 300 ? 300 : length), errors ? errors : "");
-        tellVisibly(stderr, "\ngrade: could not grade ", entry->name, why);
-    }
-    free(errors);
-}
-
-static void showProgress(Batch *batch)
-{
-    if (!batch->progress)
-        return;
-    int graded = 0, failed = 0;
-    for (int i = 0; i < batch->count; i++) {
-        graded += batch->entries[i].state == ENTRY_DONE || batch->entries[i].state == ENTRY_UP_TO_DATE;
-        failed += batch->entries[i].state == ENTRY_FAILED;
-    }
-    double elapsed = now() - batch->started;
-    int done = graded + failed;
-    int fresh = batch->finished > 0 ? batch->finished : 1;
-    double left = batch->finished ? elapsed / fresh * (batch->count - done) : 0;
-    fprintf(stderr, "\r\033[K[%*d/%d] %d graded (%d unchanged), %d running%s%.*d%s, %.1f s%s%.0f s left", 3, done,
-            batch->count, graded, batch->upToDate, batch->running, failed ? ", " : "", failed ? 1 : 0,
-            failed, failed ? " failed" : "", elapsed, batch->finished ? ", about " : "", left);
-    fflush(stderr);
-}
-
-/* Ctrl-C: the running workers and their temporary files go; the batch dies of the signal (interrupt.h). */
-static void stopRunningWorkers(Batch *batch)
-{
-    pid_t *running = allocate(sizeof *running * (size_t)(batch->count + 1));
-    int count = 0;
-    for (int i = 0; i < batch->count; i++)
-        if (batch->entries[i].state == ENTRY_RUNNING)
-            running[count++] = batch->entries[i].pid;
-    stopForInterrupt(running, count, batch->workTemp);
-}
-
-static void runWorkers(Batch *batch)
-{
-    int jobs = batch->options->jobs > 0 ? batch->options->jobs : (int)sysconf(_SC_NPROCESSORS_ONLN);
-    if (jobs < 1)
-        jobs = 1;
-    int next = 0;
-    for (;;) {
-        while (batch->running < jobs && next < batch->count) {
-            Entry *entry = &batch->entries[next++];
-            if (entry->state == ENTRY_PENDING) {
-                startWorker(batch, entry);
-                showProgress(batch);
-            }
-        }
-        if (batch->running == 0 && next >= batch->count)
-            break;
-        if (interruptSignal())
-            stopRunningWorkers(batch);
-        int status;
-        pid_t pid = waitpid(-1, &status, WNOHANG);
-        for (int i = 0; pid > 0 && i < batch->count; i++)
-            if (batch->entries[i].state == ENTRY_RUNNING && batch->entries[i].pid == pid) {
-                finishWorker(batch, &batch->entries[i], status, 0);
-                showProgress(batch);
-            }
-        for (int i = 0; i < batch->count; i++) {
-            Entry *entry = &batch->entries[i];
-            if (entry->state == ENTRY_RUNNING && now() - entry->started > WORKER_SECONDS) {
-                killWorker(entry->pid);
-                waitpid(entry->pid, &status, 0);
-                finishWorker(batch, entry, status, 1);
-            }
-        }
-        if (pid <= 0) {
-            struct timespec pause = {0, 5000000};
-            nanosleep(&pause, NULL);
-        }
-    }
-    if (batch->progress)
-        fputs("\n", stderr);
 }
 
 /* TRUE for the stages of the parts being graded (--part), the columns of marks.csv. */
@@ -528,7 +325,7 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     batch.set = set;
     batch.grade = grade;
     batch.parts = grade->parts ? grade->parts : PART_1;
-    batch.started = now();
+    batch.started = batchClock();
     batch.progress = isatty(STDERR_FILENO);
     int refused = options->mergeCount > 0 ? 0 : checkOutFolder(options->dir, options->outDir, error, errorSize);
     if (refused)
@@ -578,7 +375,7 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
                    "folders.\n", options->mergeCount, options->outDir, options->outDir);
         else
             printf("\nWrote %s/marks.csv and %s/summary.txt; a report per submission beside them (%.1f s).\n",
-                   options->outDir, options->outDir, now() - batch.started);
+                   options->outDir, options->outDir, batchClock() - batch.started);
     }
     if (status == 0)
         status = writeClassInsight(&numbers, set, grade, &options->insight, options->jobs, options->outDir, error,
