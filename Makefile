@@ -9,6 +9,7 @@
 #   make dist       write the student kit to dist/raycaster-student (and a .tar.gz)
 #   make gradescope SEED=N [SCHEME=FILE]     the autograder zip, dist/gradescope-autograder.zip
 #   make prairielearn SEED=N [SCHEME=FILE]   the external grader, dist/prairielearn/raycaster-grader/
+#   make moodle SEED=N   the 2015 course's two CodeRunner quizzes as Moodle question banks, dist/moodle/
 #   make handout    render the handout's figures from the reference, copy the viewer's --help into it
 #   make clean      remove build/ and dist/
 
@@ -28,7 +29,7 @@ GRADED_FILES := linalg player raycaster renderer
 VIEWERS := $(BUILD)/reference/raycaster $(BUILD)/skeleton/raycaster
 
 all: $(VIEWERS) grader
-.PHONY: all grader test demo bench dist handout clean samples gradescope prairielearn
+.PHONY: all grader test demo bench dist handout clean samples gradescope prairielearn moodle
 
 # --- The viewers: one engine, two sets of student files ----------------------
 
@@ -193,6 +194,22 @@ gradescope: grader $(ZIPFOLDER)
 
 prairielearn: grader
 	@sh grader/platforms/package.sh prairielearn "$(PACKAGE_DIR)" "$(SEED)" "$(SCHEME)"
+
+# --- The Moodle quizzes (grader/quiz): instructors' files, never in the student kit ---------------
+
+# The writer reuses the grader's generators and oracle, so its answers are the grader's.
+QUIZ_WRITER := $(BUILD)/grader/tools/moodle-quizzes
+QUIZ_OBJECTS := $(patsubst grader/%.c,$(BUILD)/grader/%.o,$(wildcard grader/quiz/*.c))
+$(QUIZ_WRITER): $(QUIZ_OBJECTS) $(filter-out $(BUILD)/grader/grade.o $(BUILD)/grader/compare/render_probe.o,$(GRADER_OBJECTS)) \
+                $(BUILD)/engine/png.o
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -o $@ $^ -ldl -lm
+
+MOODLE_DIR ?= dist/moodle
+moodle: $(QUIZ_WRITER)
+	@[ -n "$(SEED)" ] || { echo "make moodle: give your secret seed, a whole number: make moodle SEED=48213" >&2; exit 1; }
+	@$(QUIZ_WRITER) --seed "$(SEED)" --out "$(MOODLE_DIR)" && cp grader/quiz/README-moodle.md "$(MOODLE_DIR)/README.md" && \
+	    echo "wrote $(MOODLE_DIR)/ray-caster-programming.xml, $(MOODLE_DIR)/ray-caster-theory.xml and $(MOODLE_DIR)/README.md (how to import them and build the two quizzes)"
 
 # --- Tests, demo, benchmarks ---------------------------------------------------
 
