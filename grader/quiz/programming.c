@@ -191,7 +191,7 @@ static void appendExpectation(Text *out, const Check *check, const TestCase *tes
 
 static void appendVectorField(Text *out, const char *name, Vector3f v)
 {
-    textPrintf(out, "%s = vector(", name);
+    textPrintf(out, "%s = quizVector(", name);
     appendFloat(out, v.x);
     textAppend(out, ", ");
     appendFloat(out, v.y);
@@ -202,7 +202,7 @@ static void appendVectorField(Text *out, const char *name, Vector3f v)
 
 static void appendMatrixField(Text *out, const char *name, const Matrix3f m)
 {
-    textPrintf(out, "setMatrix(%s", name);
+    textPrintf(out, "quizSetMatrix(%s", name);
     for (int k = 0; k < 9; k++) {
         textAppend(out, ", ");
         appendFloat(out, m[k / 3][k % 3]);
@@ -210,7 +210,7 @@ static void appendMatrixField(Text *out, const char *name, const Matrix3f m)
     textAppend(out, ");\n");
 }
 
-/* The map as rows of text for setMap: R G B W walls, P the start, '.' open. */
+/* The map as rows of text for quizSetMap: R G B W walls, P the start, '.' open. */
 static void appendMapText(Text *out, const short grid[WORLD_GRID_ROWS][WORLD_GRID_COLUMNS])
 {
     textAppend(out, "\"");
@@ -239,7 +239,7 @@ static void appendCaseCode(Text *out, const TestCase *test, const ProbeCase *bas
     textAppend(&comment, test->description ? test->description : "");
     for (char *star; (star = strstr(comment.data ? comment.data : "", "*/")) != NULL;)
         star[1] = '|';
-    textPrintf(out, "/* %s */\nQuizCase c = START;\n", comment.data ? comment.data : "");
+    textPrintf(out, "/* %s */\nQuizCase c = QUIZ_START;\n", comment.data ? comment.data : "");
     textFree(&comment);
 #define VECTOR_FIELD(field)                                                                                  \
     if (memcmp(&c->field, &base->field, sizeof c->field) != 0)                                               \
@@ -258,7 +258,7 @@ static void appendCaseCode(Text *out, const TestCase *test, const ProbeCase *bas
     MATRIX_FIELD(clockwiseRotation)
     MATRIX_FIELD(counterClockwiseRotation)
     if (memcmp(c->grid, base->grid, sizeof c->grid) != 0) {
-        textAppend(out, "setMap(&c, ");
+        textAppend(out, "quizSetMap(&c, ");
         appendMapText(out, c->grid);
         textAppend(out, ");\n");
     }
@@ -283,7 +283,7 @@ static void appendCaseCode(Text *out, const TestCase *test, const ProbeCase *bas
     const DrawCase *d = &c->draw, *b = &base->draw;
     if (d->x != b->x || d->top != b->top || d->length != b->length || d->color != b->color ||
         d->illumination != b->illumination || d->textureCol != b->textureCol || d->split != b->split) {
-        textPrintf(out, "setColumn(&c, %d, ", (int)d->x);
+        textPrintf(out, "quizSetColumn(&c, %d, ", (int)d->x);
         appendFloat(out, d->top);
         textAppend(out, ", ");
         appendFloat(out, d->length);
@@ -291,7 +291,7 @@ static void appendCaseCode(Text *out, const TestCase *test, const ProbeCase *bas
         appendFloat(out, d->illumination);
         textPrintf(out, ", %d, %d);\n", (int)d->textureCol, (int)d->split);
     }
-    textAppend(out, "judge(&c, &EXPECTED);");
+    textAppend(out, "quizJudge(&c, &EXPECTED);");
 }
 
 static void appendTestcase(Text *out, const Check *check, const TestCase *test, int shown, const ProbeCase *base)
@@ -336,10 +336,19 @@ static void appendStartCase(Text *out, const ProbeCase *base)
 #undef MATRIX_FIELD
     textAppend(out, "    c.ray.intersectionType = ");
     appendRayType(out, base->ray.intersectionType);
-    textAppend(out, ";\n    setMap(&c, ");
+    textAppend(out, ";\n    quizSetMap(&c, ");
     appendMapText(out, base->grid);
-    textAppend(out, ");\n    return c;\n}\n#define START quizStartCase()\n");
+    textAppend(out, ");\n    return c;\n}\n#define QUIZ_START quizStartCase()\n");
 }
+
+/* Around the student's answer: its prints go to the judge's quizDiscard functions. */
+#define QUIZ_DISCARD_PRINTS                                                                                  \
+    "#define printf(...) quizDiscard(__VA_ARGS__)\n#define fprintf(stream, ...) quizDiscardTo(stream, __VA_ARGS__)\n" \
+    "#define puts(text) quizDiscard(text)\n#define putchar(c) quizDiscardCharacter(c)\n"                      \
+    "#define fputs(text, stream) quizDiscardTo(stream, text)\n#define fputc(c, stream) quizDiscardCharacterTo(c, stream)\n" \
+    "#define putc(c, stream) quizDiscardCharacterTo(c, stream)\n"                                              \
+    "#define fwrite(bytes, size, count, stream) quizDiscardBytes(bytes, size, count, stream)\n"
+#define QUIZ_RESTORE_PRINTS "#undef printf\n#undef fprintf\n#undef puts\n#undef putchar\n#undef fputs\n#undef fputc\n#undef putc\n#undef fwrite\n"
 
 static void appendTemplate(Text *out, const KitSources *kit, FunctionId function, const ProbeCase *base)
 {
@@ -348,7 +357,8 @@ static void appendTemplate(Text *out, const KitSources *kit, FunctionId function
                    "#include <stdbool.h>\n#include <math.h>\n#define SEPARATOR \"" SEPARATOR "\"\n");
     appendQuestionSupport(&c, kit, function);
     appendStartCase(&c, base);
-    textAppend(&c, "\n/* ---- Your answer ---- */\n{{ STUDENT_ANSWER }}\n\nint main(void)\n{\n"
+    textAppend(&c, "\n/* ---- Your answer (its own prints are discarded: judge.c) ---- */\n" QUIZ_DISCARD_PRINTS
+                   "{{ STUDENT_ANSWER }}\n" QUIZ_RESTORE_PRINTS "\nint main(void)\n{\n"
                    "{% for TEST in TESTCASES %}\n    {\n{{ TEST.extra }}\n{{ TEST.testcode }};\n    }\n"
                    "{% if not loop.last %}\n    printf(\"%s\\n\", SEPARATOR);\n{% endif %}\n{% endfor %}\n"
                    "    return 0;\n}\n");
@@ -377,7 +387,8 @@ static void appendQuestionText(Text *out, const KitSources *kit, FunctionId func
         if (other != (int)function)
             textPrintf(out, "%s %s", first ? "" : ",", STUDENT_FUNCTIONS[other].name), first = 0;
     textAppend(out, ". Call any of them, but define none of them again and write no <code>main</code>; "
-                    "your own helper functions are welcome. <code>M_PI</code> is not standard C: use PI.</p>\n"
+                    "your own helper functions are welcome. <code>M_PI</code> is not standard C: use PI. What your "
+                    "function prints is discarded.</p>\n"
                     "<p>Each test calls your function as the ray caster would and accepts what the course's grader "
                     "accepts, with its tolerance for float arithmetic. A failing example says what came back and, "
                     "for a known mistake, gives a hint.</p>\n");
@@ -422,7 +433,7 @@ static void appendQuestion(Text *out, const KitSources *kit, FunctionId function
     textAppend(out, "    <validateonsave>1</validateonsave>\n"
                     "    <testsplitterre><![CDATA[|" SEPARATOR "\\n|ms]]></testsplitterre>\n"
                     "    <language>C</language>\n    <acelang>c</acelang>\n    <sandbox></sandbox>\n"
-                    "    <grader>EqualityGrader</grader>\n    <cputimelimitsecs>3</cputimelimitsecs>\n"
+                    "    <grader>EqualityGrader</grader>\n    <cputimelimitsecs>2</cputimelimitsecs>\n"
                     "    <memlimitmb></memlimitmb>\n"
                     "    <sandboxparams><![CDATA[{\"linkargs\": [\"-lm\"]}]]></sandboxparams>\n"
                     "    <templateparams></templateparams>\n    <hoisttemplateparams>0</hoisttemplateparams>\n"

@@ -210,9 +210,10 @@ def splitter(question):
     return re.compile(match.group(1).replace("\\n", "\n"), flags)
 
 
-def run_question(question, answer, tests=None):
+def run_question(question, answer, tests=None, force_singly=False):
     """Runs answer through the question as CodeRunner does; returns a dict: passed (bool), path ('combined'
-    or 'singly'), rows (one per test run: (passed, expected, got)), outcome of the last run."""
+    or 'singly'), rows (one per test run: (passed, expected, got)), outcome of the last run. force_singly goes
+    straight to the fall-back CodeRunner takes after a failed combined run."""
     tests = question["tests"] if tests is None else tests
     if question.get("iscombinatortemplate") != "1":
         raise QuizError("%s: not a combinator question" % question["name"])
@@ -221,7 +222,7 @@ def run_question(question, answer, tests=None):
     cpu = int(question.get("cputimelimitsecs") or DEFAULT_CPU_SECONDS)
     nodes = parse_twig(question["template"])
     source = render(nodes, {"STUDENT_ANSWER": answer, "TESTCASES": tests})
-    outcome, stdout, detail = jobe_run(source, cpu)
+    outcome, stdout, detail = (None, "", "") if force_singly else jobe_run(source, cpu)
     if outcome == COMPILATION_ERROR:
         return {"passed": False, "path": "combined", "rows": [], "outcome": outcome, "detail": detail}
     if outcome == SUCCESS:

@@ -80,7 +80,7 @@ Uint32 quizTexture[(TEXTURE_SIZE + 2) * TEXTURE_SIZE];
 double quizValues[QUIZ_VALUES];
 
 /* Takes three numbers; returns the vector. */
-Vector3f vector(float x, float y, float z)
+Vector3f quizVector(float x, float y, float z)
 {
     Vector3f v;
     v.x = x;
@@ -90,7 +90,7 @@ Vector3f vector(float x, float y, float z)
 }
 
 /* Changes a matrix to the nine numbers, row by row. */
-void setMatrix(Matrix3f m, float a, float b, float c, float d, float e, float f, float g, float h, float i)
+void quizSetMatrix(Matrix3f m, float a, float b, float c, float d, float e, float f, float g, float h, float i)
 {
     float all[9];
     int k;
@@ -100,7 +100,7 @@ void setMatrix(Matrix3f m, float a, float b, float c, float d, float e, float f,
 }
 
 /* Changes the case's map to the rows of text: R G B W walls (1 to 4), P the start (-1), '.' open; '/' ends a row. */
-void setMap(QuizCase *c, const char *rows)
+void quizSetMap(QuizCase *c, const char *rows)
 {
     int row = 0, col = 0;
     for (; *rows && row < WORLD_GRID_ROWS; rows++) {
@@ -116,7 +116,7 @@ void setMap(QuizCase *c, const char *rows)
 }
 
 /* Changes the case's drawing arguments. */
-void setColumn(QuizCase *c, int x, float top, float length, Uint32 color, float illumination, int textureCol,
+void quizSetColumn(QuizCase *c, int x, float top, float length, Uint32 color, float illumination, int textureCol,
                int split)
 {
     c->x = x, c->top = top, c->length = length, c->color = color;
@@ -136,7 +136,7 @@ void quizSetState(const QuizCase *c)
     memcpy(counterClockwiseRotation, c->counterClockwiseRotation, sizeof(Matrix3f));
     memcpy(WORLD_GRID, c->grid, sizeof WORLD_GRID);
     for (n = 0; n < VIEWPLANE_LENGTH; n++) {
-        rays[n].vec = vector(NAN, NAN, NAN);
+        rays[n].vec = quizVector(NAN, NAN, NAN);
         rays[n].intersectionType = (RayType)-1;
     }
     for (n = 0; n < QUIZ_CANVAS_ROWS * WINDOW_WIDTH; n++)
@@ -400,9 +400,44 @@ void quizPutExpectedAt(const QuizExpect *e, int focus)
     }
 }
 
+/*
+ * A student's own prints (debugging) go nowhere: the template defines
+ * printf, fprintf, puts, putchar, fputs, fputc, putc and fwrite as these
+ * around the student's answer only, so that a print neither changes a
+ * verdict nor, on stderr, turns a right answer into Jobe's runtime error.
+ */
+int quizDiscard(const char *format, ...)
+{
+    (void)format;
+    return 0;
+}
+
+int quizDiscardTo(FILE *stream, const char *format, ...)
+{
+    (void)stream, (void)format;
+    return 0;
+}
+
+int quizDiscardCharacter(int c)
+{
+    return c;
+}
+
+int quizDiscardCharacterTo(int c, FILE *stream)
+{
+    (void)stream;
+    return c;
+}
+
+size_t quizDiscardBytes(const void *bytes, size_t size, size_t count, FILE *stream)
+{
+    (void)bytes, (void)size, (void)stream;
+    return count;
+}
+
 /* Takes a case and its expectation: calls the function under test from the case's state and prints the
    verdict. */
-void judge(const QuizCase *c, const QuizExpect *e)
+void quizJudge(const QuizCase *c, const QuizExpect *e)
 {
     QuizResult result;
     QuizResult *r = &result;
