@@ -21,6 +21,7 @@ import os
 import re
 import subprocess
 import tempfile
+import threading
 import xml.etree.ElementTree as ElementTree
 
 COMPILE = ["gcc", "-Wall", "-Werror", "-std=c99", "-x", "c", "-o", "__tester__.c.exe", "__tester__.c"]
@@ -160,6 +161,9 @@ def render(nodes, context, loop=None):
 # ---- Jobe --------------------------------------------------------------------------------------------
 
 SUCCESS, COMPILATION_ERROR, RUNTIME_ERROR, TIME_LIMIT = "success", "compilation error", "runtime error", "time limit"
+# How many programs were compiled, for the benchmark (threads add to it under a lock).
+counts = {"compiles": 0}
+counts_lock = threading.Lock()
 
 
 def jobe_run(source, cpu_seconds, stdin=""):
@@ -168,6 +172,8 @@ def jobe_run(source, cpu_seconds, stdin=""):
         with open(os.path.join(work, "__tester__.c"), "w") as handle:
             handle.write(source)
         compiled = subprocess.run(COMPILE + ["-lm"], cwd=work, capture_output=True, text=True)
+        with counts_lock:
+            counts["compiles"] += 1
         if compiled.returncode != 0 or compiled.stderr or compiled.stdout:
             return COMPILATION_ERROR, "", compiled.stderr + compiled.stdout
         limits = "ulimit -t %d; ulimit -v %d; exec ./__tester__.c.exe" % (cpu_seconds, MEMORY_KB)

@@ -200,8 +200,8 @@ def prove_programming(questions, jobs_count, only):
         for (key, job), (good, message) in zip(distinct, runs):
             counts[job[3]] += len(labels[key])
             (ok if good else fail)(message)
-    ok("%d answers that must pass and %d that must fail (%d distinct programs), run as CodeRunner and Jobe run "
-       "them" % (counts[True], counts[False], len(distinct)))
+    ok("%d answers that must pass and %d that must fail (%d distinct answers, %d programs compiled), run as "
+       "CodeRunner and Jobe run them" % (counts[True], counts[False], len(distinct), coderunner.counts["compiles"]))
 
 
 def prove_theory(questions, proof_path):
