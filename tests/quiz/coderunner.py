@@ -247,3 +247,96 @@ def run_question(question, answer, tests=None, force_singly=False):
         rows.append((clean(stdout) == clean(test["expected"]), test["expected"], stdout))
     passed = len(rows) == len(tests) and all(r[0] for r in rows)
     return {"passed": passed, "path": "singly", "rows": rows, "outcome": outcome}
+
+
+# ---- The emulator's own test -------------------------------------------------------------------------
+
+SELF_TEST_XML = """<?xml version="1.0" encoding="UTF-8"?>
+<quiz>
+  <question type="category"><category><text>$course$/top/T</text></category></question>
+  <question type="coderunner">
+    <name><text>square</text></name>
+    <iscombinatortemplate>1</iscombinatortemplate>
+    <cputimelimitsecs>2</cputimelimitsecs>
+    <testsplitterre><![CDATA[|#<ab@17943918#@>#\\n|ms]]></testsplitterre>
+    <template><![CDATA[#include <stdio.h>
+#include <stdlib.h>
+{{ STUDENT_ANSWER }}
+int main(void)
+{
+{% for TEST in TESTCASES %}
+    { {{ TEST.testcode }}; }
+{% if not loop.last %}
+    printf("%s\\n", "#<ab@17943918#@>#");
+{% endif %}
+{% endfor %}
+    return 0;
+}
+]]></template>
+    <answer><text>int square(int x) { return x * x; }</text></answer>
+    <testcases>
+      <testcase useasexample="1"><testcode><text>printf("%d\\n", square(3))</text></testcode>
+        <stdin><text></text></stdin><expected><text>9</text></expected><extra><text></text></extra></testcase>
+      <testcase useasexample="0"><testcode><text>printf("%d  \\n\\n", square(-4))</text></testcode>
+        <stdin><text></text></stdin><expected><text>16</text></expected><extra><text></text></extra></testcase>
+      <testcase useasexample="0"><testcode><text>printf("%d\\n", square(0))</text></testcode>
+        <stdin><text></text></stdin><expected><text>0</text></expected><extra><text></text></extra></testcase>
+    </testcases>
+  </question>
+</quiz>
+"""
+
+
+def self_test():
+    """Checks the emulator on a question of its own; returns how many checks passed (raises on a failure)."""
+    checks = 0
+    assert clean("a \t\nb\t\n\n\n") == "a\nb\n" and clean("x\x01y\tz") == "x\\x01y\\tz\n"
+    checks += 1
+    for bad in ("int m[2][2] = {{1, 2}, {3, 4}};", "{% include 'x' %}", "{# note #}", "{% for T in L %}"):
+        try:
+            parse_twig(bad)
+            raise AssertionError("Twig markup accepted: %r" % bad)
+        except QuizError:
+            checks += 1
+    with tempfile.TemporaryDirectory() as work:
+        path = os.path.join(work, "bank.xml")
+        with open(path, "w") as handle:
+            handle.write(SELF_TEST_XML.replace("<extra><text></text></extra>", "", 1))
+        try:
+            load_bank(path)
+            raise AssertionError("a testcase without <extra> was accepted")
+        except QuizError:
+            checks += 1
+        with open(path, "w") as handle:
+            handle.write(SELF_TEST_XML)
+        (question,), categories = load_bank(path)
+    assert categories == ["$course$/top/T"] and len(question["tests"]) == 3
+    right = run_question(question, question["answer"])
+    assert right["passed"] and right["path"] == "combined", right
+    checks += 1
+    singly = run_question(question, question["answer"], force_singly=True)
+    assert singly["passed"] and singly["path"] == "singly" and len(singly["rows"]) == 3, singly
+    checks += 1
+    wrong = run_question(question, "int square(int x) { return x + x; }")
+    assert not wrong["passed"] and wrong["path"] == "combined" and [r[0] for r in wrong["rows"]] == [False, False, True]
+    checks += 1
+    crash = run_question(question, "int square(int x) { if (x < 0) abort(); return x * x; }")
+    assert not crash["passed"] and crash["path"] == "singly" and len(crash["rows"]) == 2, crash
+    checks += 1
+    noisy = run_question(question, "int square(int x) { fprintf(stderr, \"!\"); return x * x; }")
+    assert not noisy["passed"] and noisy["path"] == "singly" and len(noisy["rows"]) == 1, noisy
+    checks += 1
+    loop = run_question(question, "int square(int x) { while (x < 0) x = x * 1; return x * x; }")
+    assert not loop["passed"] and loop["outcome"] == TIME_LIMIT and len(loop["rows"]) == 2, loop
+    checks += 1
+    warned = run_question(question, "int square(int x) { int unused; return x * x; }")
+    assert not warned["passed"] and warned["outcome"] == COMPILATION_ERROR, warned
+    checks += 1
+    return checks
+
+
+if __name__ == "__main__":
+    import sys
+    if sys.argv[1:] != ["--self-test"]:
+        sys.exit("usage: coderunner.py --self-test")
+    print("%d checks of the emulator pass" % self_test())

@@ -37,7 +37,8 @@ for path, signature, body in reference:
     needle = body.encode()
     for kit_path, text in texts.items():
         assert needle not in text, f"{signature} of {path} is in {kit_path}"
-for banned in [b"oracleReciprocalProjection", b"oracleCast", b"addRaycastChecks", b"writePublicVectors"]:
+for banned in [b"oracleReciprocalProjection", b"oracleCast", b"addRaycastChecks", b"writePublicVectors",
+               b"appendProgrammingBank", b"quizJudge"]:
     for kit_path, text in texts.items():
         assert banned not in text, (banned, kit_path)
 print(f"checked {len(reference)} reference bodies against {len(texts)} kit files")

@@ -3,6 +3,7 @@
 # - make moodle refuses to run without a seed, or with one that is not a whole number, and writes nothing;
 # - with a seed it writes the programming and theory banks and the README; the same seed writes the same
 #   bytes again, another seed other questions;
+# - the emulator itself, on a question of its own (coderunner.py --self-test);
 # - tests/quiz/prove.py (its header says all it proves): both files parse, every question has what
 #   CodeRunner's importer reads without checking, one question per kit_api.def function in its stage's
 #   category; every programming question run through tests/quiz/coderunner.py (the template expanded,
@@ -16,6 +17,9 @@
 work=$(scratch quiz)
 assembled_samples >/dev/null
 command -v gcc >/dev/null 2>&1 || fail "the quiz questions are proven with gcc, as Jobe runs them; there is no gcc"
+expect_status 0 python3 tests/quiz/coderunner.py --self-test
+ok "tests/quiz/coderunner.py --self-test: $OUT (Twig markup refused, a missing <extra> refused, the combined run,
+    the fall-back one test at a time stopping at a crash, stderr or an endless loop, a warning as a compile error)"
 
 expect_status 2 make -s moodle MOODLE_DIR="$work/none"
 expect_output "give your secret seed"
