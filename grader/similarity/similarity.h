@@ -11,15 +11,8 @@
 #define GRADER_SIMILARITY_H
 
 #include <stddef.h>
+#include "similarity/thresholds.h"
 
-/* The default threshold of similarity.html, from the measurements in handout/instructors.md. */
-#define SIMILARITY_THRESHOLD 0.60
-#define SIMILARITY_QUOTE(x) #x
-#define SIMILARITY_TEXT(x) SIMILARITY_QUOTE(x)
-#define SIMILARITY_THRESHOLD_TEXT SIMILARITY_TEXT(SIMILARITY_THRESHOLD)
-/* Pairs scoring less are not written at all. */
-#define SIMILARITY_FLOOR 0.10
-#define SIMILARITY_FLOOR_TEXT SIMILARITY_TEXT(SIMILARITY_FLOOR)
 /* The files it writes into OUT. */
 #define SIMILARITY_TABLE_FILE "similarity.csv"
 #define SIMILARITY_PAGE_FILE "similarity.html"
