@@ -56,15 +56,17 @@ GRADER_INCLUDES := -Igrader \
 # The grader's folders, the lowest layer first: a file includes headers of its own folder and of folders
 # before it, never after (tests/suites/layers.sh checks it). core is the base; grade.c, on top, uses them all.
 GRADER_LAYERS := core sandbox probe compile grading reports oracle checks compare kit publish html intake \
-                 similarity batch platforms tools
+                 similarity quiz batch platforms tools
 # The folders the student kit's self-check ships whole (make dist), built there by grader/kit/selfcheck.mk:
 # nothing of the reference, the oracle or the generators.
 KIT_FOLDERS := core sandbox probe compile grading reports compare kit
 # Files with a main of their own, each built into its program below, not into build/grade.
-GRADER_MAINS := grader/probe/probe.c grader/compare/render_probe.c grader/kit/check.c grader/kit/compare.c
-# build/grade: every layer but the probe's, the platforms' and the build tools', which are programs of their own.
+GRADER_MAINS := grader/probe/probe.c grader/compare/render_probe.c grader/kit/check.c grader/kit/compare.c \
+                grader/quiz/moodle.c
+# build/grade: every layer but the probe's, the quiz writer's, the platforms' and the build tools', which are
+# programs of their own.
 GRADER_SOURCES := $(filter-out $(GRADER_MAINS),$(wildcard $(patsubst %,grader/%/*.c,\
-                  $(filter-out probe platforms tools,$(GRADER_LAYERS))))) \
+                  $(filter-out probe quiz platforms tools,$(GRADER_LAYERS))))) \
                   skeleton/tools/linkage.c grader/grade.c grader/commands.c
 GRADER_OBJECTS := $(patsubst skeleton/tools/%.c,$(BUILD)/tools/%.o,$(GRADER_SOURCES:grader/%.c=$(BUILD)/grader/%.o))
 
@@ -200,7 +202,7 @@ prairielearn: grader
 # The writer reuses the grader's generators and oracle, so its answers are the grader's.
 QUIZ_WRITER := $(BUILD)/grader/tools/moodle-quizzes
 QUIZ_OBJECTS := $(patsubst grader/%.c,$(BUILD)/grader/%.o,$(wildcard grader/quiz/*.c))
-$(QUIZ_WRITER): $(QUIZ_OBJECTS) $(filter-out $(BUILD)/grader/grade.o $(BUILD)/grader/compare/render_probe.o,$(GRADER_OBJECTS)) \
+$(QUIZ_WRITER): $(QUIZ_OBJECTS) $(filter-out $(BUILD)/grader/grade.o $(BUILD)/grader/commands.o,$(GRADER_OBJECTS)) \
                 $(BUILD)/engine/png.o
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -o $@ $^ -ldl -lm

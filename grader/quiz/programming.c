@@ -6,7 +6,7 @@
  * the student kit's public set (already in the kit), the hidden tests from
  * the seed's hidden set, a few of each check's. Every test carries its
  * case's accepted answers and known mistakes, as the grader's generators
- * and oracle made them, into the judge (in_question/judge.c), so that the
+ * and oracle made them, into the judge (judge.inc), so that the
  * question accepts exactly what the grader accepts, with the grader's hints.
  */
 #include <math.h>
@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "checks/generate.h"
-#include "core/pixels.h"
+#include "grading/pixels.h"
 #include "quiz/extract.h"
 #include "quiz/quiz.h"
 #include "quiz/support.h"
@@ -357,7 +357,7 @@ static void appendTemplate(Text *out, const KitSources *kit, FunctionId function
                    "#include <stdbool.h>\n#include <math.h>\n#define SEPARATOR \"" SEPARATOR "\"\n");
     appendQuestionSupport(&c, kit, function);
     appendStartCase(&c, base);
-    textAppend(&c, "\n/* ---- Your answer (its own prints are discarded: judge.c) ---- */\n" QUIZ_DISCARD_PRINTS
+    textAppend(&c, "\n/* ---- Your answer (its own prints are discarded: judge.inc) ---- */\n" QUIZ_DISCARD_PRINTS
                    "{{ STUDENT_ANSWER }}\n" QUIZ_RESTORE_PRINTS "\nint main(void)\n{\n"
                    "{% for TEST in TESTCASES %}\n    {\n{{ TEST.extra }}\n{{ TEST.testcode }};\n    }\n"
                    "{% if not loop.last %}\n    printf(\"%s\\n\", SEPARATOR);\n{% endif %}\n{% endfor %}\n"

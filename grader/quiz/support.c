@@ -5,9 +5,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "core/expect.h"
+#include "grading/expect.h"
 #include "core/memory.h"
-#include "core/pixels.h"
+#include "grading/pixels.h"
 #include "probe/canvas.h"
 #include "quiz/extract.h"
 #include "quiz/support.h"
@@ -42,7 +42,7 @@ int readKitSources(const char *root, KitSources *kit)
     failed |= !(kit->gfx = readFrom(root, "skeleton/engine/gfx.c"));
     failed |= !(kit->textures = readFrom(root, "skeleton/engine/textures.c"));
     failed |= !(kit->canvas = readFrom(root, "grader/probe/canvas.h"));
-    failed |= !(kit->judge = readFrom(root, "grader/quiz/in_question/judge.c"));
+    failed |= !(kit->judge = readFrom(root, "grader/quiz/judge.inc"));
     for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
         char path[256];
         snprintf(path, sizeof path, "reference/%s", STUDENT_FILE_NAMES[f]);
@@ -128,7 +128,7 @@ void appendProvidedNames(Text *out)
             textPrintf(out, "%s%s", l || i ? ", " : "", lists[l][i]);
 }
 
-/* How the judge calls each function: its arguments from the case c, its results into r (judge.c's names). */
+/* How the judge calls each function: its arguments from the case c, its results into r (judge.inc's names). */
 static const char *const CALLS[FUNCTION_COUNT] = {
     [FN_SUBTRACT] = "r->vec = %s(c->v1, c->v2)",
     [FN_SCALE] = "r->vec = %s(c->v1, c->s)",

@@ -1,7 +1,7 @@
 /*
- * judge.c - the judge inside every programming question of the Moodle bank.
+ * judge.inc - the judge inside every programming question of the Moodle bank.
  *
- * This file is not part of the grader's build: the quiz writer
+ * This file is C, but not part of any build (so it is not named .c): the quiz writer
  * (grader/quiz) pastes it into each CodeRunner question's template, after
  * the kit's headers, globals and provided code and before the student's
  * answer, so that it runs on Jobe, compiled with Jobe's own command
