@@ -9,7 +9,9 @@ What it copies, and from where (the facts of CodeRunner's and Jobe's sources):
   whose C holds "{{" or "{%" fails here as it would on Moodle;
 - a combinator question with no stdin: the template expanded once with every test, compiled with Jobe's
   command (gcc -Wall -Werror -std=c99 -x c -o __tester__.c.exe __tester__.c -lm: any compiler output is a
-  compilation error), run with Jobe's limits (CPU seconds, twice that in wall time, 400 MB, 2 MB of output);
+  compilation error), run with Jobe's limits (CPU seconds, 400 MB, 2 MB of output; Jobe also stops a run at
+  twice its CPU time in wall time, which here is WALL_SECONDS at least, so that a loaded test machine never
+  turns a quick run into a time limit: an endless loop still meets the CPU limit);
   a run is a success only with empty stderr; its stdout is split with the question's testsplitterre;
 - when the combined run is not a success (a crash, a time limit, anything on stderr), the fall-back: the same
   template with one test at a time, each run on its own; the first run that is not a success becomes a failed
@@ -28,6 +30,7 @@ COMPILE = ["gcc", "-Wall", "-Werror", "-std=c99", "-x", "c", "-o", "__tester__.c
 MEMORY_KB = 400 * 1024
 STREAM_BYTES = 2 * 1024 * 1024
 DEFAULT_CPU_SECONDS = 5
+WALL_SECONDS = 30
 # Fields of a testcase and the attribute CodeRunner's importer reads without checking.
 REQUIRED_TESTCASE_CHILDREN = ("testcode", "stdin", "expected", "extra")
 
@@ -181,7 +184,7 @@ def jobe_run(source, cpu_seconds, stdin=""):
             stdin += "\n"
         try:
             run = subprocess.run(["sh", "-c", limits], cwd=work, input=stdin.encode(), capture_output=True,
-                                 timeout=2 * cpu_seconds)
+                                 timeout=max(2 * cpu_seconds, WALL_SECONDS))
         except subprocess.TimeoutExpired:
             return TIME_LIMIT, "", "timelimit exceeded"
         stdout = run.stdout[:STREAM_BYTES].decode("utf-8", "replace")
