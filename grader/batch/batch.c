@@ -2,29 +2,24 @@
  * batch.c - grading every submission in a folder, several at a time, into a
  * folder of reports, a marks spreadsheet and a summary.
  *
- * Each submission is graded by a worker: a child of this process (sharing
- * the checks it has made) that grades that one folder and writes its
- * reports, so that whatever goes wrong while grading one student (in the
- * grader itself, even) stays with that student. Every file
- * is written atomically, and a submission's fingerprint (its files, the seed,
- * the scheme and the grader) is written last, so a batch killed at any moment
- * is completed by running it again: what is graded and unchanged is skipped.
+ * Each submission is graded by a worker (workers.c). Every file is written
+ * atomically, and a submission's fingerprint (fingerprint.h: everything its
+ * marks depend on) is written last, so a batch killed at any moment is
+ * completed by running it again: what is graded and unchanged is skipped.
  */
 #define _GNU_SOURCE
 #include <dirent.h>
 #include <errno.h>
-#include <fcntl.h>
-#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 #include "batch/batch.h"
+#include "batch/entries.h"
 #include "batch/fingerprint.h"
+#include "batch/interrupt.h"
 #include "batch/outfolder.h"
 #include "intake/classlayout.h"
 #include "core/files.h"
@@ -36,48 +31,7 @@
 #include "core/memory.h"
 #include "core/paths.h"
 
-#define WORKER_SECONDS 240.0 /* a worker is the grader itself; this only guards against a grader bug */
 #define RECORD_LIMIT MARKS_RECORD_LIMIT
-
-typedef enum { ENTRY_PENDING, ENTRY_RUNNING, ENTRY_DONE, ENTRY_UP_TO_DATE, ENTRY_FAILED } EntryState;
-
-typedef struct {
-    char *name;
-    char source[PATH_LIMIT], out[PATH_LIMIT];
-    char studentId[200], studentName[300]; /* from the platform's names or metadata */
-    char late[4];                          /* "yes", "no", or "" where the platform does not say */
-    const char *note;                      /* how its files were found, or NULL */
-    char problem[300];                     /* why it cannot be graded at all, or "" */
-    char fingerprint[17];
-    EntryState state;
-    pid_t pid;
-    double started;
-    char status[96];                       /* "graded", or "graded without player.c" (marks.txt's) */
-    double scores[STAGE_COUNT], maxes[STAGE_COUNT], total, max;
-    int haveMarks;
-} Entry;
-
-typedef struct {
-    const BatchOptions *options;
-    const CheckSet *set;
-    const GradeOptions *grade;
-    Entry *entries;
-    int count;
-    ClassList classList;      /* the whole class, as found */
-    char grading[17];         /* fingerprintOfGrading, for batch.txt */
-    char mergedClass[PATH_LIMIT];   /* a merge: the class its shards graded */
-    int parts;                /* the parts graded (PART_ flags): this run's, or a merge's shards' */
-    int running, finished, upToDate;
-    double started;
-    int progress;
-} Batch;
-
-static double now(void)
-{
-    struct timespec clock;
-    clock_gettime(CLOCK_MONOTONIC, &clock);
-    return clock.tv_sec + clock.tv_nsec / 1e9;
-}
 
 static int compareEntries(const void *a, const void *b)
 {
@@ -106,13 +60,20 @@ static int findSubmissions(Batch *batch, char *error, size_t errorSize)
     const BatchOptions *options = batch->options;
     char scratch[PATH_LIMIT];
     formatPath(scratch, sizeof scratch, "%s/.unpacked", options->outDir);
-    if (findClassSubmissions(options->dir, options->outDir, scratch, &batch->classList, error, errorSize) != 0)
+    if (findClassSubmissions(options->dir, options->outDir, scratch, &batch->classList, error, errorSize) != 0) {
+        removeTree(scratch); /* a refused class archive leaves nothing of what came out of it */
         return -1;
+    }
     const ClassList *list = &batch->classList;
     if (list->count == 0) {
         formatText(error, errorSize, "%s holds no submissions: a batch grades each folder inside it", options->dir);
         return 2;
     }
+    char **names = allocate(sizeof *names * (size_t)list->count);
+    for (int i = 0; i < list->count; i++)
+        names[i] = list->items[i].name;
+    classNamesHash(names, list->count, batch->classNames);
+    free(names);
     batch->entries = allocateZeroed((size_t)list->count + 1, sizeof(Entry));
     for (int i = 0; i < list->count; i++) {
         const ClassSubmission *found = &list->items[i];
@@ -133,7 +94,7 @@ static int findSubmissions(Batch *batch, char *error, size_t errorSize)
     printf("%s\n", list->skippedOutput ? "; the output folder inside it is not a submission" : "");
     for (int i = 0; i < batch->count; i++)
         if (batch->entries[i].note)
-            printf("  %s: %s\n", batch->entries[i].name, batch->entries[i].note);
+            tellVisibly(stdout, "  ", batch->entries[i].name, batch->entries[i].note);
     fflush(stdout);
     return 0;
 }
@@ -154,10 +115,23 @@ static int findMergedSubmissions(Batch *batch, BatchOptions *merged, char *error
         free(shards);
         return -1;
     }
+    if (options->mergeParts && options->mergeParts != shards[0].parts) {
+        formatText(error, errorSize, "the shards graded another part than --part asks for: merge them without --part");
+        for (int s = 0; s < options->mergeCount; s++)
+            freeBatchInfo(&shards[s]);
+        free(shards);
+        return -1;
+    }
+    batch->parts = shards[0].parts;
+    formatText(batch->classNames, sizeof batch->classNames, "%s", shards[0].classNames);
     batch->entries = allocateZeroed((size_t)shards[0].classSize + 1, sizeof(Entry));
     for (int s = 0; s < options->mergeCount; s++)
-        for (int i = 0; i < shards[s].nameCount; i++)
-            addEntry(batch, shards[s].names[i], options->mergeDirs[s])->state = ENTRY_UP_TO_DATE;
+        for (int i = 0; i < shards[s].nameCount; i++) {
+            Entry *entry = addEntry(batch, shards[s].names[i], options->mergeDirs[s]);
+            entry->state = ENTRY_UP_TO_DATE;
+            formatText(entry->studentId, sizeof entry->studentId, "%s", shards[s].studentIds[i]);
+            formatText(entry->studentName, sizeof entry->studentName, "%s", shards[s].studentNames[i]);
+        }
     qsort(batch->entries, (size_t)batch->count, sizeof(Entry), compareEntries);
     /* The summary names the class and seed the shards graded. */
     formatPath(batch->mergedClass, sizeof batch->mergedClass, "%s", shards[0].classPath);
@@ -166,7 +140,6 @@ static int findMergedSubmissions(Batch *batch, BatchOptions *merged, char *error
     merged->seed = shards[0].seed;
     batch->options = merged;
     formatText(batch->grading, sizeof batch->grading, "%s", shards[0].grading);
-    batch->parts = shards[0].parts; /* one grading, so one part: its fingerprint covers the part */
     for (int s = 0; s < options->mergeCount; s++)
         freeBatchInfo(&shards[s]);
     free(shards);
@@ -200,55 +173,6 @@ static int isUpToDate(const Entry *entry)
     return current;
 }
 
-/* In the worker: grades one submission into its folder; never returns. */
-static void gradeInWorker(Batch *batch, Entry *entry)
-{
-    Arena arena = {0};
-    GradeResult result;
-    char error[1024];
-    int status = gradeSubmission(entry->source, batch->set, batch->grade, batch->options->seed, &result, &arena, error,
-                                 sizeof error);
-    if (status == 0) {
-        /* The reports name the submission as marks.csv does, not the folder its files were unpacked into. */
-        result.submission = entry->name;
-        result.filesDir = entry->source;
-        result.note = entry->note;
-        result.studentId = entry->studentId;
-        result.studentName = entry->studentName;
-        result.late = entry->late;
-        status = writeReportFolder(&result, entry->out, batch->options->revealHidden, error, sizeof error);
-        freeGradeResult(&result);
-    }
-    if (status != 0)
-        fprintf(stderr, "%s\n", error);
-    fflush(NULL);
-    _exit(status == 0 ? 0 : 1);
-}
-
-static void startWorker(Batch *batch, Entry *entry)
-{
-    char log[PATH_LIMIT];
-    formatPath(log, sizeof log, "%s/.worker-errors", entry->out);
-    fflush(NULL);
-    pid_t pid = fork();
-    if (pid == 0) {
-        int errors = open(log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-        int nothing = open("/dev/null", O_RDWR | O_CLOEXEC);
-        if (errors >= 0)
-            dup2(errors, 2);
-        if (nothing >= 0) {
-            dup2(nothing, 0);
-            dup2(nothing, 1);
-        }
-        gradeInWorker(batch, entry);
-    }
-    entry->pid = pid;
-    entry->state = pid > 0 ? ENTRY_RUNNING : ENTRY_FAILED;
-    entry->started = now();
-    if (pid > 0)
-        batch->running++;
-}
-
 /* Reads a worker's marks.txt back into the entry. */
 static void readMarks(Entry *entry)
 {
@@ -260,13 +184,10 @@ static void readMarks(Entry *entry)
     for (char *line = strtok(record, "\n"); line; line = strtok(NULL, "\n")) {
         char word[64];
         double score, max;
-        /* Identities (and lateness) are read back only where no class listing gave them (a merge). */
+        /* Who the student is comes from the class listing (or batch.txt, in a merge): whole, line breaks and all;
+           lateness from the listing, or in a merge from here. */
         if (strncmp(line, "status ", 7) == 0)
             formatText(entry->status, sizeof entry->status, "%s", line + 7);
-        else if (strncmp(line, "student_id ", 11) == 0 && !entry->studentId[0])
-            formatText(entry->studentId, sizeof entry->studentId, "%s", line + 11);
-        else if (strncmp(line, "student_name ", 13) == 0 && !entry->studentName[0])
-            formatText(entry->studentName, sizeof entry->studentName, "%s", line + 13);
         else if (strncmp(line, "late ", 5) == 0 && !entry->late[0])
             formatText(entry->late, sizeof entry->late, "%s", line + 5);
         else if (sscanf(line, "score %63s %lf %lf", word, &score, &max) == 3 && findStage(word) >= 0) {
@@ -276,87 +197,6 @@ static void readMarks(Entry *entry)
             entry->total = score, entry->max = max, entry->haveMarks = 1;
     }
     free(record);
-}
-
-static void finishWorker(Batch *batch, Entry *entry, int status, int killed)
-{
-    batch->running--;
-    batch->finished++;
-    char path[PATH_LIMIT];
-    formatPath(path, sizeof path, "%s/.worker-errors", entry->out);
-    size_t length = 0;
-    char *errors = readWholeFile(path, 4096, &length);
-    unlink(path);
-    int ok = !killed && WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    if (ok) {
-        formatPath(path, sizeof path, "%s/fingerprint", entry->out);
-        ok = writeFileAtomically(path, entry->fingerprint, 16) == 0;
-    }
-    entry->state = ok ? ENTRY_DONE : ENTRY_FAILED;
-    if (!ok) {
-        fprintf(stderr, "\ngrade: could not grade %s: %s%.*s\n", entry->name, killed ? "the worker took too long. " : "",
-                (int)(length > 300 ? 300 : length), errors ? errors : "");
-    }
-    free(errors);
-}
-
-static void showProgress(Batch *batch)
-{
-    if (!batch->progress)
-        return;
-    int graded = 0, failed = 0;
-    for (int i = 0; i < batch->count; i++) {
-        graded += batch->entries[i].state == ENTRY_DONE || batch->entries[i].state == ENTRY_UP_TO_DATE;
-        failed += batch->entries[i].state == ENTRY_FAILED;
-    }
-    double elapsed = now() - batch->started;
-    int done = graded + failed;
-    int fresh = batch->finished > 0 ? batch->finished : 1;
-    double left = batch->finished ? elapsed / fresh * (batch->count - done) : 0;
-    fprintf(stderr, "\r\033[K[%*d/%d] %d graded (%d unchanged), %d running%s%.*d%s, %.1f s%s%.0f s left", 3, done,
-            batch->count, graded, batch->upToDate, batch->running, failed ? ", " : "", failed ? 1 : 0,
-            failed, failed ? " failed" : "", elapsed, batch->finished ? ", about " : "", left);
-    fflush(stderr);
-}
-
-static void runWorkers(Batch *batch)
-{
-    int jobs = batch->options->jobs > 0 ? batch->options->jobs : (int)sysconf(_SC_NPROCESSORS_ONLN);
-    if (jobs < 1)
-        jobs = 1;
-    int next = 0;
-    for (;;) {
-        while (batch->running < jobs && next < batch->count) {
-            Entry *entry = &batch->entries[next++];
-            if (entry->state == ENTRY_PENDING) {
-                startWorker(batch, entry);
-                showProgress(batch);
-            }
-        }
-        if (batch->running == 0 && next >= batch->count)
-            break;
-        int status;
-        pid_t pid = waitpid(-1, &status, WNOHANG);
-        for (int i = 0; pid > 0 && i < batch->count; i++)
-            if (batch->entries[i].state == ENTRY_RUNNING && batch->entries[i].pid == pid) {
-                finishWorker(batch, &batch->entries[i], status, 0);
-                showProgress(batch);
-            }
-        for (int i = 0; i < batch->count; i++) {
-            Entry *entry = &batch->entries[i];
-            if (entry->state == ENTRY_RUNNING && now() - entry->started > WORKER_SECONDS) {
-                kill(entry->pid, SIGKILL);
-                waitpid(entry->pid, &status, 0);
-                finishWorker(batch, entry, status, 1);
-            }
-        }
-        if (pid <= 0) {
-            struct timespec pause = {0, 5000000};
-            nanosleep(&pause, NULL);
-        }
-    }
-    if (batch->progress)
-        fputs("\n", stderr);
 }
 
 /* TRUE for the stages of the parts being graded (--part), the columns of marks.csv. */
@@ -434,7 +274,7 @@ static int prepareEntries(Batch *batch, char *error, size_t errorSize)
         Entry *entry = &batch->entries[i];
         if (entry->problem[0]) {
             /* As a worker's failure is told; the others are graded all the same. */
-            fprintf(stderr, "grade: could not grade %s: %s\n", entry->name, entry->problem);
+            tellVisibly(stderr, "grade: could not grade ", entry->name, entry->problem);
             entry->state = ENTRY_FAILED;
             continue;
         }
@@ -465,15 +305,23 @@ static int writeInfo(const Batch *batch, int merged, char *error, size_t errorSi
     info.index = options->shardCount > 1 && !merged ? options->shardIndex : 1;
     info.count = options->shardCount > 1 && !merged ? options->shardCount : 1;
     info.classSize = merged ? batch->count : batch->classList.count;
-    info.merged = merged;
     info.parts = batch->parts;
+    formatText(info.classNames, sizeof info.classNames, "%s", batch->classNames);
+    info.merged = merged;
     info.names = allocate(sizeof *info.names * (size_t)(batch->count + 1));
-    for (int i = 0; i < batch->count; i++)
+    info.studentIds = allocate(sizeof *info.studentIds * (size_t)(batch->count + 1));
+    info.studentNames = allocate(sizeof *info.studentNames * (size_t)(batch->count + 1));
+    for (int i = 0; i < batch->count; i++) {
+        info.studentIds[info.nameCount] = batch->entries[i].studentId;
+        info.studentNames[info.nameCount] = batch->entries[i].studentName;
         info.names[info.nameCount++] = batch->entries[i].name;
+    }
     int failed = writeBatchInfo(options->outDir, &info) != 0;
     if (failed)
         formatText(error, errorSize, "cannot write %s/%s: %s", options->outDir, BATCH_INFO_FILE, strerror(errno));
     free(info.names);
+    free(info.studentIds);
+    free(info.studentNames);
     return failed ? -1 : 0;
 }
 
@@ -485,10 +333,12 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     batch.options = options;
     batch.set = set;
     batch.grade = grade;
-    batch.started = now();
     batch.parts = grade->parts ? grade->parts : PART_1;
+    batch.started = batchClock();
     batch.progress = isatty(STDERR_FILENO);
     int refused = options->mergeCount > 0 ? 0 : checkOutFolder(options->dir, options->outDir, error, errorSize);
+    if (!refused && options->mergeCount == 0 && !options->force)
+        refused = holdsOtherParts(options->outDir, batch.parts, error, errorSize) ? 2 : 0;
     if (refused)
         return refused;
     if (makeDirectories(options->outDir) != 0) {
@@ -496,17 +346,17 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
         return -1;
     }
     int merging = options->mergeCount > 0;
-    if (!merging && !options->force &&
-        holdsOtherParts(options->outDir, grade->parts ? grade->parts : PART_1, error, errorSize))
-        return 2;
     BatchOptions merged;
     int found = merging ? findMergedSubmissions(&batch, &merged, error, errorSize)
                         : findSubmissions(&batch, error, errorSize);
     if (found != 0 || (!merging && prepareEntries(&batch, error, errorSize) != 0))
         return found > 0 ? found : -1;
     options = batch.options; /* a merge's names the class and seed of its shards */
-    if (!merging)
+    if (!merging) {
+        watchForInterrupt(batch.workTemp, sizeof batch.workTemp);
         runWorkers(&batch);
+        endInterruptWatch(batch.workTemp);
+    }
     int failed = 0;
     for (int i = 0; i < batch.count; i++) {
         if (!batch.entries[i].problem[0])
@@ -517,7 +367,8 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
     Text summary = {0};
     ClassMember *members = classMembers(&batch);
     ClassSummary numbers;
-    summarizeClass(members, batch.count, options->dir, options->seed, batch.upToDate, &numbers);
+    summarizeClass(members, batch.count, options->dir,
+ options->seed, batch.upToDate, &numbers);
     numbers.parts = batch.parts;
     writeSummaryText(&numbers, &summary);
     char path[PATH_LIMIT];
@@ -535,7 +386,7 @@ int runBatch(const BatchOptions *options, const CheckSet *set, const GradeOption
                    "folders.\n", options->mergeCount, options->outDir, options->outDir);
         else
             printf("\nWrote %s/marks.csv and %s/summary.txt; a report per submission beside them (%.1f s).\n",
-                   options->outDir, options->outDir, now() - batch.started);
+                   options->outDir, options->outDir, batchClock() - batch.started);
     }
     if (status == 0)
         status = writeClassInsight(&numbers, set, grade, &options->insight, options->jobs, options->outDir, error,
