@@ -176,7 +176,7 @@ done
 python3 -c '
 import csv, sys
 rows = {r[0]: r for r in csv.reader(open(sys.argv[1], newline="", encoding="utf-8"))}
-assert rows["Bo\nKim_77_assignsubmission_file_"][-2:] == ["77", "Bo\nKim"], rows
+assert rows["Bo\nKim_77_assignsubmission_file_"][7:9] == ["77", "Bo\nKim"], rows
 assert rows["Ann\nLee"][5:7] == ["10.00", "graded"], rows
 ' "$work/sliced-merged/marks.csv" || fail "the merge cut a name with a line break"
 expect_status 1 $grade --merge "$work/sliced-1" "$work/sliced-2" --out "$work/sliced-bad" --part 1
