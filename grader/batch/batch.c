@@ -33,8 +33,8 @@
 #include "core/text_buffer.h"
 #include "core/memory.h"
 #include "core/paths.h"
+#include "core/limits.h"
 
-#define WORKER_SECONDS 240.0 /* a worker is the grader itself; this only guards against a grader bug */
 #define RECORD_LIMIT MARKS_RECORD_LIMIT
 
 typedef enum { ENTRY_PENDING, ENTRY_RUNNING, ENTRY_DONE, ENTRY_UP_TO_DATE, ENTRY_FAILED } EntryState;
@@ -391,7 +391,7 @@ static void runWorkers(Batch *batch)
             }
         for (int i = 0; i < batch->count; i++) {
             Entry *entry = &batch->entries[i];
-            if (entry->state == ENTRY_RUNNING && now() - entry->started > WORKER_SECONDS) {
+            if (entry->state == ENTRY_RUNNING && now() - entry->started > GRADE_WORKER_SECONDS) {
                 kill(entry->pid, SIGKILL);
                 waitpid(entry->pid, &status, 0);
                 finishWorker(batch, entry, status, 1);

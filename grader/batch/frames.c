@@ -18,8 +18,7 @@
 
 #include "core/text_buffer.h"
 #include "core/paths.h"
-
-#define FRAME_SECONDS 120.0 /* the comparison has its own limits; this only guards against a grader bug */
+#include "core/limits.h"
 
 static double now(void)
 {
@@ -122,7 +121,7 @@ void writeClassFrames(const ClassSummary *summary, const BuildOptions *build, co
             Running *r = &running[slot];
             if (r->pid <= 0)
                 continue;
-            int late = now() - r->started > FRAME_SECONDS;
+            int late = now() - r->started > FRAME_WORKER_SECONDS;
             if (late) {
                 kill(r->pid, SIGKILL);
                 waitpid(r->pid, &status, 0);

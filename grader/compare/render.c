@@ -14,9 +14,7 @@
 #include "sandbox/sandbox.h"
 #include "core/text_buffer.h"
 #include "core/paths.h"
-
-#define RECORD_SECONDS 5.0
-#define RUN_SECONDS 30.0
+#include "core/limits.h"
 
 static int writeRequest(const char *path, const char *keys, const char *map, const char *mapName)
 {
@@ -123,9 +121,9 @@ int runRenderProbe(const char *probePath, const char *const *libraries, int libr
     spec.stdinFd = input;
     spec.outputFd = -1;
     spec.wantResultPipe = 1;
-    spec.limits.cpuSeconds = RUN_SECONDS;
-    spec.limits.memoryBytes = (size_t)768 << 20;
-    spec.limits.openFiles = 32;
+    spec.limits.cpuSeconds = RENDER_SECONDS;
+    spec.limits.memoryBytes = RENDER_MEMORY_BYTES;
+    spec.limits.openFiles = RENDER_OPEN_FILES;
     spec.confinement = CONFINE_PROBE;
     Child child;
     int started = spawnChild(&spec, &child, error, errorSize);
@@ -134,10 +132,10 @@ int runRenderProbe(const char *probePath, const char *const *libraries, int libr
     unlink(request);
     if (started != 0)
         return -1;
-    double deadline = monotonicSeconds() + RUN_SECONDS;
+    double deadline = monotonicSeconds() + RENDER_SECONDS;
     for (;;) {
         RecordHeader header;
-        double recordDeadline = monotonicSeconds() + RECORD_SECONDS;
+        double recordDeadline = monotonicSeconds() + RENDER_RECORD_SECONDS;
         ReadOutcome outcome = readFromChild(&child, &header, sizeof header,
                                             recordDeadline < deadline ? recordDeadline : deadline, NULL);
         if (outcome != READ_OK) {

@@ -33,7 +33,12 @@ typedef struct {
     int running;
     double deadline;
     double started;
+    int outOfTime;                      /* which budget ends this job's current run first */
 } Job;
+
+/* The two budgets a run may end in; startCompiler returns OUT_OF_TIME when either is spent. */
+enum { TIME_FILE = 1, TIME_BUILD = 2 };
+#define OUT_OF_TIME (-2)
 
 typedef struct {
     const BuildOptions *options;
@@ -44,11 +49,13 @@ typedef struct {
     int resolvedCount;
     char environment[4][PATH_LIMIT + 32]; /* NAME=, a path, and for PATH the system folders after it */
     char *envp[5];
+    double deadline;                      /* when the whole build's budget ends */
 } Builder;
 
 /* compiler.c */
 int findProgram(const char *name, char *path, size_t size);
 void prepareCompiler(Builder *builder);
+/* Returns 0, -1 when the compiler could not start, or OUT_OF_TIME when the job's budget is spent. */
 int startCompiler(Builder *builder, Job *job, char **argv, const char *logName);
 int readableByCompiler(const Builder *builder, const char *path);
 char *readLog(const char *path);

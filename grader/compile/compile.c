@@ -17,6 +17,7 @@
 #include <time.h>
 #include <unistd.h>
 #include "compile/builder.h"
+#include "core/limits.h"
 #include "core/text_buffer.h"
 #include "core/memory.h"
 
@@ -25,8 +26,27 @@ void defaultBuildOptions(BuildOptions *options)
     memset(options, 0, sizeof *options);
     options->compiler = "cc";
     options->jobs = 2;
-    options->sourceLimit = 1 << 20;
-    options->compileSeconds = 30;
+    options->sourceLimit = SOURCE_FILE_BYTES;
+    options->fileSeconds = FILE_BUILD_SECONDS;
+    options->buildSeconds = BUILD_SECONDS;
+}
+
+/* Takes a job whose run could not start or was stopped for time; refuses its file, saying which budget
+   was spent. */
+static void refuseForTime(Builder *builder, Job *job)
+{
+    FileBuild *result = &builder->build->files[job->file];
+    const char *name = STUDENT_FILE_NAMES[job->file];
+    result->outcome = FILE_REFUSED;
+    if (job->outOfTime == TIME_BUILD)
+        formatText(result->reason, sizeof result->reason,
+                   "%s was not built: the submission's compile budget (%.0f s for every file together) ran out",
+                   name, builder->options->buildSeconds);
+    else
+        formatText(result->reason, sizeof result->reason,
+                   "%s used up its compile budget: every try at compiling it and its link may take %.0f s together",
+                   name, builder->options->fileSeconds);
+    job->step = STEP_DONE;
 }
 
 static int startCompile(Builder *builder, Job *job)
@@ -111,27 +131,41 @@ static void finishCompile(Builder *builder, Job *job, int timedOut)
     const char *messages = result->diagnostics ? result->diagnostics : "";
     result->warnings = countOccurrences(messages, ": warning:");
     result->errors = countOccurrences(messages, ": error:") + countOccurrences(messages, ": fatal error:");
-    int compiled = !timedOut && WIFEXITED(job->child.status) && WEXITSTATUS(job->child.status) == 0;
-    if (!compiled && !timedOut && job->attempts < MAX_ATTEMPTS && noteConflictingTypes(job, messages) > 0) {
-        if (startCompile(builder, job) == 0)
-            return;
-    }
     recordRenames(job, result);
+    if (timedOut) {
+        refuseForTime(builder, job);
+        return;
+    }
+    int compiled = WIFEXITED(job->child.status) && WEXITSTATUS(job->child.status) == 0;
+    /* Another try, under the file's budget: whatever the file declares on each, its tries end with it. */
+    if (!compiled && job->attempts < MAX_ATTEMPTS && noteConflictingTypes(job, messages) > 0) {
+        int started = startCompile(builder, job);
+        if (started == 0)
+            return;
+        if (started == OUT_OF_TIME) {
+            refuseForTime(builder, job);
+            return;
+        }
+    }
     if (!compiled) {
         result->outcome = FILE_FAILED;
-        if (timedOut)
-            formatText(result->reason, sizeof result->reason, "%s: the compiler did not finish within %.0f s",
-                     STUDENT_FILE_NAMES[job->file], builder->options->compileSeconds);
-        else
-            formatText(result->reason, sizeof result->reason, "%s did not compile (%d error%s)",
-                     STUDENT_FILE_NAMES[job->file], result->errors, result->errors == 1 ? "" : "s");
+        formatText(result->reason, sizeof result->reason, "%s did not compile (%d error%s)",
+                   STUDENT_FILE_NAMES[job->file], result->errors, result->errors == 1 ? "" : "s");
         job->step = STEP_DONE;
         return;
     }
     formatText(name, sizeof name, "%s.o", base);
     joinPath(path, sizeof path, builder->build->workDir, name);
     char error[256];
-    if (readObjectSymbols(path, &result->symbols, error, sizeof error) != 0) {
+    int read = readObjectSymbols(path, &result->symbols, error, sizeof error);
+    if (read == OBJECT_TOO_LARGE) {
+        result->outcome = FILE_REFUSED;
+        formatText(result->reason, sizeof result->reason, "%s was not linked: %s", STUDENT_FILE_NAMES[job->file],
+                   error);
+        job->step = STEP_DONE;
+        return;
+    }
+    if (read != 0) {
         result->outcome = FILE_FAILED;
         formatText(result->reason, sizeof result->reason, "%s: the compiled object is unreadable",
                  STUDENT_FILE_NAMES[job->file]);
@@ -152,7 +186,11 @@ static void finishLink(Builder *builder, Job *job, int timedOut)
     formatText(name, sizeof name, "%s.so", base);
     joinPath(library, sizeof library, builder->build->workDir, name);
     job->step = STEP_DONE;
-    int linked = !timedOut && WIFEXITED(job->child.status) && WEXITSTATUS(job->child.status) == 0;
+    if (timedOut) {
+        refuseForTime(builder, job);
+        return;
+    }
+    int linked = WIFEXITED(job->child.status) && WEXITSTATUS(job->child.status) == 0;
     if (!linked) {
         formatText(name, sizeof name, "%s.link.log", base);
         char log[PATH_LIMIT];
@@ -252,7 +290,12 @@ static void runStep(Builder *builder, Job *jobs, int count, Step wanted, StartSt
             Job *job = &jobs[next++];
             if (job->step != wanted)
                 continue;
-            if (start(builder, job) != 0) {
+            int started = start(builder, job);
+            if (started == OUT_OF_TIME) {
+                refuseForTime(builder, job);
+                continue;
+            }
+            if (started != 0) {
                 FileBuild *result = &builder->build->files[job->file];
                 result->outcome = FILE_FAILED;
                 formatText(result->reason, sizeof result->reason, "%s: could not start the compiler",
@@ -297,6 +340,7 @@ int buildSubmission(const char *dir, const BuildOptions *options, Build *build, 
     memset(&builder, 0, sizeof builder);
     builder.options = options;
     builder.build = build;
+    builder.deadline = monotonicSeconds() + options->buildSeconds;
     if (findProgram(options->compiler ? options->compiler : "cc", builder.compiler,
                     sizeof builder.compiler) != 0) {
         formatText(error, errorSize, "cannot find the C compiler '%s' on PATH", options->compiler);

@@ -7,7 +7,9 @@
  * lets a probe swap in the reference for all but the function under test),
  * and linked into its own shared library with nothing of its own to run at
  * load time. The compiler runs in the sandbox, able to read only the system
- * headers and the kit's, and to write only the work folder.
+ * headers and the kit's, and to write only the work folder. One file's runs
+ * (its tries and its link) share one budget on the clock, and the whole
+ * build another, so a submission's build ends within BUILD_SECONDS.
  */
 #ifndef GRADER_COMPILE_H
 #define GRADER_COMPILE_H
@@ -24,8 +26,9 @@ typedef struct {
     const char *compiler;          /* default "cc", found on PATH */
     int jobs;                      /* compilers at once; default 2 */
     int withRenderer;              /* renderer.c too (only the comparison draws the scene) */
-    long sourceLimit;              /* largest source file accepted, default 1 MiB */
-    double compileSeconds;         /* wall-clock limit per compiler run, default 30 */
+    long sourceLimit;              /* largest source file accepted, default SOURCE_FILE_BYTES */
+    double fileSeconds;            /* every compiler run of one file together, default FILE_BUILD_SECONDS */
+    double buildSeconds;           /* the whole build, default BUILD_SECONDS (core/limits.h) */
 } BuildOptions;
 
 typedef enum {

@@ -15,10 +15,11 @@
 #include <string.h>
 #include <unistd.h>
 #include "compile/builder.h"
+#include "core/limits.h"
 #include "core/memory.h"
 #include "core/text_buffer.h"
 
-#define DIAGNOSTICS_LIMIT (48 * 1024)
+#define DIAGNOSTICS_LIMIT DIAGNOSTICS_BYTES
 
 /* Takes a program name; finds it on PATH (or takes it as a path) and writes its full path. */
 int findProgram(const char *name, char *path, size_t size)
@@ -104,8 +105,21 @@ void prepareCompiler(Builder *builder)
     builder->envp[4] = NULL;
 }
 
+/* Takes a job about to run; returns the seconds it may run (what is left of its file's budget and of the
+   build's), and notes in job->outOfTime which of them ends first. */
+static double secondsLeft(const Builder *builder, Job *job)
+{
+    double fileLeft = builder->options->fileSeconds - builder->build->files[job->file].seconds;
+    double buildLeft = builder->deadline - monotonicSeconds();
+    job->outOfTime = fileLeft <= buildLeft ? TIME_FILE : TIME_BUILD;
+    return fileLeft <= buildLeft ? fileLeft : buildLeft;
+}
+
 int startCompiler(Builder *builder, Job *job, char **argv, const char *logName)
 {
+    double seconds = secondsLeft(builder, job);
+    if (seconds <= 0)
+        return OUT_OF_TIME;
     char log[PATH_LIMIT], error[256];
     joinPath(log, sizeof log, builder->build->workDir, logName);
     int output = open(log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
@@ -119,10 +133,10 @@ int startCompiler(Builder *builder, Job *job, char **argv, const char *logName)
     spec.workDir = builder->build->workDir;
     spec.stdinFd = -1;
     spec.outputFd = output;
-    spec.limits.cpuSeconds = builder->options->compileSeconds;
-    spec.limits.memoryBytes = (size_t)2 << 30;
-    spec.limits.fileBytes = (size_t)64 << 20;
-    spec.limits.openFiles = 256;
+    spec.limits.cpuSeconds = seconds;
+    spec.limits.memoryBytes = COMPILER_MEMORY_BYTES;
+    spec.limits.fileBytes = COMPILER_FILE_BYTES;
+    spec.limits.openFiles = COMPILER_OPEN_FILES;
     spec.confinement = CONFINE_FILES;
     spec.readablePaths = builder->readable;
     spec.writablePath = builder->build->workDir;
@@ -132,7 +146,7 @@ int startCompiler(Builder *builder, Job *job, char **argv, const char *logName)
         return -1;
     job->running = 1;
     job->started = monotonicSeconds();
-    job->deadline = job->started + builder->options->compileSeconds;
+    job->deadline = job->started + seconds;
     return 0;
 }
 

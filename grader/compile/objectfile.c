@@ -1,5 +1,11 @@
 /*
  * objectfile.c - reading symbols, checking for load-time code, undefining a symbol.
+ *
+ * The files come from a student's code, so every piece of work is bounded by
+ * the file's size: every offset is checked, a name is read no further than
+ * SYMBOL_NAME_BYTES, an object with more than OBJECT_SYMBOL_LIMIT symbols is
+ * refused, names are indexed once (a hash table), and each relocation is
+ * checked in constant time.
  */
 #include <elf.h>
 #include <errno.h>
@@ -8,9 +14,11 @@
 #include <string.h>
 #include <sys/stat.h>
 #include "compile/objectfile.h"
+#include "core/limits.h"
 #include "core/memory.h"
 
-#define ELF_FILE_LIMIT (64u << 20)
+/* No object or library is larger than what the compiler may write. */
+#define ELF_FILE_LIMIT COMPILER_FILE_BYTES
 
 typedef struct {
     unsigned char *bytes;
@@ -31,7 +39,7 @@ static int loadImage(const char *path, ElfImage *image, char *error, size_t erro
     if (!file)
         return fail(error, errorSize, path, strerror(errno));
     struct stat status;
-    if (fstat(fileno(file), &status) != 0 || status.st_size <= 0 || status.st_size > ELF_FILE_LIMIT) {
+    if (fstat(fileno(file), &status) != 0 || status.st_size <= 0 || status.st_size > (off_t)ELF_FILE_LIMIT) {
         fclose(file);
         return fail(error, errorSize, path, "empty, unreadable or too large to be an object file");
     }
@@ -68,13 +76,15 @@ static const Elf64_Shdr *sectionHeaders(const ElfImage *image)
     return within(image, image->header->e_shoff, sizeof(Elf64_Shdr), image->header->e_shnum);
 }
 
-/* Returns the NUL-terminated string at index in a string table section, or NULL. */
+/* Returns the NUL-terminated string at index in a string table section, or NULL (also when it is longer
+   than SYMBOL_NAME_BYTES: looking no further keeps reading n names linear, however the table is made). */
 static const char *stringAt(const ElfImage *image, const Elf64_Shdr *table, uint32_t index)
 {
     if (index >= table->sh_size)
         return NULL;
     const char *start = within(image, table->sh_offset, 1, table->sh_size);
-    if (!start || !memchr(start + index, '\0', table->sh_size - index))
+    uint64_t room = table->sh_size - index;
+    if (!start || !memchr(start + index, '\0', room < SYMBOL_NAME_BYTES ? room : SYMBOL_NAME_BYTES))
         return NULL;
     return start + index;
 }
@@ -96,11 +106,43 @@ static int findSymtab(const ElfImage *image, const Elf64_Shdr **symtab, const El
     return -1;
 }
 
+/* FNV-1a: a name's slot in the index. */
+static uint64_t hashName(const char *name)
+{
+    uint64_t hash = 14695981039346656037ull;
+    for (const unsigned char *c = (const unsigned char *)name; *c; c++)
+        hash = (hash ^ *c) * 1099511628211ull;
+    return hash;
+}
+
+/* Returns the slot that holds name, or the free slot where it would go. */
+static size_t slotFor(const SymbolTable *table, const char *name)
+{
+    size_t mask = table->slotCount - 1, slot = (size_t)hashName(name) & mask;
+    while (table->slots[slot] && strcmp(table->symbols[table->slots[slot] - 1].name, name) != 0)
+        slot = (slot + 1) & mask;
+    return slot;
+}
+
+/* Takes a table of symbols; indexes them by name, each name keeping its first definition, else its first
+   mention (what findSymbol returns). */
+static void indexSymbols(SymbolTable *table)
+{
+    table->slotCount = 16;
+    while (table->slotCount <= 2 * table->count)
+        table->slotCount *= 2;
+    table->slots = allocateZeroed(table->slotCount, sizeof *table->slots);
+    for (size_t i = 0; i < table->count; i++) {
+        size_t slot = slotFor(table, table->symbols[i].name);
+        if (!table->slots[slot] || (!table->symbols[table->slots[slot] - 1].defined && table->symbols[i].defined))
+            table->slots[slot] = i + 1;
+    }
+}
+
 int readObjectSymbols(const char *path, SymbolTable *table, char *error, size_t errorSize)
 {
     ElfImage image;
-    table->symbols = NULL;
-    table->count = 0;
+    memset(table, 0, sizeof *table);
     if (loadImage(path, &image, error, errorSize) != 0)
         return -1;
     const Elf64_Shdr *symtab, *strtab;
@@ -114,10 +156,23 @@ int readObjectSymbols(const char *path, SymbolTable *table, char *error, size_t 
         free(image.bytes);
         return fail(error, errorSize, path, "has no readable symbol table");
     }
+    /* The first entry is the null symbol. */
+    if (count > OBJECT_SYMBOL_LIMIT + 1) {
+        free(image.bytes);
+        snprintf(error, errorSize, "its object has %zu symbols, and the grader reads at most %d", count - 1,
+                 OBJECT_SYMBOL_LIMIT);
+        return OBJECT_TOO_LARGE;
+    }
     table->symbols = allocateZeroed(count, sizeof *table->symbols);
     for (size_t i = 1; i < count; i++) {
         const char *name = stringAt(&image, strtab, symbols[i].st_name);
         unsigned type = ELF64_ST_TYPE(symbols[i].st_info), bind = ELF64_ST_BIND(symbols[i].st_info);
+        if (!name && symbols[i].st_name < strtab->sh_size) {
+            freeSymbolTable(table);
+            free(image.bytes);
+            snprintf(error, errorSize, "its object has a symbol name longer than %d bytes", SYMBOL_NAME_BYTES);
+            return OBJECT_TOO_LARGE;
+        }
         if (!name || !*name || type == STT_SECTION || type == STT_FILE)
             continue;
         ObjectSymbol *symbol = &table->symbols[table->count++];
@@ -128,6 +183,7 @@ int readObjectSymbols(const char *path, SymbolTable *table, char *error, size_t 
         symbol->kind = type == STT_FUNC ? SYMBOL_FUNCTION : type == STT_OBJECT ? SYMBOL_OBJECT : SYMBOL_OTHER;
     }
     free(image.bytes);
+    indexSymbols(table);
     return 0;
 }
 
@@ -136,21 +192,20 @@ void freeSymbolTable(SymbolTable *table)
     for (size_t i = 0; i < table->count; i++)
         free(table->symbols[i].name);
     free(table->symbols);
-    table->symbols = NULL;
-    table->count = 0;
+    free(table->slots);
+    memset(table, 0, sizeof *table);
 }
 
 const ObjectSymbol *findSymbol(const SymbolTable *table, const char *name)
 {
-    const ObjectSymbol *found = NULL;
-    for (size_t i = 0; i < table->count; i++)
-        if (table->symbols[i].name && strcmp(table->symbols[i].name, name) == 0)
-            if (!found || (!found->defined && table->symbols[i].defined))
-                found = &table->symbols[i];
-    return found;
+    if (!table->slotCount)
+        return NULL;
+    size_t slot = slotFor(table, name);
+    return table->slots[slot] ? &table->symbols[table->slots[slot] - 1] : NULL;
 }
 
-/* Translates a virtual address to a file offset through the PT_LOAD segments. */
+/* Translates a virtual address to a file offset through the PT_LOAD segments: size bytes from there must
+   lie in the segment's file part and in the file. */
 static int addressToOffset(const ElfImage *image, const Elf64_Phdr *segments, uint64_t address,
                            uint64_t size, uint64_t *offset)
 {
@@ -159,10 +214,31 @@ static int addressToOffset(const ElfImage *image, const Elf64_Phdr *segments, ui
         if (segment->p_type != PT_LOAD || address < segment->p_vaddr)
             continue;
         uint64_t into = address - segment->p_vaddr;
-        if (into <= segment->p_filesz && size <= segment->p_filesz - into) {
+        if (into <= segment->p_filesz && size <= segment->p_filesz - into && segment->p_offset <= image->size &&
+            within(image, segment->p_offset + into, 1, size)) {
             *offset = segment->p_offset + into;
             return 0;
         }
+    }
+    return -1;
+}
+
+/* Like addressToOffset, for a table of entries of size bytes at address whose length is not known (the
+   dynamic symbols): writes its file offset and how many whole entries the segment's file part holds. */
+static int tableToOffset(const ElfImage *image, const Elf64_Phdr *segments, uint64_t address, uint64_t size,
+                         uint64_t *offset, uint64_t *entries)
+{
+    for (unsigned i = 0; i < image->header->e_phnum; i++) {
+        const Elf64_Phdr *segment = &segments[i];
+        if (segment->p_type != PT_LOAD || address < segment->p_vaddr || address - segment->p_vaddr > segment->p_filesz ||
+            segment->p_offset > image->size)
+            continue;
+        uint64_t into = address - segment->p_vaddr, start = segment->p_offset + into;
+        uint64_t inSegment = segment->p_filesz - into;
+        uint64_t inFile = start <= image->size ? image->size - start : 0;
+        *offset = start;
+        *entries = (inSegment < inFile ? inSegment : inFile) / size;
+        return 0;
     }
     return -1;
 }
@@ -191,9 +267,12 @@ static int checkRelocations(const ElfImage *image, const Elf64_Phdr *segments, c
     if (!address || !size)
         return 0;
     uint64_t entrySize = withAddend ? sizeof(Elf64_Rela) : sizeof(Elf64_Rel);
-    uint64_t offset;
+    uint64_t offset, symbolsAt = 0, symbolCount = 0;
     if (addressToOffset(image, segments, address, size, &offset) != 0)
         return -1;
+    /* The dynamic symbols are found once, so that each relocation costs the same however many segments. */
+    if (tables->symtab)
+        tableToOffset(image, segments, tables->symtab, sizeof(Elf64_Sym), &symbolsAt, &symbolCount);
     for (uint64_t at = offset; at + entrySize <= offset + size; at += entrySize) {
         uint64_t info = withAddend ? ((const Elf64_Rela *)(image->bytes + at))->r_info
                                    : ((const Elf64_Rel *)(image->bytes + at))->r_info;
@@ -201,11 +280,9 @@ static int checkRelocations(const ElfImage *image, const Elf64_Phdr *segments, c
             snprintf(why, whySize, "it uses an indirect function (ifunc), whose resolver runs while loading");
             return 1;
         }
-        uint64_t index = ELF64_R_SYM(info), symbolOffset;
-        if (index && tables->symtab &&
-            addressToOffset(image, segments, tables->symtab + index * sizeof(Elf64_Sym), sizeof(Elf64_Sym),
-                            &symbolOffset) == 0) {
-            const Elf64_Sym *symbol = (const Elf64_Sym *)(image->bytes + symbolOffset);
+        uint64_t index = ELF64_R_SYM(info);
+        if (index && index < symbolCount) {
+            const Elf64_Sym *symbol = (const Elf64_Sym *)(image->bytes + symbolsAt) + index;
             if (ELF64_ST_TYPE(symbol->st_info) == STT_GNU_IFUNC && symbol->st_shndx != SHN_UNDEF) {
                 snprintf(why, whySize, "it defines an indirect function (ifunc), whose resolver runs while loading");
                 return 1;

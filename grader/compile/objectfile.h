@@ -23,13 +23,24 @@ typedef struct {
 typedef struct {
     ObjectSymbol *symbols;
     size_t count;
+    size_t *slots;     /* the names' index, open-addressed: 1 + a symbol's position, or 0 for a free slot */
+    size_t slotCount;  /* a power of two, more than twice count */
 } SymbolTable;
 
-/* Reads the symbol table of a relocatable object (.o). Returns 0, or -1 with a message. */
+/* What readObjectSymbols returns for an object it will not read: more than OBJECT_SYMBOL_LIMIT symbols,
+   or a name longer than SYMBOL_NAME_BYTES (core/limits.h). */
+#define OBJECT_TOO_LARGE (-2)
+
+/*
+ * Reads the symbol table of a relocatable object (.o) and indexes the names
+ * once, so that each look-up after it takes constant time. Returns 0, -1
+ * with a message when the file is not a readable object, or OBJECT_TOO_LARGE
+ * with a message that names no path (it is for the student's report).
+ */
 int readObjectSymbols(const char *path, SymbolTable *table, char *error, size_t errorSize);
 void freeSymbolTable(SymbolTable *table);
 
-/* Returns the symbol with that name (preferring a definition), or NULL. */
+/* Returns the symbol with that name (the first definition, else the first mention), or NULL. */
 const ObjectSymbol *findSymbol(const SymbolTable *table, const char *name);
 
 /*

@@ -197,6 +197,23 @@ static int hasChecks(const CheckSet *set, int function)
     return 0;
 }
 
+/*
+ * The bound on one grade that the documents promise (core/limits.h): the
+ * build's budget, then every graded stage's budget, each stage spending no
+ * more than its own. Part 1's stages come before STAGE_HEIGHT.
+ */
+enum {
+#define PART1_FUNCTION(id, name, file, stage, returns, parameters) +1
+    PART1_FUNCTION_COUNT = 0
+#include "kit_api.def"
+};
+_Static_assert(BUILD_SECONDS * 1000 + STAGE_HEIGHT * STAGE_BASE_MILLISECONDS +
+                       PART1_FUNCTION_COUNT * FUNCTION_MILLISECONDS <= PART1_GRADE_SECONDS * 1000,
+               "Part 1's build and stage budgets must add up to no more than PART1_GRADE_SECONDS");
+_Static_assert(BUILD_SECONDS * 1000 + STAGE_COUNT * STAGE_BASE_MILLISECONDS + FUNCTION_COUNT * FUNCTION_MILLISECONDS <=
+                       GRADE_SECONDS * 1000,
+               "the build and every stage's budget must add up to no more than GRADE_SECONDS");
+
 double stageBudget(const CheckSet *set, StageId stage)
 {
     double seconds = STAGE_BASE_SECONDS;
@@ -234,7 +251,7 @@ static int runFunction(const GradeOptions *options, FunctionId function, const C
         formatPath(probe, sizeof probe, "%s", options->probePath);
     run.probePath = probe;
     run.workDir = result->build.workDir;
-    run.caseSeconds = options->caseSeconds > 0 ? options->caseSeconds : 0.5;
+    run.caseSeconds = options->caseSeconds > 0 ? options->caseSeconds : CASE_MILLISECONDS / 1000.0;
     run.deadline = deadline;
     run.stageSeconds = stageSeconds;
     run.crashesPerCheck = 5;

@@ -12,6 +12,7 @@
 
 #include <stdint.h>
 #include "core/check_set.h"
+#include "core/limits.h"
 #include "compile/compile.h"
 #include "core/runner.h"
 #include "core/scheme.h"
@@ -19,14 +20,13 @@
 /*
  * Each stage has a time budget of its own, so that a function that hangs or
  * floods output costs its own stage's checks only: STAGE_BASE_SECONDS and
- * FUNCTION_SECONDS for each of its functions (linalg's seven get 2.0 s,
- * setup 0.8 s; 6.6 s for the six, which with the build stays within 10 s for
- * any submission). While a function runs, FUNCTION_SECONDS are kept back for
- * each of the stage's functions still to run, so that one function's hang
- * costs its own checks and not its neighbours'.
+ * FUNCTION_SECONDS for each of its functions (core/limits.h; linalg's seven
+ * get 2.0 s, setup 0.8 s). While a function runs, FUNCTION_SECONDS are kept
+ * back for each of the stage's functions still to run, so that one
+ * function's hang costs its own checks and not its neighbours'.
  */
-#define STAGE_BASE_SECONDS 0.6
-#define FUNCTION_SECONDS 0.2
+#define STAGE_BASE_SECONDS (STAGE_BASE_MILLISECONDS / 1000.0)
+#define FUNCTION_SECONDS (FUNCTION_MILLISECONDS / 1000.0)
 
 typedef struct {
     BuildOptions build;

@@ -10,11 +10,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include "core/runner.h"
+#include "core/limits.h"
 #include "core/text_buffer.h"
 #include "core/memory.h"
 #include "core/paths.h"
-
-#define START_SECONDS 5.0 /* loading the libraries, before the first case */
 
 typedef struct {
     const RunOptions *options;
@@ -72,10 +71,10 @@ static int startProbe(Run *run, int firstCase, Child *child, char *error, size_t
     spec.stdinFd = request;
     spec.outputFd = -1;
     spec.wantResultPipe = 1;
-    spec.limits.cpuSeconds = 5;
-    spec.limits.memoryBytes = (size_t)512 << 20;
-    spec.limits.fileBytes = 0;
-    spec.limits.openFiles = 32;
+    spec.limits.cpuSeconds = PROBE_CPU_SECONDS;
+    spec.limits.memoryBytes = PROBE_MEMORY_BYTES;
+    spec.limits.fileBytes = PROBE_FILE_BYTES;
+    spec.limits.openFiles = PROBE_OPEN_FILES;
     spec.confinement = CONFINE_PROBE;
     int started = spawnChild(&spec, child, error, errorSize);
     close(request);
@@ -183,7 +182,7 @@ static int runProbeFrom(Run *run, int first, char *error, size_t errorSize)
     if (startProbe(run, first, &child, error, errorSize) != 0)
         return -2;
     ReadOutcome outcome;
-    int got = readRecord(run, &child, RECORD_READY, 0, NULL, 0, START_SECONDS, &outcome);
+    int got = readRecord(run, &child, RECORD_READY, 0, NULL, 0, PROBE_START_SECONDS, &outcome);
     if (got != 1) {
         const char *note = got == -2 ? arenaPrintf(run->arena, "not run: %s", run->summary->loadFailure)
                          : got == 0 ? arenaPrintf(run->arena, "not run: the code could not be started (%s)",

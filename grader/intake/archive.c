@@ -23,12 +23,12 @@
 #include "core/files.h"
 #include "sandbox/landlock.h"
 #include "core/text_buffer.h"
+#include "core/limits.h"
 
-#define ARCHIVE_LIMIT ((off_t)1 << 30) /* the largest archive read at all */
-#define UNPACK_SECONDS 60
 
-const UnpackLimits CLASS_ARCHIVE_LIMITS = {(uint64_t)512 << 20, (uint64_t)32 << 20, 50000};
-const UnpackLimits SUBMISSION_ARCHIVE_LIMITS = {(uint64_t)32 << 20, (uint64_t)8 << 20, 2000};
+const UnpackLimits CLASS_ARCHIVE_LIMITS = {CLASS_ARCHIVE_BYTES, CLASS_ARCHIVE_FILE_BYTES, CLASS_ARCHIVE_ENTRIES};
+const UnpackLimits SUBMISSION_ARCHIVE_LIMITS = {SUBMISSION_ARCHIVE_BYTES, SUBMISSION_ARCHIVE_FILE_BYTES,
+                                                SUBMISSION_ARCHIVE_ENTRIES};
 
 int isArchiveName(const char *name)
 {
@@ -89,8 +89,8 @@ static void unpackInChild(const char *path, const char *dest, const UnpackLimits
         unpackRefuse(&unpack, "it is not a regular file");
     else if (status.st_size == 0)
         unpackRefuse(&unpack, "it is empty");
-    else if (status.st_size > ARCHIVE_LIMIT)
-        unpackRefuse(&unpack, "it is larger than %lld MiB", (long long)(ARCHIVE_LIMIT >> 20));
+    else if (status.st_size > (off_t)ARCHIVE_BYTES)
+        unpackRefuse(&unpack, "it is larger than %lld MiB", (long long)(ARCHIVE_BYTES / MIB));
     else if ((data = mmap(NULL, (size_t)status.st_size, PROT_READ, MAP_PRIVATE, fd, 0)) == MAP_FAILED)
         unpackRefuse(&unpack, "cannot read it: %s", strerror(errno));
     else if ((unpack.rootFd = open(dest, O_RDONLY | O_DIRECTORY | O_CLOEXEC)) < 0)
@@ -165,7 +165,7 @@ int unpackArchive(const char *path, const char *dest, const UnpackLimits *limits
     }
     close(pipeFds[1]);
     char line[700] = "";
-    int inTime = readReport(pipeFds[0], line, sizeof line, UNPACK_SECONDS + 5);
+    int inTime = readReport(pipeFds[0], line, sizeof line, UNPACK_SECONDS + UNPACK_REPORT_SLACK_SECONDS);
     close(pipeFds[0]);
     if (!inTime)
         kill(pid, SIGKILL);
