@@ -50,6 +50,8 @@ typedef struct {
     char environment[4][PATH_LIMIT + 32]; /* NAME=, a path, and for PATH the system folders after it */
     char *envp[5];
     double deadline;                      /* when the whole build's budget ends */
+    char hidden[4][PATH_LIMIT + 1];       /* the kit's and the work folder's paths, as given and resolved, with a
+                                             '/' after each: left out of what a report shows */
 } Builder;
 
 /* compiler.c */
@@ -59,6 +61,7 @@ void prepareCompiler(Builder *builder);
 int startCompiler(Builder *builder, Job *job, char **argv, const char *logName);
 int readableByCompiler(const Builder *builder, const char *path);
 char *readLog(const char *path);
+char *hideGraderPaths(const Builder *builder, const char *text);
 int countOccurrences(const char *text, const char *needle);
 void baseName(StudentFileId file, char *out, size_t size);
 void appendName(char *list, size_t size, const char *name);

@@ -113,7 +113,9 @@ static void finishCompile(Builder *builder, Job *job, int timedOut)
     formatText(name, sizeof name, "%s.compile.log", base);
     joinPath(path, sizeof path, builder->build->workDir, name);
     free(result->diagnostics);
-    result->diagnostics = readLog(path);
+    char *log = readLog(path);
+    result->diagnostics = log ? hideGraderPaths(builder, log) : NULL;
+    free(log);
 
     formatText(name, sizeof name, "%s.d", base);
     joinPath(path, sizeof path, builder->build->workDir, name);
@@ -122,9 +124,11 @@ static void finishCompile(Builder *builder, Job *job, int timedOut)
         free(result->diagnostics);
         result->diagnostics = NULL; /* they could quote the file */
         result->outcome = FILE_REFUSED;
+        char *shown = hideGraderPaths(builder, offender);
         formatText(result->reason, sizeof result->reason,
-                 "%s includes %.200s, which is outside the kit and the C library", STUDENT_FILE_NAMES[job->file],
-                 offender);
+                   "%s includes %.200s, which is outside the kit and the C library", STUDENT_FILE_NAMES[job->file],
+                   shown);
+        free(shown);
         job->step = STEP_DONE;
         return;
     }
@@ -195,7 +199,8 @@ static void finishLink(Builder *builder, Job *job, int timedOut)
         formatText(name, sizeof name, "%s.link.log", base);
         char log[PATH_LIMIT];
         joinPath(log, sizeof log, builder->build->workDir, name);
-        char *messages = readLog(log);
+        char *read = readLog(log), *messages = read ? hideGraderPaths(builder, read) : NULL;
+        free(read);
         result->outcome = FILE_FAILED;
         formatText(result->reason, sizeof result->reason, "%s compiled but did not link: %.300s",
                  STUDENT_FILE_NAMES[job->file], messages ? messages : "(no message)");

@@ -93,6 +93,13 @@ int readableByCompiler(const Builder *builder, const char *path)
 void prepareCompiler(Builder *builder)
 {
     listReadablePaths(builder);
+    const char *shown[2] = {builder->options->kitDir, builder->build->workDir};
+    for (int i = 0; i < 2; i++) {
+        char resolved[PATH_LIMIT];
+        formatPath(builder->hidden[2 * i], sizeof builder->hidden[0], "%s/", shown[i]);
+        if (realpath(shown[i], resolved))
+            formatPath(builder->hidden[2 * i + 1], sizeof builder->hidden[0], "%s/", resolved);
+    }
     char compilerDir[PATH_LIMIT];
     formatPath(compilerDir, sizeof compilerDir, "%s", builder->compiler);
     *strrchr(compilerDir, '/') = '\0';
@@ -176,6 +183,35 @@ int countOccurrences(const char *text, const char *needle)
     for (const char *at = text; at && (at = strstr(at, needle)); at += strlen(needle))
         count++;
     return count;
+}
+
+/*
+ * Takes compiler messages (or a line quoting them); returns a copy to free in
+ * which paths are relative to the submission or the kit, never where the
+ * grader is installed (".../build/../skeleton/linalg.h" is "linalg.h"), and a
+ * file the sandbox kept the compiler from reading reads as missing, as a file
+ * that is not there does.
+ */
+char *hideGraderPaths(const Builder *builder, const char *text)
+{
+    static const char unreadable[] = ": Permission denied", missing[] = ": No such file or directory";
+    Text shown = {0};
+    textAppend(&shown, "");
+    for (const char *at = text; *at;) {
+        size_t skip = 0;
+        for (int i = 0; i < 4 && !skip; i++)
+            if (builder->hidden[i][0] && strncmp(at, builder->hidden[i], strlen(builder->hidden[i])) == 0)
+                skip = strlen(builder->hidden[i]);
+        if (skip) {
+            at += skip;
+        } else if (strncmp(at, unreadable, sizeof unreadable - 1) == 0) {
+            textAppend(&shown, missing);
+            at += sizeof unreadable - 1;
+        } else {
+            textAppendBytes(&shown, at++, 1);
+        }
+    }
+    return shown.data;
 }
 
 void appendName(char *list, size_t size, const char *name)

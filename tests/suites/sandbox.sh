@@ -48,6 +48,16 @@ size=$(wc -c <"$work/flood.txt")
 [ "$size" -lt 200000 ] || fail "the report of an output flood is $size bytes"
 ok "an output flood is drained and capped ($size bytes of report)"
 
+# A report shows paths as the student wrote them (relative to the submission or the kit), never where the
+# grader is installed, and a file the sandbox kept from the compiler reads as missing, as a file not there does.
+$grade "$samples/hostile-include-reference" >"$work/paths.txt" 2>&1
+grep -q 'fatal error: \.\./reference/raycaster\.c: No such file or directory' "$work/paths.txt" ||
+    fail "the include of the reference is not shown as the student wrote it: $(grep 'error' "$work/paths.txt" | head -3)"
+for shown in "$PWD" "/build/../" "Permission denied" "$TMPDIR"; do
+    grep -qF "$shown" "$work/paths.txt" && fail "the report shows '$shown': $(grep -F "$shown" "$work/paths.txt" | head -3)"
+done
+ok "diagnostics show paths relative to the submission or the kit, and an unreadable file as a missing one"
+
 # A work folder is never left in TMPDIR.
 [ -z "$(ls "$TMPDIR")" ] || fail "work folders were left behind: $(ls "$TMPDIR")"
 ok "no work folder is left behind"
