@@ -87,7 +87,7 @@ static void explainEnd(RenderRun *run, Child *child, ReadOutcome outcome)
         return;
     }
     int timedOut;
-    waitForChild(child, monotonicSeconds() + 1, NULL, &timedOut);
+    waitForChild(child, monotonicSeconds() + REAP_SECONDS, NULL, &timedOut);
     char how[160];
     describeWaitStatus(child->status, how, sizeof how);
     formatText(run->failure, sizeof run->failure, "the code %s %s",

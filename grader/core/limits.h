@@ -52,6 +52,9 @@
 #define PROBE_START_SECONDS 5
 /* One case's time, when the options do not say. */
 #define CASE_MILLISECONDS 500
+/* A case's time on the clock may be this many times its processor time (a busy machine), within the
+   stage's budget. */
+#define CASE_WALL_FACTOR 10
 /* Each stage's budget on the clock: STAGE_BASE_MILLISECONDS, and FUNCTION_MILLISECONDS for each function
    it checks, so that a function that hangs or floods costs its own stage only. */
 #define STAGE_BASE_MILLISECONDS 600
@@ -61,6 +64,13 @@
    fifteen functions) and both parts (ten stages, twenty functions); grading.c asserts both. */
 #define PART1_GRADE_SECONDS 17
 #define GRADE_SECONDS 20
+
+/* --- Any child the grader starts (sandbox/, intake/) ------------------------------------------------------ */
+
+/* Never a core dump: it would hold the student's memory and fill the disk. */
+#define CORE_DUMP_BYTES 0
+/* Waiting for a child that has answered, or been killed, to exit. */
+#define REAP_SECONDS 1
 
 /* --- Comparing with the reference (compare/render.c) and batches (batch/) -------------------------------- */
 

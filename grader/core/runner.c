@@ -106,7 +106,7 @@ static const char *describeEnd(Run *run, Child *child, ReadOutcome outcome)
                            run->options->caseSeconds);
     }
     int timedOut;
-    waitForChild(child, monotonicSeconds() + 1, run->output, &timedOut);
+    waitForChild(child, monotonicSeconds() + REAP_SECONDS, run->output, &timedOut);
     char how[160];
     describeWaitStatus(child->status, how, sizeof how);
     if (WIFEXITED(child->status))
@@ -142,7 +142,8 @@ static int readRecord(Run *run, Child *child, RecordKind kind, int caseIndex, vo
 {
     RecordHeader header;
     /* A starved child gets up to ten times its processor time on the clock, but never past the stage's end. */
-    double wallCap = 10 * cpuSeconds < stageSecondsLeft(run) ? 10 * cpuSeconds : stageSecondsLeft(run);
+    double wallCap = CASE_WALL_FACTOR * cpuSeconds < stageSecondsLeft(run) ? CASE_WALL_FACTOR * cpuSeconds
+                                                                          : stageSecondsLeft(run);
     double deadline = monotonicSeconds() + wallCap;
     *outcome = readFromChildWithinCpu(child, &header, sizeof header, cpuSeconds, wallCap, run->output);
     if (*outcome != READ_OK)

@@ -100,7 +100,7 @@ static void unpackInChild(const char *path, const char *dest, const UnpackLimits
         static const char *const nothing[] = {NULL};
         setLimit(RLIMIT_FSIZE, (rlim_t)limits->fileBytes + 1);
         setLimit(RLIMIT_CPU, UNPACK_SECONDS);
-        setLimit(RLIMIT_CORE, 0);
+        setLimit(RLIMIT_CORE, CORE_DUMP_BYTES);
         if (restrictFileAccess(nothing, dest) != 0 && landlockAvailable())
             unpackRefuse(&unpack, "cannot confine the unpacking: %s", strerror(errno));
         else

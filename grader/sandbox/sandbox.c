@@ -27,6 +27,7 @@
 #include "sandbox/landlock.h"
 #include "sandbox/seccomp.h"
 #include "core/memory.h"
+#include "core/limits.h"
 
 double monotonicSeconds(void)
 {
@@ -99,7 +100,7 @@ static void applyLimits(const Limits *limits)
     setLimit(RLIMIT_FSIZE, limits->fileBytes);
     if (limits->openFiles)
         setLimit(RLIMIT_NOFILE, (rlim_t)limits->openFiles);
-    setLimit(RLIMIT_CORE, 0);
+    setLimit(RLIMIT_CORE, CORE_DUMP_BYTES);
 }
 
 /* Runs in the child; never returns. */
