@@ -1,8 +1,10 @@
 #!/bin/sh
 # Grading benchmark: the median wall time of grading the correct solution end
 # to end (five runs), and where it goes, for Part 1 and for both parts (the
-# reference's four files, --part all); then a hostile submission's time.
-# Target: at most 0.5 s for the correct one (either way), at most 10 s for a hostile one.
+# reference's four files, --part all); then hostile submissions' times, among them the build's own
+# hostile cases (many symbols, a renaming retry).
+# Target: at most 0.5 s for the correct one (either way); a hostile one within the bound on a grade
+# (core/limits.h: PART1_GRADE_SECONDS), its build within BUILD_SECONDS.
 cd "$(dirname "$0")/../.." || exit 1
 # The sample submissions, assembled from what each changes in the reference.
 make -s samples >/dev/null || exit 1
@@ -50,6 +52,24 @@ for dir in build/samples/hostile-textured-loops build/samples/hostile-untextured
     build/grade --part 2 --format json "$dir" >/dev/null || exit 1
     end=$(date +%s.%N)
     printf '  %-40s %.2f (--part 2)\n' "$(basename "$dir")" "$(awk "BEGIN { print $end - $start }")"
+done
+# The build's own hostile cases: names by the hundred thousand (the sample's 20,000, and 200,000 as first
+# reported) and a file compiled again under other names on each try; the grader's time must stay bounded.
+many=build/bench-200000-symbols
+rm -rf "$many" && cp -R build/samples/hostile-many-symbols "$many"
+sed -i 's/\.rept 20000/.rept 200000/' "$many/linalg.c" "$many/player.c"
+echo "hostile builds, 3 runs each (seconds, medians; the bound on a build is core/limits.h's BUILD_SECONDS):"
+for dir in build/samples/hostile-many-symbols "$many" build/samples/hostile-renaming-retry; do
+    log=build/bench-hostile-build.log
+    : >"$log"
+    for i in 1 2 3; do
+        build/grade --timings --format json "$dir" 2>>"$log" >/dev/null || exit 1
+    done
+    printf '  %-40s' "$(basename "$dir")"
+    for part in compile link total; do
+        printf ' %s %s' "$part" "$(sed -n "s/.* $part \([0-9.]*\) s.*/\1/p" "$log" | median)"
+    done
+    echo
 done
 echo "the student kit's self-check of the reference's files (seconds, median of 5; target well under 2):"
 kit=build/bench-kit
