@@ -307,7 +307,9 @@ static const char *forbiddenTag(int64_t tag)
     }
 }
 
-/* TRUE when the library defines an indirect function: looking its name up runs the resolver. */
+/* TRUE when the library defines an indirect function: looking its name up runs the resolver. A library
+   has one table of dynamic symbols, the first: reading no other keeps this linear in the file's size
+   (many section headers could each name the same large table). */
 static int definesIndirectFunction(const ElfImage *image)
 {
     const Elf64_Shdr *sections = sectionHeaders(image);
@@ -319,6 +321,7 @@ static int definesIndirectFunction(const ElfImage *image)
         for (uint64_t k = 0; symbols && k < count; k++)
             if (ELF64_ST_TYPE(symbols[k].st_info) == STT_GNU_IFUNC && symbols[k].st_shndx != SHN_UNDEF)
                 return 1;
+        return 0;
     }
     return 0;
 }
