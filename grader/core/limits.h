@@ -38,7 +38,7 @@
 /* The longest symbol name read: a longer one is refused with its file, so reading names stays linear. */
 #define SYMBOL_NAME_BYTES 4096
 
-/* --- Running the student's functions (core/runner.c, core/grading.c) ----------------------------------- */
+/* --- Running the student's functions (grading/runner.c, grading/grading.c) --------------------------- */
 
 /* A probe's processor time: far above its stage's budget on the clock, a backstop only. */
 #define PROBE_CPU_SECONDS 5
