@@ -165,7 +165,9 @@ ok "--batch CLASS --out CLASS/out never grades out: not on a rerun, nor when a l
 
 # Hostile students' archives: each in a folder of its own in one class.
 hostile="$work/hostile"
-python3 - "$hostile" <<'PY' || fail "could not make the hostile archives"
+# The absolute path an archive names: this run's own, so that no other run (another suite, another checkout) shares it.
+escaped_absolute="/tmp/raycaster-escaped-absolute-$$.c"
+python3 - "$hostile" "$escaped_absolute" <<'PY' || fail "could not make the hostile archives"
 import io, os, struct, sys, tarfile, warnings, zipfile
 warnings.simplefilter("ignore")
 root = sys.argv[1]
@@ -178,7 +180,7 @@ def plain_zip(name, entries, method=zipfile.ZIP_DEFLATED):
         for entry, data in entries:
             z.writestr(entry, data)
 plain_zip("climbs", list(good.items()) + [("../../escaped.c", b"int x;")])
-plain_zip("absolute", list(good.items()) + [("/tmp/raycaster-escaped-absolute.c", b"int x;")])
+plain_zip("absolute", list(good.items()) + [(sys.argv[2], b"int x;")])
 plain_zip("backslash", list(good.items()) + [("..\\..\\escaped-backslash.c", b"int x;")])
 plain_zip("twice", list(good.items()) + [("linalg.c", b"int x;")])
 link = zipfile.ZipInfo("linalg.c")
@@ -220,7 +222,7 @@ note() {
     grep -qF "$2" "$work/out-hostile/$1/report.txt" || fail "$1's report does not say '$2': $(sed -n 4p "$work/out-hostile/$1/report.txt")"
 }
 note climbs "upload.zip was not opened: it holds a path that climbs out of its folder with .. (../../escaped.c)"
-note absolute "it holds an absolute path (/tmp/raycaster-escaped-absolute.c)"
+note absolute "it holds an absolute path ($escaped_absolute)"
 note backslash "climbs out of its folder"
 note twice "it holds linalg.c twice"
 note zip-link "it holds a link (linalg.c)"
@@ -230,7 +232,7 @@ note lying-bomb "unpacks to a size other than the one it claims (a zip bomb?)"
 note big-bomb "it unpacks to more than 32 MiB (a zip bomb?)"
 note damaged "is damaged"
 for escaped in "$work/escaped.c" "$work/out-hostile/escaped.c" "$work/out-hostile/.unpacked/escaped.c" \
-               /tmp/raycaster-escaped-absolute.c "$work/escaped-backslash.c"; do
+               "$escaped_absolute" "$work/escaped-backslash.c"; do
     [ -e "$escaped" ] && fail "an archive wrote $escaped"
 done
 [ -z "$(find "$work/out-hostile/.unpacked" -type l)" ] || fail "an archive left a link behind"
