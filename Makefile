@@ -157,7 +157,7 @@ grader: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES) $(RENDER_PROBE) $(REFEREN
 # --- The student kit -------------------------------------------------------------
 
 # The self-check's sources: the kit's folders of the grader (KIT_FOLDERS).
-# make dist DIST_DIR=FOLDER writes the kit elsewhere (the tests write theirs into build/test-kit).
+# make dist DIST_DIR=FOLDER writes the kit elsewhere (the tests write theirs into their run's folder).
 DIST_DIR ?= dist
 DIST := $(DIST_DIR)/raycaster-student
 SELFCHECK_FILES := $(wildcard $(patsubst %,grader/%/*.[ch],$(KIT_FOLDERS)))

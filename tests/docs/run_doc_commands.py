@@ -126,7 +126,7 @@ def check_links(path, repo):
 
 def ignore_for_copy(repo):
     skipped = {os.path.join(repo, "build", "test-scratch"), os.path.join(repo, "build", "test-logs"),
-               os.path.join(repo, "dist")}
+               os.path.join(repo, "build", "test-runs"), os.path.join(repo, "dist")}
 
     def ignore(directory, names):
         return [name for name in names if os.path.join(directory, name) in skipped or name == "__pycache__"]
@@ -142,15 +142,20 @@ def prepare_repo(repo, scratch):
     return target
 
 
-def prepare_kit(repo_copy, scratch, log):
-    """Returns (kit folder, note): the student kit with the reference's files in it."""
+def prepare_kit(repo_copy, scratch, log, made_kit=None):
+    """Returns (kit folder, note): the student kit (made_kit, a kit make dist wrote already, or else what make
+    dist writes in the copy) with the reference's files in it."""
     target = os.path.join(scratch, "kit", "raycaster-student")
     if os.path.exists(os.path.dirname(target)):
         shutil.rmtree(os.path.dirname(target))
     os.makedirs(os.path.dirname(target))
-    made = subprocess.run(["make", "-s", "dist"], cwd=repo_copy, stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT, text=True, timeout=BLOCK_SECONDS)
-    built = os.path.join(repo_copy, "dist", "raycaster-student")
+    if made_kit:
+        made = subprocess.CompletedProcess([], 0 if os.path.isdir(made_kit) else 1, f"no folder {made_kit}")
+        built = made_kit
+    else:
+        made = subprocess.run(["make", "-s", "dist"], cwd=repo_copy, stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT, text=True, timeout=BLOCK_SECONDS)
+        built = os.path.join(repo_copy, "dist", "raycaster-student")
     note = None
     if made.returncode == 0 and os.path.isdir(built):
         shutil.copytree(built, target, symlinks=True)
@@ -184,6 +189,8 @@ def main():
     parser.add_argument("--scratch", default="build/test-scratch/docs",
                         help="where the copies go, relative to --repo (default: build/test-scratch/docs)")
     parser.add_argument("--list", action="store_true", help="only list the runnable blocks")
+    parser.add_argument("--kit", help="a student kit make dist wrote already, for the kit's blocks "
+                                      "(default: make dist in the copy of the repository)")
     parser.add_argument("--quiet-output", action="store_true", help="do not show the output of failed blocks")
     options = parser.parse_args()
 
@@ -233,7 +240,7 @@ def main():
     failures, ran = [], 0
     for document, context, runnable in plan:
         if context == "kit" and kit is None:
-            kit, kit_note = prepare_kit(repo_copy, scratch, log)
+            kit, kit_note = prepare_kit(repo_copy, scratch, log, options.kit and os.path.abspath(options.kit))
             if kit_note:
                 log(kit_note)
         cwd = kit if context == "kit" else repo_copy

@@ -94,7 +94,10 @@ fi
 rm -rf build/test-scratch/docs/selftest
 
 # --- 3. The documents' own commands ----------------------------------------------
-if python3 tests/docs/run_doc_commands.py handout/handout.md handout/instructors.md; then
+# The kit's blocks run in a copy of the run's student kit (lib.sh), made by make dist as a student gets it.
+if ! kit=$(student_kit docs); then
+    note_failure "make dist failed, so the kit's blocks could not run"
+elif python3 tests/docs/run_doc_commands.py --kit "$kit" handout/handout.md handout/instructors.md; then
     ok "every sh block of the handout and the instructors' guide ran"
 else
     note_failure "some sh blocks of the documents failed, or a link is broken (above)"

@@ -34,9 +34,9 @@ scratch() {
 
 # The sample submissions assembled (tests/assemble_samples.py) into build/samples,
 # made fresh when tests/submissions or the reference changed; prints that folder.
-# Under tests/run-tests (TEST_RUN) they were made before any suite started.
+# Under tests/run-tests (TEST_RUN_DIR) they were made before any suite started.
 assembled_samples() {
-    if [ -z "${TEST_RUN:-}" ]; then
+    if [ -z "${TEST_RUN_DIR:-}" ]; then
         samples_log="build/test-logs/make-samples.log"
         mkdir -p build/test-logs
         make -s samples >"$samples_log" 2>&1 || fail "make samples failed: $(tail -n 5 "$samples_log")"
@@ -45,27 +45,26 @@ assembled_samples() {
 }
 
 # The student kit as make dist writes it; prints its folder (dist/raycaster-student's counterpart), or says why
-# not on stderr and returns 1. Read it only: copy it before changing anything. Under tests/run-tests (TEST_RUN)
-# the first suite that asks makes it in build/test-kit, once a run, and the others wait for it; a suite run on
-# its own makes its own in its scratch folder NAME-kit.
+# not on stderr and returns 1. Read it only: copy it before changing anything. Under tests/run-tests
+# (TEST_RUN_DIR) the first suite that asks makes it in the run's folder, once a run, and the others wait for it;
+# a suite run on its own makes its own in its scratch folder NAME-kit.
 student_kit() {
-    if [ -z "${TEST_RUN:-}" ]; then
+    if [ -z "${TEST_RUN_DIR:-}" ]; then
         kit_dir=$(scratch "$1-kit")
         make -s dist DIST_DIR="$kit_dir" >"$kit_dir.log" 2>&1 || { tail -n 5 "$kit_dir.log" >&2; return 1; }
         echo "$kit_dir/raycaster-student"
         return 0
     fi
-    kit_dir=build/test-kit
+    kit_dir=$TEST_RUN_DIR/kit
     until mkdir "$kit_dir.lock" 2>/dev/null; do sleep 1; done
-    if [ "$(cat "$kit_dir/run" 2>/dev/null)" != "$TEST_RUN" ]; then
+    if [ ! -f "$kit_dir.made" ]; then
         rm -rf "$kit_dir"
-        mkdir -p "$kit_dir"
         if ! make -s dist DIST_DIR="$kit_dir" >"$kit_dir.log" 2>&1; then
             rmdir "$kit_dir.lock"
             tail -n 5 "$kit_dir.log" >&2
             return 1
         fi
-        echo "$TEST_RUN" >"$kit_dir/run"
+        : >"$kit_dir.made"
     fi
     rmdir "$kit_dir.lock"
     echo "$kit_dir/raycaster-student"
