@@ -16,11 +16,10 @@
 #include "batch/entries.h"
 #include "batch/interrupt.h"
 #include "core/files.h"
+#include "core/limits.h"
 #include "core/memory.h"
 #include "core/text_buffer.h"
 #include "reports/reports.h"
-
-#define WORKER_SECONDS 240.0 /* a worker is the grader itself; this only guards against a grader bug */
 
 double batchClock(void)
 {
@@ -173,7 +172,7 @@ void runWorkers(Batch *batch)
             }
         for (int i = 0; i < batch->count; i++) {
             Entry *entry = &batch->entries[i];
-            if (entry->state == ENTRY_RUNNING && batchClock() - entry->started > WORKER_SECONDS) {
+            if (entry->state == ENTRY_RUNNING && batchClock() - entry->started > GRADE_WORKER_SECONDS) {
                 killWorker(entry->pid);
                 waitpid(entry->pid, &status, 0);
                 finishWorker(batch, entry, status, 1);
