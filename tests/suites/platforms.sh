@@ -131,7 +131,7 @@ ok "a submission one folder down, or only a submission.zip, is graded from there
 # A submission with no student file (names mistyped): the student gets 0 and is told which names to use; the
 # instructor's build/grade refuses the same folder (exit 2).
 rm -rf "$gs/submission" && mkdir -p "$gs/submission"
-cp build/samples/correct-reference-copy/linalg.c "$gs/submission/Linalg.c"
+cp build/samples/correct-reference-copy/linalg.c "$gs/submission/lin_alg.c"
 run_one misnamed
 python3 - "$work/misnamed.results.json" <<'PY' || fail "a submission without student files was not told why"
 import json, sys
