@@ -7,8 +7,8 @@
 #   make samples    assemble the sample submissions into build/samples (python3)
 #   make bench      time the renderer, the grader and a batch
 #   make dist       write the student kit to dist/raycaster-student (and a .tar.gz)
-#   make gradescope SEED=N [SCHEME=FILE]     the autograder zip, dist/gradescope-autograder.zip
-#   make prairielearn SEED=N [SCHEME=FILE]   the external grader, dist/prairielearn/raycaster-grader/
+#   make gradescope SEED=N [PART=1|2|all] [SCHEME=FILE]     the autograder zip, dist/gradescope-autograder.zip
+#   make prairielearn SEED=N [PART=1|2|all] [SCHEME=FILE]   the external grader, dist/prairielearn/raycaster-grader/
 #   make handout    render the handout's figures from the reference, copy the viewer's --help into it
 #   make clean      remove build/ and dist/
 
@@ -29,6 +29,9 @@ VIEWERS := $(BUILD)/reference/raycaster $(BUILD)/skeleton/raycaster
 
 all: $(VIEWERS) grader
 .PHONY: all grader test demo bench dist handout clean samples gradescope prairielearn
+# Object files made through pattern rules are kept: make would otherwise delete them after each build, ending
+# make demo with a long rm line and rebuilding them next time.
+.SECONDARY:
 
 # --- The viewers: one engine, two sets of student files ----------------------
 
@@ -175,6 +178,9 @@ dist: grader
 	mkdir -p $(DIST)/selfcheck/skeleton
 	cp skeleton/renderer.c $(DIST)/selfcheck/skeleton/renderer.c
 	cp grader/kit/README-student.md $(DIST)/README.md
+	mkdir -p $(DIST)/handout/figures
+	cp handout/handout.md $(DIST)/handout/handout.md
+	cp handout/figures/*.png $(DIST)/handout/figures/
 	$(BUILD)/grade --write-public-vectors $(DIST)/selfcheck/public-vectors.txt
 	$(BUILD)/grade --write-compare-fixtures $(DIST)/selfcheck/compare
 	tar -czf dist/raycaster-student.tar.gz -C dist raycaster-student
@@ -189,10 +195,10 @@ $(ZIPFOLDER): grader/platforms/zipfolder.c $(addprefix $(BUILD)/grader/,intake/c
 	$(CC) $(CFLAGS) $(GRADER_INCLUDES) -o $@ $^
 
 gradescope: grader $(ZIPFOLDER)
-	@sh grader/platforms/package.sh gradescope "$(PACKAGE_DIR)" "$(SEED)" "$(SCHEME)"
+	@sh grader/platforms/package.sh gradescope "$(PACKAGE_DIR)" "$(SEED)" "$(PART)" "$(SCHEME)"
 
 prairielearn: grader
-	@sh grader/platforms/package.sh prairielearn "$(PACKAGE_DIR)" "$(SEED)" "$(SCHEME)"
+	@sh grader/platforms/package.sh prairielearn "$(PACKAGE_DIR)" "$(SEED)" "$(PART)" "$(SCHEME)"
 
 # --- Tests, demo, benchmarks ---------------------------------------------------
 

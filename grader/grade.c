@@ -312,8 +312,8 @@ static int parseOptions(int argc, char **argv, Options *options)
 
         {OPTION_HEADING, .help = "Reports:"},
         {OPTION_PARSED, "--format", .value = "F", .parse = parseFormat, .field = &options->format,
-         .help = "text (default: a report to act on), json (one object, as the\n"
-                 "kit's SPEC says), gradescope or prairielearn (their results.json,\n"
+         .help = "text (default: a report to act on), json (one object, as\n"
+                 "handout/contracts.md says), gradescope or prairielearn (their results.json,\n"
                  "which students read: hidden cases' inputs and answers left out)"},
         {OPTION_FLAG, "--reveal-hidden", .field = &options->revealHidden,
          .help = "let the platforms' formats show the hidden cases to students too"},
@@ -406,7 +406,7 @@ static void listChecks(const CheckSet *set)
 static int writeResult(const GradeResult *result, const Options *options)
 {
     Text out = {0};
-    TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), options->showOutput, 0, NULL};
+    TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), options->showOutput, 0, NULL, 0};
     char hint[COMPARE_HINT_LIMIT];
     writeCompareHint(result, hint, sizeof hint);
     text.compareHint = hint;

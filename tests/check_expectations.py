@@ -222,7 +222,7 @@ def is_number(value):
 
 
 def shape_problems(result, stage_ids=PART_STAGES["1"]):
-    """Checks that the JSON has SPEC's shape for a part's stages; returns a list of problems (empty when fine)."""
+    """Checks that the JSON has the contract's shape (handout/contracts.md, section 4) for a part's stages; returns a list of problems (empty when fine)."""
     if not isinstance(result, dict):
         return ["the JSON is not an object"]
     problems = []
@@ -238,7 +238,7 @@ def shape_problems(result, stage_ids=PART_STAGES["1"]):
         return problems + ["'stages' is not a list"]
     ids = [stage.get("id") if isinstance(stage, dict) else None for stage in stages]
     if tuple(ids) != stage_ids:
-        problems.append(f"the stages are {ids}, SPEC says {list(stage_ids)}")
+        problems.append(f"the stages are {ids}, the contract says {list(stage_ids)}")
     total = 0.0
     for stage in stages:
         if not isinstance(stage, dict):

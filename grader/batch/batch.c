@@ -359,10 +359,12 @@ static void showProgress(Batch *batch)
     double elapsed = now() - batch->started;
     int done = graded + failed;
     int fresh = batch->finished > 0 ? batch->finished : 1;
-    double left = batch->finished ? elapsed / fresh * (batch->count - done) : 0;
-    fprintf(stderr, "\r\033[K[%*d/%d] %d graded (%d unchanged), %d running%s%.*d%s, %.1f s%s%.0f s left", 3, done,
+    fprintf(stderr, "\r\033[K[%*d/%d] %d graded (%d unchanged), %d running%s%.*d%s, %.1f s", 3, done,
             batch->count, graded, batch->upToDate, batch->running, failed ? ", " : "", failed ? 1 : 0,
-            failed, failed ? " failed" : "", elapsed, batch->finished ? ", about " : "", left);
+            failed, failed ? " failed" : "", elapsed);
+    /* Time left only once one submission has been graded here: there is nothing to estimate it from before. */
+    if (batch->finished)
+        fprintf(stderr, ", about %.0f s left", elapsed / fresh * (batch->count - done));
     fflush(stderr);
 }
 
@@ -419,7 +421,7 @@ static int writeMarksTable(Batch *batch, char *error, size_t errorSize)
     for (int s = 0; s < STAGE_COUNT; s++)
         if (stageInBatch(batch, s))
             textPrintf(&csv, ",%s", STAGES[s].id);
-    /* SPEC fixes the columns up to total; who the student is comes after the status. */
+    /* The columns up to total are fixed (contracts, section 5); who the student is comes after the status. */
     textAppend(&csv, ",total,status,student_id,student_name\n");
     for (int i = 0; i < batch->count; i++) {
         Entry *entry = &batch->entries[i];

@@ -116,7 +116,7 @@ static void writeFailing(Text *out, const ClassSummary *summary, const CheckSet 
         }
         const Check *check = failure->hintCount ? NULL : findNamedCheck(set, failure->name);
         if (check && check->hint) {
-            textAppend(out, "<span class=\"note\">none given; the check's own:</span> ");
+            textAppend(out, "<span class=\"note\">no mistake named; the check's general hint:</span> ");
             htmlText(out, check->hint);
         }
         textAppend(out, "</td></tr>\n");

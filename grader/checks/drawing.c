@@ -25,9 +25,10 @@ static Interval between(double low, double high)
     return interval;
 }
 
-double centredTop(double length, double shift)
+double centredTop(double length)
 {
-    return (WINDOW_HEIGHT - length) / 2 + shift;
+    float height = (float)length;
+    return (WINDOW_HEIGHT - height) / 2.0f;
 }
 
 void startColumnCase(TestCase *test, int x, double top, double length)
@@ -126,7 +127,7 @@ static int prefillCode(const DrawCase *draw, int y)
     return y < draw->split ? PIXEL_CEILING : PIXEL_FLOOR;
 }
 
-/* Where a texture row comes from: SPEC's formula, or a mistake's. */
+/* Where a texture row comes from: the contract's formula, or a mistake's. */
 typedef double (*TextureRow)(const DrawCase *draw, double y);
 
 static double formulaRow(const DrawCase *draw, double y)
@@ -298,6 +299,23 @@ static Interval *swappedBackground(Arena *arena, const DrawCase *draw)
     return rows ? values : NULL;
 }
 
+/*
+ * A texel row read above the texture: the whole row just above wallYStart
+ * (where a start row truncated from wallYStart lies) drawn with r =
+ * (y - wallYStart) * TEXTURE_SIZE / length, which is below 0 there, shows a
+ * colour that is no texel of the column. NULL where that r is above -1,
+ * whose read shows the padding's copy of texel row 0 (canvas.h).
+ */
+static Interval *aboveTheTexture(Arena *arena, const DrawCase *draw)
+{
+    double above = floor(draw->top);
+    if (above < 0 || above >= WINDOW_HEIGHT || (draw->top - above) * TEXTURE_SIZE / draw->length < 1)
+        return NULL;
+    Interval *values = freeColumn(arena);
+    values[COLUMN_ROW_VALUE((int)above)] = between(-INFINITY, -0.5);
+    return values;
+}
+
 static Interval *wroteElsewhere(Arena *arena)
 {
     Interval *values = freeColumn(arena);
@@ -362,4 +380,11 @@ void finishColumnCase(Arena *arena, TestCase *test, int textured)
     };
     for (size_t m = 0; m < sizeof MISTAKES / sizeof MISTAKES[0]; m++)
         addMistake(&test->expect, textureMistake(arena, draw, &MISTAKES[m]), MISTAKES[m].hint);
+    /* Last: it says nothing of the wall's other rows, so where another mistake fits as well, that one is shown. */
+    Interval *above = aboveTheTexture(arena, draw);
+    if (above)
+        addMistake(&test->expect, above, "the row just above wallYStart (a start row truncated or rounded down) "
+                                         "read a texel above the texture: r = (y - wallYStart) * TEXTURE_SIZE / "
+                                         "length is below 0 there, so keep r within 0..TEXTURE_SIZE-1, or start "
+                                         "at the first row at or below wallYStart");
 }

@@ -3,7 +3,7 @@
  * palette the oracle fills for it, the answers a right column may give row
  * by row (pixels.h), and the columns the usual mistakes draw.
  *
- * SPEC's rule for a row y of column x, with bottom = top + length:
+ * The rule for a row y of column x (contracts, section 2), with bottom = top + length:
  *   - within one pixel of top or of bottom: either way (the wall's colour, or
  *     what is above or below it);
  *   - between them: the wall (flat: shadeColor(colour, illumination);
@@ -22,8 +22,13 @@
 /* Starts a case of a drawing function: the base state, the column's place and its split row. */
 void startColumnCase(TestCase *test, int x, double top, double length);
 
-/* The top of a wall centred on the horizon, as renderProjectedScene places it, moved by shift rows. */
-double centredTop(double length, double shift);
+/*
+ * The top of a wall of that length (rounded to a float, as the call passes
+ * it) centred on the horizon, in float exactly as renderProjectedScene (ours
+ * and the 2015 kit's) computes it: the only tops a call can pass, so the
+ * only ones the checks draw at (contracts, section 2).
+ */
+double centredTop(double length);
 
 /*
  * Fills the palette: a flat colour, or a column of the test texture, shaded.

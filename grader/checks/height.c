@@ -5,7 +5,7 @@
  *
  * The hit vectors are those a cast gives: within the field of view of a
  * camera at any angle, whose playerDir and viewplaneDir are unit and
- * perpendicular, as rotatePlayer keeps them; so both of SPEC's ways of
+ * perpendicular, as rotatePlayer keeps them; so both ways of
  * measuring (along playerDir, or the hit less its part along viewplaneDir)
  * are right to within float rounding.
  */

@@ -76,9 +76,42 @@ static Vec2 mistakeHit(const ProbeCase *input, WalkRules rules, int longer)
     return hitVector(start, ray, hit);
 }
 
+/*
+ * TRUE when a walk of the case's ray leaves the map past its east or south
+ * edge before any wall stops it, where the provided lookups give a column of
+ * exactly WORLD_GRID_COLUMNS or a row of exactly WORLD_GRID_ROWS: a far bound
+ * written tile.x > WORLD_GRID_COLUMNS never stops that walk. A walk parallel
+ * to its lines is sent far along the ray by MAKE_NONZERO, so it leaves that
+ * way when the ray points east or south.
+ */
+static int leavesPastFarEdge(const ProbeCase *input)
+{
+    Vec2 start = vec2FromFloat(input->v2), ray = vec2FromFloat(input->ray.vec);
+    WalkRules exact = {0, 0, 0};
+    for (int kind = HORIZONTAL; kind <= VERTICAL; kind++) {
+        double along = kind == VERTICAL ? ray.x : ray.y, across = kind == VERTICAL ? ray.y : ray.x;
+        if (along == 0 && across > 0)
+            return 1;
+        Hit hit = oracleWalk(input->grid, start, ray, (RayType)kind, exact);
+        if (hit.found && (hit.row >= WORLD_GRID_ROWS || hit.col >= WORLD_GRID_COLUMNS))
+            return 1;
+    }
+    return 0;
+}
+
+static const char TRANSPOSED_HINT[] = "WORLD_GRID is indexed [row][column]: WORLD_GRID[(int)tile.y][(int)tile.x], "
+                                      "not WORLD_GRID[tile.x][tile.y] (tile.x is the column, tile.y the row)";
+
 static void expectHit(Arena *arena, TestCase *test, Aspect aspect)
 {
     Vec2 start = vec2FromFloat(test->input.v2), ray = vec2FromFloat(test->input.ray.vec);
+    if (leavesPastFarEdge(&test->input))
+        test->expect.hangHint = "a walk that never stops: past the map's east or south edge the provided lookups "
+                                "give a column of exactly WORLD_GRID_COLUMNS or a row of exactly WORLD_GRID_ROWS, "
+                                "which is off the map, so test tile.x >= WORLD_GRID_COLUMNS and "
+                                "tile.y >= WORLD_GRID_ROWS (not >)";
+    WalkRules exact = {0, 0, 0}, startIsWall = {1, 0, 0}, onePast = {0, 1, 0}, transposed = {0, 0, 1};
+    Hit transposedHit = oracleCast(test->input.grid, start, ray, transposed);
     Hit hits[MAX_CANDIDATES];
     int count = oracleCastCandidates(test->input.grid, start, ray, hits, MAX_CANDIDATES);
     int types = 0;
@@ -91,6 +124,9 @@ static void expectHit(Arena *arena, TestCase *test, Aspect aspect)
         }
     }
     if (aspect == ASPECT_HIT_TYPE) {
+        /* First, so that where both fit every failed case the transposed read's own hint is the one shown. */
+        if (transposedHit.found && !(types & (1 << transposedHit.type)))
+            addMistake(&test->expect, typeAnswer(arena, transposedHit.type), TRANSPOSED_HINT);
         if (types != 3)
             addMistake(&test->expect, typeAnswer(arena, hits[0].type == VERTICAL ? HORIZONTAL : VERTICAL),
                        "the types are swapped: a hit on a vertical grid line (x = k * WALL_SIZE, found by vray) "
@@ -98,7 +134,7 @@ static void expectHit(Arena *arena, TestCase *test, Aspect aspect)
         addMistake(&test->expect, typeAnswer(arena, UNSET_TYPE), "set ray.intersectionType to VERTICAL or HORIZONTAL");
         return;
     }
-    WalkRules exact = {0, 0}, startIsWall = {1, 0}, onePast = {0, 1};
+    addMistake(&test->expect, hitAnswer(arena, hitVector(start, ray, transposedHit)), TRANSPOSED_HINT);
     addMistake(&test->expect, hitAnswer(arena, mistakeHit(&test->input, exact, 1)),
                "that is the farther hit: return the shorter of vray and hray");
     addMistake(&test->expect, hitAnswer(arena, mistakeHit(&test->input, startIsWall, 0)),

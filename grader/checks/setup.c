@@ -69,14 +69,18 @@ static void fillDistanceCase(Generator *g, Check *check)
     answer[0] = around(distance, 1e-5 * distance);
     addAccepted(&test->expect, answer);
     double half = VIEWPLANE_LENGTH / 2.0, fov = M_PI / 3;
+    /* tan(30) is half of 60 degrees taken as radians: the number 60 written in, or FOV turned into degrees. */
     double wrong[] = {half / tan(fov), 2 * half / tan(fov / 2), half / tan(60.0 / 2), half * tan(fov / 2),
-                      half / atan(fov / 2), half / sin(fov / 2)};
+                      half / atan(fov / 2), half / sin(fov / 2), half / tan(fov * DEGREES / 2)};
     const char *hints[] = {"use half the field of view: tan(FOV / 2)",
                            "use half the viewplane: VIEWPLANE_LENGTH / 2",
-                           "FOV is already in radians",
+                           "tan takes radians, and this is the tangent of 30, half of 60 degrees taken as radians: "
+                           "use FOV, which is the field of view in radians already, not the number 60 (nor FOV "
+                           "turned into degrees)",
                            "divide by tan(FOV / 2), do not multiply",
                            "that is atan: the distance uses tan(FOV / 2)",
-                           "that is sin: the distance uses tan(FOV / 2)"};
+                           "that is sin: the distance uses tan(FOV / 2)",
+                           "FOV is already in radians: it was converted a second time (FOV * PI / 180)"};
     Interval *unset = newIntervals(arena, 1);
     unset[0] = around(1.0, 1e-6);
     addMistake(&test->expect, unset, "distFromViewplane was not set: it is still 1, its value when the program "

@@ -34,7 +34,7 @@ static const StepFunction *stepFunction(FunctionId function)
     return &STEP_FUNCTIONS[i];
 }
 
-/* SPEC's S: the way across, along the axis the lines cross, signed by the ray. */
+/* S: the way across, along the axis the lines cross, signed by the ray (contracts, section 2). */
 static double across(const StepFunction *f, Vec2 ray, Vec2 start, int flipSign)
 {
     double direction = (f->vertical ? ray.x : ray.y) * (flipSign ? -1 : 1);
@@ -43,7 +43,7 @@ static double across(const StepFunction *f, Vec2 ray, Vec2 start, int flipSign)
     return oracleAcrossToFirstLine(f->vertical ? start.x : start.y, direction);
 }
 
-/* The right answer, from the oracle's statement of SPEC's formula. */
+/* The right answer, from the oracle's statement of the formula. */
 static Vec2 expectedStep(const StepFunction *f, Vec2 ray, Vec2 start)
 {
     switch (f->function) {
@@ -160,7 +160,7 @@ static void fillOnLineCases(Generator *g, Check *check)
         test->input.v2 = start;
         describeStep(arena, f, test);
         /* On the line, "the first line the ray crosses" is that line (distance 0) or the next one:
-           SPEC's formula gives 0 going west or north and a whole cell going east or south. */
+           the formula gives 0 going west or north and a whole cell going east or south. */
         Vec2 ray = vec2FromFloat(test->input.v1);
         double direction = f->vertical ? ray.x : ray.y;
         addAccepted(&test->expect, stepAnswer(arena, vec2(0, 0)));

@@ -25,7 +25,7 @@ static Interval *columnAnswer(Arena *arena, double column)
     return answer;
 }
 
-/* The column of an offset along a face, counted from the end SPEC says. */
+/* The column of an offset along a face, counted from the end the contract says (section 2). */
 static double columnOf(double offset, int flipped)
 {
     double column = floor(offset * TEXTURE_SIZE / WALL_SIZE);
@@ -126,7 +126,7 @@ static void fillViewCases(Generator *g, Check *check)
         memcpy(test->input.grid, grid, sizeof grid);
         Hit hit;
         Vec2 start, ray;
-        WalkRules rules = {0, 0};
+        WalkRules rules = {0, 0, 0};
         do {
             test->input.v2 = randomOpenPoint(&g->random, grid, PLAYER_SIZE / 2.0);
             start = vec2FromFloat(test->input.v2);

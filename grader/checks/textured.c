@@ -15,13 +15,20 @@ typedef enum { SHAPE_MAGNIFIED, SHAPE_MINIFIED, SHAPE_TALL, SHAPE_EDGE } Shape;
 #define EDGE_COLUMNS 4
 #define ANY_ILLUMINATION 8
 
+/*
+ * A wall of the given shape at a random column (or a screen edge), centred
+ * on the horizon as renderProjectedScene draws every wall.
+ */
 static void placeColumn(Random *random, TestCase *test, Shape shape, int i)
 {
     int x = randomInt(random, 0, WINDOW_WIDTH - 1);
-    double length, shift = uniform(random, -0.5, 0.5);
+    double length;
     switch (shape) {
     case SHAPE_MINIFIED:
-        length = uniform(random, 4, TEXTURE_SIZE);
+        /* The first: a wall of 4 to 17 rows whose top row starts at least 0.6 of a row above wallYStart, so that
+           a texel row counted from that whole row is 2 or more texels above the texture (it must be kept at 0),
+           in the public cases as in the hidden ones. */
+        length = i == 0 ? 2 * (randomInt(random, 2, 8) + uniform(random, 0.1, 0.4)) : uniform(random, 4, TEXTURE_SIZE);
         break;
     case SHAPE_TALL:
         length = pow(10, uniform(random, log10(WINDOW_HEIGHT + 2.0), log10(4000.0)));
@@ -32,11 +39,9 @@ static void placeColumn(Random *random, TestCase *test, Shape shape, int i)
         break;
     default:
         length = uniform(random, TEXTURE_SIZE, WINDOW_HEIGHT - 10);
-        if (i % 3 == 2)
-            shift = uniform(random, -(length / 2 - 3), length / 2 - 3);
         break;
     }
-    startColumnCase(test, x, centredTop(length, shift), length);
+    startColumnCase(test, x, centredTop(length), length);
 }
 
 static void fillColumnCases(Generator *g, Check *check)

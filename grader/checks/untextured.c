@@ -12,19 +12,21 @@ typedef enum { SHAPE_CENTRED, SHAPE_TALL, SHAPE_SHORT, SHAPE_EDGE } Shape;
 #define SHAPE_BITS 3
 #define ANY_ILLUMINATION 4
 
-/* A wall of the given shape at a random column (or a screen edge), as renderProjectedScene draws them. */
+/*
+ * A wall of the given shape at a random column (or a screen edge), centred
+ * on the horizon as renderProjectedScene draws every wall: tall ones are
+ * clipped at both ends.
+ */
 static void placeColumn(Random *random, TestCase *test, Shape shape, int i)
 {
     int x = randomInt(random, 0, WINDOW_WIDTH - 1);
-    double length, shift = 0;
+    double length;
     switch (shape) {
     case SHAPE_TALL:
         length = pow(10, uniform(random, log10(WINDOW_HEIGHT + 2.0), log10(4000.0)));
-        shift = uniform(random, -0.5, 0.5);
         break;
     case SHAPE_SHORT:
         length = i == 0 ? uniform(random, 0.3, 0.9) : uniform(random, 1.5, 40);
-        shift = uniform(random, -0.5, 0.5);
         break;
     case SHAPE_EDGE:
         x = i % 2 ? WINDOW_WIDTH - 1 : 0;
@@ -32,11 +34,9 @@ static void placeColumn(Random *random, TestCase *test, Shape shape, int i)
         break;
     default:
         length = uniform(random, 40, WINDOW_HEIGHT - 10);
-        /* Not always on the horizon, but always across it, where the ceiling and the floor meet. */
-        shift = i % 3 == 2 ? uniform(random, -(length / 2 - 3), length / 2 - 3) : uniform(random, -0.5, 0.5);
         break;
     }
-    startColumnCase(test, x, centredTop(length, shift), length);
+    startColumnCase(test, x, centredTop(length), length);
 }
 
 static void fillColumnCases(Generator *g, Check *check)

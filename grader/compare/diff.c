@@ -291,8 +291,11 @@ int writeComparison(const RenderRun *student, const RenderRun *reference, const 
 
     if (student->failure[0])
         textPrintf(summary, "  your code did not finish: %s\n", student->failure);
+    else if (student->framesTotal == 0)
+        textAppend(summary, "  your code drew both views at the start pose (no key script, so no frames to play)\n");
     else
-        textPrintf(summary, "  your code played all %d frames and drew both views\n", student->framesTotal);
+        textPrintf(summary, "  your code played all %d frame%s of the key script and drew both views\n",
+                   student->framesTotal, student->framesTotal == 1 ? "" : "s");
     textPrintf(summary, "  rays: %d of %d agree with the reference's", comparison->agreeing, VIEWPLANE_LENGTH);
     if (comparison->firstDiffering >= 0)
         textPrintf(summary, "; the first that differs is column %d", comparison->firstDiffering);

@@ -54,6 +54,9 @@ typedef struct {
     Interval *answers[MAX_ACCEPTED];    /* each aspectSize(aspect) intervals */
     int mistakeCount;
     Mistake mistakes[MAX_MISTAKES];
+    /* The known mistake that never returns on this case (a loop that cannot end here), or NULL: a case that
+       times out gets this hint. */
+    const char *hangHint;
 } Expectation;
 
 /* How many numbers an aspect observes. */

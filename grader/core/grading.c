@@ -150,6 +150,8 @@ static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckRes
             for (int m = 0; !accepted && m < test->expect.mistakeCount; m++)
                 if (valuesFit(test->expect.mistakes[m].values, values, size))
                     verdicts[i].hints[verdicts[i].hintCount++] = test->expect.mistakes[m].hint;
+        } else if (outcome->status == CASE_TIMED_OUT && test->expect.hangHint) {
+            verdicts[i].hints[verdicts[i].hintCount++] = test->expect.hangHint;
         }
         verdicts[i].failed = !accepted;
         result->passedCases += accepted;

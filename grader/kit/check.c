@@ -119,7 +119,7 @@ int main(int argc, char **argv)
     Text out = {0};
     TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), !quietOutput, 1,
                               "make compare, then open compare/walk-and-turn/diff-scene.png (red columns: rays "
-                              "that differ), diff-map.png and rays.csv (every ray beside the reference's)"};
+                              "that differ), diff-map.png and rays.csv (every ray beside the reference's)", 0};
     if (json)
         writeJsonReport(&result, &out);
     else

@@ -123,6 +123,8 @@ void formatPublicVectors(const CheckSet *set, Text *out)
                 textPrintf(out, "mistake %s\n", test.expect.mistakes[m].hint);
                 writeIntervals(out, "values", test.expect.mistakes[m].values, size);
             }
+            if (test.expect.hangHint)
+                textPrintf(out, "hang %s\n", test.expect.hangHint);
             textAppend(out, "end\n");
         }
     }
@@ -266,8 +268,10 @@ static int readCase(Reader *reader, const Check *check, TestCase *test)
         else
             addMistake(&test->expect, intervals, hint);
     }
+    if (peekIs(reader, "hang"))
+        test->expect.hangHint = arenaStrdup(reader->arena, expectLine(reader, "hang"));
     if (!expectLine(reader, "end"))
-        return refuse(reader, "expected 'answer', 'mistake' or 'end'");
+        return refuse(reader, "expected 'answer', 'mistake', 'hang' or 'end'");
     return test->expect.accepted ? 0 : refuse(reader, "a case needs at least one answer");
 }
 

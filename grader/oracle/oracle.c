@@ -128,6 +128,14 @@ static int cellStops(const Grid grid, int row, int col, WalkRules rules)
 {
     if (row < 0 || row >= WORLD_GRID_ROWS || col < 0 || col >= WORLD_GRID_COLUMNS)
         return 1;
+    /* The grid is square by default; a transposed read of a cell off the transposed map stops too. */
+    if (rules.transposedGrid) {
+        if (col >= WORLD_GRID_ROWS || row >= WORLD_GRID_COLUMNS)
+            return 1;
+        int swapped = row;
+        row = col;
+        col = swapped;
+    }
     return grid[row][col] >= 1 || (rules.startCellIsWall && grid[row][col] == PLAYER_START_CELL);
 }
 
@@ -214,7 +222,7 @@ static void addHit(HitSet *set, Hit hit)
 #define NEAR_LINE 0.01
 
 /*
- * SPEC's walk, taking both ways at every crossing that passes within
+ * The contract's walk, taking both ways at every crossing that passes within
  * NEAR_LINE of a corner: float code may put such a crossing in either of the
  * two cells that meet there, and the vertical and horizontal walks may even
  * choose differently, so that a ray slips through a corner between two walls.
@@ -239,7 +247,7 @@ static void walkEveryWay(const Grid grid, Vec2 start, Vec2 ray, RayType kind, in
         cells[1] = (int)nearestLine;
         choices = 2;
     }
-    WalkRules exact = {0, 0};
+    WalkRules exact = {0, 0, 0};
     for (int i = 0; i < choices; i++) {
         int row = vertical ? cells[i] : beyond, col = vertical ? beyond : cells[i];
         if (cellStops(grid, row, col, exact)) {

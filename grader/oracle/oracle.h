@@ -2,8 +2,8 @@
  * oracle.h - the assignment's formulas, worked out again in double precision.
  *
  * Nothing here calls the reference solution: the expected values come from
- * SPEC's formulas directly, in doubles, from the exact float inputs a case
- * gives the student's code. Each function is short enough to check by eye
+ * the formulas of handout/contracts.md (section 2) directly, in doubles,
+ * from the exact float inputs a case gives the student's code. Each function is short enough to check by eye
  * against the handout.
  */
 #ifndef GRADER_ORACLE_H
@@ -25,7 +25,7 @@ Vec2 vec2Scale(Vec2 v, double s);
 double vec2Dot(Vec2 a, Vec2 b);
 double vec2Length(Vec2 v);
 
-/* The linalg functions as SPEC states them, MAKE_NONZERO included. */
+/* The linalg functions as the contract states them, MAKE_NONZERO included. */
 double makeNonzero(double value);
 Vec2 oracleNormalize(Vec2 v);
 Vec2 oracleProjection(Vec2 v1, Vec2 v2);
@@ -43,7 +43,7 @@ Vec2 oracleRayDirection(Vec2 playerDir, Vec2 viewplaneDir, double distance, int 
 /* Stage 5: S, the way across from a coordinate to the first grid line a ray going `direction` meets. */
 double oracleAcrossToFirstLine(double coordinate, double direction);
 
-/* Stage 5: the first crossing and the step, as SPEC states them. */
+/* Stage 5: the first crossing and the step, as the contract states them. */
 Vec2 oracleInitialVerticalStep(Vec2 ray, Vec2 start);
 Vec2 oracleInitialHorizontalStep(Vec2 ray, Vec2 start);
 Vec2 oracleVerticalStep(Vec2 ray);
@@ -63,9 +63,10 @@ typedef struct {
 typedef struct {
     int startCellIsWall;  /* a mistake: P (-1) counted as a wall */
     int extraCrossings;   /* a mistake: keep walking this many lines past the wall */
+    int transposedGrid;   /* a mistake: the cell (row, col) read as WORLD_GRID[col][row] */
 } WalkRules;
 
-/* One walk of SPEC's loop: from line to line of one kind until the cell beyond stops it. */
+/* One walk of the contract's loop: from line to line of one kind until the cell beyond stops it. */
 Hit oracleWalk(const Grid grid, Vec2 start, Vec2 ray, RayType kind, WalkRules rules);
 
 /* The nearer of the two walks; on a tie either is right and this gives the vertical one. */
@@ -75,7 +76,7 @@ Hit oracleCast(const Grid grid, Vec2 start, Vec2 ray, WalkRules rules);
 Vec2 hitVector(Vec2 start, Vec2 ray, Hit hit);
 
 /*
- * Every answer a correct float solution may give for this ray: SPEC's two
+ * Every answer a correct float solution may give for this ray: the two
  * walks, each taking both ways wherever it passes within a hair of a corner,
  * and the nearer of each pair (either, where they tie). Returns how many
  * distinct (line kind, line, cell) hits there are, up to capacity.

@@ -24,7 +24,7 @@ int writeReportFolder(const GradeResult *result, const char *dir, int revealHidd
     }
     char hint[COMPARE_HINT_LIMIT];
     writeCompareHint(result, hint, sizeof hint);
-    TextReportOptions plain = {0, 0, 0, hint};
+    TextReportOptions plain = {0, 0, 0, hint, 0};
     static const char *const names[] = {"report.txt", "result.json", "results.json", "marks.txt"};
     for (int i = 0; i < 4; i++) {
         Text out = {0};

@@ -1,6 +1,6 @@
 /*
- * machine.c - the reports programs read: SPEC's JSON (the instructor's, with
- * everything), and Gradescope's and PrairieLearn's results.json (what
+ * machine.c - the reports programs read: the JSON of handout/contracts.md,
+ * section 4 (the instructor's, with everything), and Gradescope's and PrairieLearn's results.json (what
  * students read: hidden cases keep their inputs and answers to themselves).
  */
 #include <string.h>
@@ -70,7 +70,7 @@ void writeJsonReport(const GradeResult *result, Text *out)
 /* The files section of the text report, as a summary for the top of the platform's page. */
 static void summarise(const GradeResult *result, Text *summary)
 {
-    TextReportOptions plain = {0, 0, 0, NULL};
+    TextReportOptions plain = {0, 0, 0, NULL, 1};
     Text full = {0};
     writeTextReport(result, &plain, &full);
     /* Only the files part: from "Files" to the first stage. */

@@ -3,7 +3,7 @@
  *
  *   text          the report a student acts on: every check, and for each failure
  *                 the input, the expected value, what the code returned and a hint
- *   json          SPEC's shape, exactly
+ *   json          the shape of handout/contracts.md, section 4, exactly
  *   gradescope    the results.json Gradescope's autograder reads
  *   prairielearn  the results.json PrairieLearn's external grader reads
  *
@@ -22,6 +22,7 @@ typedef struct {
     int showOutput;   /* include (escaped) what the code printed */
     int selfCheck;    /* the student kit: public checks, stages on the student's own earlier stages */
     const char *compareHint; /* where comparison pictures are, or how to make them; NULL for none */
+    int onPlatform;   /* a platform's page for students: no grader flags, which they cannot give */
 } TextReportOptions;
 
 void writeTextReport(const GradeResult *result, const TextReportOptions *options, Text *out);

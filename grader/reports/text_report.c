@@ -60,7 +60,10 @@ static void writeFiles(const GradeResult *result, const TextReportOptions *optio
             textPrintf(out, "  %-12s not submitted: graded as the unedited skeleton file\n", name);
             break;
         case FILE_SKIPPED:
-            textPrintf(out, "  %-12s not graded here (Part 2: --part 2 or --part all grades it)\n", name);
+            if (options->onPlatform)
+                textPrintf(out, "  %-12s not graded in this assignment (it is Part 2's file)\n", name);
+            else
+                textPrintf(out, "  %-12s not graded here (Part 2: --part 2 or --part all grades it)\n", name);
             break;
         case FILE_FAILED:
         case FILE_REFUSED:

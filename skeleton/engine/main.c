@@ -12,6 +12,7 @@
 #include "player.h"
 #include "raycaster.h"
 #include "renderer.h"
+#include "guard.h"
 #include "png.h"
 #include "session.h"
 #include "terminal.h"
@@ -145,16 +146,73 @@ static double secondsNow(void)
     return now.tv_sec + now.tv_nsec / 1e9;
 }
 
+/* The steps a run is made of, each run through runGuarded so that student code that never returns is stopped. */
+static void startStep(void *unused)
+{
+    (void)unused;
+    startSession();
+}
+
+static void frameStep(void *controls)
+{
+    playFrame(*(const FrameControls *)controls);
+}
+
+static void benchFrameStep(void *controls)
+{
+    playFrame(*(const FrameControls *)controls);
+    renderProjectedScene();
+}
+
+typedef struct {
+    ViewKind view;
+    float rayScale;
+    uint32_t *pixels;
+} RenderJob;
+
+static void renderStep(void *job)
+{
+    const RenderJob *render = job;
+    renderView(render->view, render->rayScale, render->pixels);
+}
+
+/*
+ * Takes the key script. Starts the session and plays the script, each frame
+ * guarded. Returns 0, or -1 after saying which frame was stopped (the frames
+ * after it are not played).
+ */
+static int playGuarded(const char *keys)
+{
+    char message[512];
+    if (runGuarded(startStep, NULL, message, sizeof message) != 0) {
+        fprintf(stderr, "raycaster: setting up: %s\n", message);
+        return -1;
+    }
+    size_t cursor = 0;
+    FrameControls frame;
+    char ignored[8];
+    for (long number = 1; readKeyFrame(keys, &cursor, &frame, ignored, sizeof ignored) == 1; number++) {
+        if (runGuarded(frameStep, &frame, message, sizeof message) != 0) {
+            fprintf(stderr, "raycaster: frame %ld of the key script: %s\n", number, message);
+            return -1;
+        }
+    }
+    return 0;
+}
+
 /* Times frames of the textured scene: each turns the player a step, casts and draws. */
 static int runBenchmark(long frames)
 {
     FrameControls turn = {0};
     turn.turnLeft = 1;
     texturesOn = TRUE;
+    char message[512];
     double start = secondsNow();
     for (long i = 0; i < frames; i++) {
-        playFrame(turn);
-        renderProjectedScene();
+        if (runGuarded(benchFrameStep, &turn, message, sizeof message) != 0) {
+            fprintf(stderr, "raycaster: frame %ld of the benchmark: %s\n", i + 1, message);
+            return 1;
+        }
     }
     double elapsed = secondsNow() - start;
     printf("bench: %ld frames of the textured %dx%d scene in %.3f s: %.0f fps\n", frames,
@@ -162,6 +220,7 @@ static int runBenchmark(long frames)
     return 0;
 }
 
+/* Renders the view and writes the PNG. Returns 0; 1 when the drawing was stopped or the file cannot be written. */
 static int writeFrame(const Options *options)
 {
     int width = viewWidth(options->view), height = viewHeight(options->view);
@@ -170,7 +229,11 @@ static int writeFrame(const Options *options)
         fprintf(stderr, "raycaster: out of memory\n");
         return 1;
     }
-    renderView(options->view, options->rayScale, pixels);
+    RenderJob job = {options->view, options->rayScale, pixels};
+    char message[512];
+    int stopped = runGuarded(renderStep, &job, message, sizeof message) != 0;
+    if (stopped)
+        fprintf(stderr, "raycaster: drawing the %s view: %s\n", viewName(options->view), message);
     int failed = pngWrite(options->pngPath, pixels, width, height);
     int savedErrno = errno;
     free(pixels);
@@ -178,7 +241,9 @@ static int writeFrame(const Options *options)
         fprintf(stderr, "raycaster: cannot write %s: %s\n", options->pngPath, strerror(savedErrno));
         return 1;
     }
-    return 0;
+    if (stopped)
+        fprintf(stderr, "raycaster: wrote %s all the same, with the frame as far as it got\n", options->pngPath);
+    return stopped;
 }
 
 static void printState(void)
@@ -211,10 +276,16 @@ int main(int argc, char **argv)
     }
 
     setRayCasting(!options.noCast);
-    startSession();
-    playKeyScript(options.keys);
+    int stopped = playGuarded(options.keys) != 0;
     if (options.printState)
         printState();
+    if (stopped && options.pngPath) {
+        /* The picture shows the frame as far as it got: the rays cast before the stop, the rest as they were. */
+        if (writeFrame(&options) == 0)
+            fprintf(stderr, "raycaster: wrote %s all the same, with the frame as far as it got\n", options.pngPath);
+    }
+    if (stopped)
+        return 1;
     if (options.benchFrames)
         return runBenchmark(options.benchFrames);
     if (options.pngPath)

@@ -8,6 +8,7 @@
  * compared the map's edge with > where >= was meant, and could read past it.
  */
 #include <math.h>
+#include "guard.h"
 #include "player.h"
 #include "provided.h"
 #include "raycaster.h"
@@ -78,6 +79,7 @@ KIT_PROVIDED void updatePlayer(void)
 {
     int turns = playerIsRunning ? 2 : 1;
     for (int turn = 0; turn < turns; turn++) {
+        noteStudentCall("rotatePlayer", -1);
         if (turningLeft)
             rotatePlayer(&clockwiseRotation);
         if (turningRight)

@@ -2,6 +2,7 @@
  * renderer_given.c - the provided scene drawing of Part 2: one wall column for
  * every ray, from the functions you write in renderer.c.
  */
+#include "guard.h"
 #include "player.h"
 #include "provided.h"
 #include "raycaster.h"
@@ -26,6 +27,7 @@ static void paintCeilingAndFloor(void)
  * screenBuffer, then shows it in the window. The ceiling and floor are
  * painted first, so that draw functions that paint only the wall's own rows
  * and those that paint the whole column (as the 2015 kit's did) look alike.
+ * Each call to a student function is noted first, with its column (guard.h).
  */
 KIT_PROVIDED void renderProjectedScene(void)
 {
@@ -37,14 +39,20 @@ KIT_PROVIDED void renderProjectedScene(void)
                                  : getTileCoordinateForHorizontalRay(ray.vec, playerPos);
         int wall = wallValueForTile(tile);
         float illumination = vertical ? VERTICAL_HIT_ILLUMINATION : HORIZONTAL_HIT_ILLUMINATION;
+        noteStudentCall("getUndistortedRayLength", x);
         float length = distortion ? homogeneousVectorMagnitude(ray.vec) : getUndistortedRayLength(ray);
+        noteStudentCall("calculateWallColumnHeight", x);
         float height = calculateWallColumnHeight(length);
         float top = (WINDOW_HEIGHT - height) / 2.0f;
-        if (texturesOn)
-            drawTexturedWallColumn(x, top, height, TEXTURES[wall - 1], getTextureColumnNumberForRay(ray, playerPos),
-                                   illumination);
-        else
+        if (texturesOn) {
+            noteStudentCall("getTextureColumnNumberForRay", x);
+            int textureCol = getTextureColumnNumberForRay(ray, playerPos);
+            noteStudentCall("drawTexturedWallColumn", x);
+            drawTexturedWallColumn(x, top, height, TEXTURES[wall - 1], textureCol, illumination);
+        } else {
+            noteStudentCall("drawUntexturedWallColumn", x);
             drawUntexturedWallColumn(x, top, height, COLORS[wall - 1], illumination);
+        }
     }
     clearRenderer();
     displayFullscreenTexture(screenBuffer);

@@ -3,6 +3,7 @@
  */
 #include <stdio.h>
 #include <string.h>
+#include "guard.h"
 #include "map.h"
 #include "player.h"
 #include "raycaster.h"
@@ -29,7 +30,9 @@ static void updateRays(void)
 void startSession(void)
 {
     prepareTextures();
+    noteStudentCall("setupRaycaster", -1);
     setupRaycaster();
+    noteStudentCall(NULL, -1);
     setupPlayer();
     updateRays();
 }
@@ -122,15 +125,6 @@ long validateKeyScript(const char *script, char *error, size_t errorSize)
     while ((read = readKeyFrame(script, &cursor, &frame, error, errorSize)) == 1)
         frames++;
     return read < 0 ? -1 : frames;
-}
-
-void playKeyScript(const char *script)
-{
-    size_t cursor = 0;
-    FrameControls frame;
-    char ignored[8];
-    while (readKeyFrame(script, &cursor, &frame, ignored, sizeof ignored) == 1)
-        playFrame(frame);
 }
 
 int parseViewName(const char *name, ViewKind *view)

@@ -49,9 +49,6 @@ int readKeyFrame(const char *script, size_t *cursor, FrameControls *frame, char 
 /* Checks a whole script; returns its frame count, or -1 with a message. */
 long validateKeyScript(const char *script, char *error, size_t errorSize);
 
-/* Plays a whole (valid) script. */
-void playKeyScript(const char *script);
-
 /* Parses "scene", "map" or "both"; returns 0, or -1 for another name. */
 int parseViewName(const char *name, ViewKind *view);
 const char *viewName(ViewKind view);

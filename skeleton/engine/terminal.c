@@ -14,6 +14,7 @@
 #include <time.h>
 #include <unistd.h>
 #include "373assignment.h"
+#include "guard.h"
 #include "session.h"
 #include "terminal.h"
 #include "terminal_input.h"
@@ -40,6 +41,7 @@ typedef struct {
     int moreFramesWanted; /* the last frame was not the end of a run of frames */
     int redrawWanted;
     const char *failure; /* why playing stopped, when it failed */
+    char stopped[512];   /* the failure, when student code did not return (guard.h) */
 } Viewer;
 
 static ViewKind nextView(ViewKind view)
@@ -122,16 +124,37 @@ static int fail(Viewer *viewer, const char *why)
     return -1;
 }
 
+/* One frame's student code: the game's step when the controls change it, and the drawing. */
+typedef struct {
+    Viewer *viewer;
+    FrameControls controls;
+    int play;
+} FrameJob;
+
+static void playAndComposeStep(void *job)
+{
+    FrameJob *frame = job;
+    Viewer *viewer = frame->viewer;
+    if (frame->play)
+        playFrame(frame->controls);
+    composeFrame(&viewer->screen, viewer->view, viewer->rayScale, viewer->running, viewer->rate.meanInterval);
+}
+
 static int playAndDrawFrame(Viewer *viewer, double now)
 {
+    FrameJob frame = {viewer, {0}, 0};
     if (!viewer->screen.layout.tooSmall) {
-        FrameControls controls = controlsForFrame(&viewer->keys, now);
-        viewer->running = controls.running;
-        if (controlsChangeTheGame(controls))
-            playFrame(controls);
+        frame.controls = controlsForFrame(&viewer->keys, now);
+        viewer->running = frame.controls.running;
+        frame.play = controlsChangeTheGame(frame.controls);
     }
     countFrame(&viewer->rate, now, viewer->moreFramesWanted);
-    composeFrame(&viewer->screen, viewer->view, viewer->rayScale, viewer->running, viewer->rate.meanInterval);
+    /* A frame that never ends ends the game: the terminal is given back, and the message says where it stuck. */
+    char message[sizeof viewer->stopped - 40];
+    if (runGuarded(playAndComposeStep, &frame, message, sizeof message) != 0) {
+        snprintf(viewer->stopped, sizeof viewer->stopped, "a frame of the game: %s", message);
+        return fail(viewer, viewer->stopped);
+    }
     viewer->redrawWanted = 0;
     scheduleNextFrame(viewer, now);
     viewer->moreFramesWanted = wantsFrame(viewer, secondsNow());

@@ -24,7 +24,10 @@ block is a mistake waiting to happen: runnable or not?), every ```sh block has
 a command in it, and every relative link and image points at a file that
 exists.
 
-Exit status: 0 when every block ran and exited 0, 1 when any failed (each is
+A block that exits 0 but prints a Python traceback (`python3 ... | head`
+ending in BrokenPipeError) fails too: the reader would see the traceback.
+
+Exit status: 0 when every block ran and exited 0 without a traceback, 1 when any failed (each is
 named by document and line), 2 for a usage error.
 """
 
@@ -41,6 +44,7 @@ CONTEXT = re.compile(r"<!--\s*doc-test:\s*context=(\w+)\s*-->")
 LINK = re.compile(r"!?\[[^\]]*\]\(([^)\s]+)(?:\s+\"[^\"]*\")?\)")
 STUDENT_FILES = ("linalg.c", "player.c", "raycaster.c", "renderer.c")
 BLOCK_SECONDS = 900
+TRACEBACK = re.compile(r"^Traceback \(most recent call last\):|^[A-Za-z]*Error: \[Errno 32\] Broken pipe|BrokenPipeError", re.M)
 
 
 class Block:
@@ -240,11 +244,16 @@ def main():
         for block in runnable:
             status, output, seconds = run_block(block, cwd, env)
             ran += 1
+            # A block that exits 0 but shows the reader a Python traceback (a pipe into head, say) still fails.
+            if status == 0 and TRACEBACK.search(output):
+                status = "traceback"
+
             first = block.text.strip().splitlines()[0]
             if status == 0:
                 log(f"ok    {document}:{block.line}  ({seconds:.1f} s)  {first}")
                 continue
-            how = "did not finish in %d s" % BLOCK_SECONDS if status == "timeout" else f"exited {status}"
+            how = {"timeout": "did not finish in %d s" % BLOCK_SECONDS,
+                   "traceback": "printed a Python traceback"}.get(status, f"exited {status}")
             log(f"FAIL  {document}:{block.line}  {how}  {first}")
             if not options.quiet_output:
                 for line in output.rstrip().splitlines()[-15:]:

@@ -17,9 +17,9 @@ external linkage; that the header named for the file declares it with the same
 signature; that every skeleton body holds a TODO and no reference body does,
 and that every reference body differs from the skeleton's stub. The list of
 student functions is the kit's own, skeleton/tools/kit_api.def (the grader's
-tables are made from it too); with --spec it is checked against SPEC.md.
+tables are made from it too).
 
-Usage: check_drift.py [--root DIR] [--spec SPEC.md]
+Usage: check_drift.py [--root DIR]
 Prints "ok ..." or "FAIL ..." (with a unified diff for drift) per check.
 Exits 0 when all pass, 1 otherwise, 2 on a usage error. Standard library only.
 """
@@ -268,52 +268,20 @@ def check_file(root, filename, signatures, report):
                      " and the reference's static helpers %s" % ", ".join(sorted(helpers)) if helpers else ""))
 
 
-def check_spec(path, student_functions, report):
-    """SPEC.md section 2: every `signature` there for a function of the list must match."""
-    try:
-        with open(path, encoding="utf-8") as f:
-            text = f.read()
-    except OSError as error:
-        report.fail("%s: %s" % (path, error.strerror))
-        return
-    start = text.find("## 2.")
-    end = text.find("## 3.", start)
-    section = text[start:end if end > start else len(text)]
-    known = {function_name(s): s for signatures in student_functions.values() for s in signatures}
-    seen = {}
-    for span in re.findall(r"`([^`]*\([^`]*\))`", section):
-        name = function_name(span)
-        if name in known and re.match(r"^\w+(\s+\**|\s*\*+)\s*\w+\s*\(", span):
-            # SPEC writes the 2015 kit's Uint32 as uint32_t, the same type.
-            seen[name] = normalize(span).replace("uint32_t", "Uint32")
-    problems = ["%s is not in SPEC section 2" % n for n in known if n not in seen]
-    problems += ["%s: SPEC says %s, the list says %s" % (n, s, known[n]) for n, s in seen.items() if s != known[n]]
-    if problems:
-        report.fail("%s section 2 and this script's list" % path, "\n".join(problems))
-    else:
-        report.ok("%s section 2 gives the same %d signatures" % (path, len(seen)))
-
-
 def main(argv):
     root = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, os.pardir))
-    spec = None
     args = argv[1:]
     while args:
-        if args[0] in ("--root", "--spec") and len(args) >= 2:
-            if args[0] == "--root":
-                root = args[1]
-            else:
-                spec = args[1]
+        if args[0] == "--root" and len(args) >= 2:
+            root = args[1]
             args = args[2:]
         else:
-            print("usage: check_drift.py [--root DIR] [--spec SPEC.md]", file=sys.stderr)
+            print("usage: check_drift.py [--root DIR]", file=sys.stderr)
             return 2
     report = Report()
     functions = student_functions(root)
     for filename, signatures in functions.items():
         check_file(root, filename, signatures, report)
-    if spec:
-        check_spec(spec, functions, report)
     if report.failures:
         print("%d check(s) failed" % report.failures)
         return 1

@@ -43,7 +43,20 @@ summary = open(os.path.join(out, "summary.txt"), encoding="utf-8").read()
 for needle in ["stage", "mean", "full marks", "linalg", "raycast", "Most common failing checks", "Totals", "#", "timeout"]:
     assert needle in summary, needle
 PY
-ok "marks.csv: SPEC's header, a row each, quoted names, the right status; summary.txt: means, pass rates, failures, histogram"
+ok "marks.csv: the contract's header, a row each, quoted names, the right status; summary.txt: means, pass rates, failures, histogram"
+
+# The class page's failing checks: a check whose failures named no known mistake shows its general hint, so labelled.
+python3 - "$out/index.html" <<'PY' || fail "index.html's hint cells are wrong"
+import re, sys
+page = open(sys.argv[1], encoding="utf-8").read()
+table = page[page.index('<table id="failing">'):]
+table = table[:table.index("</table>")]
+cells = re.findall(r"<tr><td class=\"number\">\d+</td><td>[^<]*</td><td>[^<]*</td><td>(.*?)</td></tr>", table)
+assert cells, table[:300]
+assert "none given" not in page and "the check's own" not in page, table[:600]
+assert any("no mistake named; the check's general hint:" in c for c in cells), cells
+PY
+ok "index.html: a failing check that named no mistake shows its general hint, saying so"
 
 # summary.txt says what its numbers are: each column's heading (two spaces apart, so that two never read as
 # one), the mean mark and the share with full marks of marks.csv's rows, and one count of marked submissions.
@@ -141,8 +154,14 @@ while True:
 os.waitpid(pid, 0)
 text = data.decode("utf-8", "replace")
 assert "\r" in text and "/12]" in text and "graded" in text, text[:400]
+# Each update is one line's state: the elapsed time, then the time left only once there is an estimate.
+import re
+for update in re.split(r"\r\033\[K", text):
+    if "/12]" in update:
+        line = update.splitlines()[0] if update.splitlines() else update
+        assert re.search(r", \d+\.\d s(, about \d+ s left)?$", line), repr(line)
 PY
-ok "a progress line on a terminal"
+ok "a progress line on a terminal: the time so far, then the time left once it can be estimated"
 
 expect_status 2 $grade --batch "$work/no-such-class" --out "$out"
 expect_status 2 $grade --batch "$class"

@@ -6,7 +6,7 @@
 #   of two), a Canvas zip of flat files ("name_userid_subid_linalg.c", later
 #   uploads "-1", "-2": the latest wins) and a .tar.gz of plain folders: each
 #   gives a row per student with the right marks, the student id (and name)
-#   after SPEC's columns, and a note where the files were not at the top
+#   after the contract's columns, and a note where the files were not at the top
 #   (a zip inside, a folder one down);
 # - the output folder inside the class is never a submission, this run or the
 #   next, wherever the next one writes;

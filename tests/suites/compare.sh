@@ -41,6 +41,13 @@ assert all(float(r["distance_error"]) == 0 for r in rows)
 PY
 ok "the reference compared with itself: 640 rays agree, the pictures decode and match"
 
+expect_status 0 $grade --compare "$samples/correct-reference-copy" --out "$work/no-keys"
+expect_output "drew both views at the start pose (no key script"
+printf '%s' "$OUT" | grep -q "played all 0" && fail "without a key script, --compare says the code played all 0 frames"
+expect_status 0 $grade --compare "$samples/correct-reference-copy" --out "$work/one-key" --keys w
+expect_output "played all 1 frame of the key script"
+ok "--compare without a key script says the views are of the start pose; one key is one frame"
+
 check_culprit() {
     expect_status 0 $grade --compare "$samples/$1" --out "$work/$1" --keys wwwaaa
     expect_output "likely cause: $2"

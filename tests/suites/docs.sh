@@ -3,11 +3,14 @@
 # 1. The committed figures are exactly what `make handout` renders now (the
 #    renderer and the PNG encoder are deterministic), and the handout shows
 #    every one of them; its Appendix D holds the viewer's --help as it is now.
-# 2. The block runner itself finds a failing block and names its line.
+# 2. The block runner itself finds a failing block, and one that exits 0 but
+#    prints a Python traceback (a pipe into head), and names its line.
 # 3. Every ```sh block of handout/handout.md (run inside a copy of the student
 #    kit) and handout/instructors.md (run inside a copy of the repository)
 #    exits 0, and every link and image in them points at a file that exists
 #    (tests/docs/run_doc_commands.py).
+# 4. No file of the repository cites a document it lacks (the rules are in
+#    handout/contracts.md, which the code cites).
 # Every part runs, whatever the others did; the suite fails if any failed.
 . tests/suites/lib.sh
 
@@ -78,6 +81,10 @@ this is only shown
 ```sh
 echo "this block fails" && false
 ```
+
+```sh
+python3 -c 'for i in range(100000): print("line", i)' | head -n 1
+```
 EOF
 runner_out=$(python3 tests/docs/run_doc_commands.py --scratch build/test-scratch/docs/selftest "$sample" 2>&1)
 runner_status=$?
@@ -86,12 +93,28 @@ if [ "$runner_status" -ne 1 ]; then
     note_failure "the runner exited $runner_status on a document with a failing block (wanted 1)"
 elif ! printf '%s' "$runner_out" | grep -q "sample.md:12: the sh block exited 1"; then
     note_failure "the runner did not name the failing block's line (sample.md:12)"
+elif ! printf '%s' "$runner_out" | grep -q "sample.md:16: the sh block printed a Python traceback"; then
+    note_failure "the runner passed a block whose pipe into head ended in a traceback (sample.md:16)"
 elif ! printf '%s' "$runner_out" | grep -q "ok    .*sample.md:4 "; then
     note_failure "the runner did not run the passing block (sample.md:4)"
 else
-    ok "the runner runs sh blocks only and names a failing block by document and line"
+    ok "the runner runs sh blocks only and names a failing block, and one that printed a traceback, by document and line"
 fi
 rm -rf build/test-scratch/docs/selftest
+
+# --- 4 (first, as it is quick). The repository stands alone ------------------------
+# No file cites a document the repository lacks: the course's own contract and notes files, by any of their
+# names, or the folder they came from. The rules those held are in handout/contracts.md, which the code cites.
+# (The names are put together here, so that this file does not cite them itself.)
+outside="SP""EC|KIT20""15|CODE""RUNNER|DESIGN-""NOTES|/work/sha""red"
+cited=$(git ls-files -z 2>/dev/null | xargs -0 grep -nE "(^|[^A-Za-z_])($outside)([^A-Za-z_]|\$)" 2>/dev/null | head -5)
+if [ -n "$cited" ]; then
+    note_failure "files cite documents the repository lacks: $cited"
+elif [ ! -f handout/contracts.md ]; then
+    note_failure "handout/contracts.md, which the code cites, is missing"
+else
+    ok "no file cites a document the repository lacks; handout/contracts.md holds the rules the code cites"
+fi
 
 # --- 3. The documents' own commands ----------------------------------------------
 if python3 tests/docs/run_doc_commands.py handout/handout.md handout/instructors.md; then

@@ -8,6 +8,14 @@ correct=$samples/correct-reference-copy
 buggy=$samples/buggy-dot-includes-z
 work=$(scratch grader-cli)
 
+# make keeps the objects it makes on the way (a viewer's student files): no rm line after a build, no rebuild after.
+# Without its .d file (as in a fresh clone) an object is an intermediate file to make, which it would delete.
+rm -f build/reference/linalg.o build/reference/linalg.d build/reference/raycaster
+expect_status 0 make build/reference/raycaster
+printf '%s\n' "$OUT" | grep -q "^rm " && fail "make deleted the objects it made: $(printf '%s\n' "$OUT" | grep "^rm " | cut -c1-200)"
+[ -f build/reference/linalg.o ] || fail "make deleted build/reference/linalg.o after linking"
+ok "make keeps the object files it builds on the way: no rm line"
+
 expect_status 0 $grade --help
 for option in --format --stage --seed --seed-file --scheme --show-output --batch --shard --merge --compare \
               --list-checks --report-dir --reveal-hidden --public-cases; do
@@ -129,10 +137,10 @@ usage_error "grade: --reveal-hidden changes what students see: *" --reveal-hidde
 usage_error "grade: --stage names a stage of the other part: height" --stage height --part 1 "$correct"
 ok "each rule between options, broken: exit 2 and its own line"
 
-# JSON: SPEC's shape exactly, and the marks the sample deserves.
+# JSON: the contract's shape exactly (handout/contracts.md, section 4), and the marks the sample deserves.
 $grade --format json $correct >"$work/correct.json" || fail "grading the correct sample failed"
 $grade --format json $buggy >"$work/buggy.json" || fail "grading a buggy sample failed"
-python3 - "$work/correct.json" "$work/buggy.json" <<'PY' || fail "the JSON is not SPEC's shape"
+python3 - "$work/correct.json" "$work/buggy.json" <<'PY' || fail "the JSON is not the contract's shape"
 import json, sys
 def shape(path):
     d = json.load(open(path))
@@ -154,7 +162,7 @@ assert b["score"] < 10 and [s["score"] for s in b["stages"]][1:] == [1, 1, 2, 2,
 msgs = [k["message"] for s in b["stages"] for k in s["checks"] if not k["passed"]]
 assert any("input:" in m and "expected" in m and "got" in m and "the dot product must ignore z" in m for m in msgs), msgs
 PY
-ok "--format json: SPEC's keys exactly, parts add up, a failure names input, expected, got and hint"
+ok "--format json: the contract's keys exactly, parts add up, a failure names input, expected, got and hint"
 
 # The same submission and seed give the same marks and messages; another seed other cases.
 $grade --format json --seed 99 $buggy >"$work/seed99a.json"

@@ -9,7 +9,7 @@
 #     shown, not failed: 2015 code may warn);
 #   - `./raycaster --png --view both --keys wwwwaaaa` draws a frame that is
 #     not blank and is the reference viewer's frame for the same keys, as far
-#     as SPEC pins a correct renderer: each pixel is the reference's, or the
+#     as the contract pins a correct renderer: each pixel is the reference's, or the
 #     reference's one row up or down (a texel either way, or a wall's end row
 #     going either way);
 #   - `make check` gives 20.00 / 20.00 (both parts), and `./check --format json` score 20.

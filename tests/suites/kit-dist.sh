@@ -47,6 +47,25 @@ ok "no reference function body, and nothing of the oracle or the generators, is 
 mkdir -p "$work/unpacked"
 tar -xzf dist/raycaster-student.tar.gz -C "$work/unpacked" || fail "the tarball does not unpack"
 kit="$work/unpacked/raycaster-student"
+
+# What the kit's README cites is in the kit: the handout (appendix E and all) and every figure it shows.
+python3 - "$kit" <<'PY' || fail "the kit lacks something its README or its handout points at"
+import os, re, sys
+kit = sys.argv[1]
+readme = open(os.path.join(kit, "README.md"), encoding="utf-8").read()
+handout = os.path.join(kit, "handout", "handout.md")
+assert open(handout, "rb").read() == open("handout/handout.md", "rb").read(), "the kit's handout is not the repo's"
+text = open(handout, encoding="utf-8").read()
+assert "appendix E" in readme and "## Appendix E" in text, "the README cites an appendix E the handout lacks"
+for path in set(re.findall(r"`((?:handout|engine|tools)/[^`\s]*)`", readme)):
+    assert os.path.exists(os.path.join(kit, path)), f"the README names {path}, which the kit lacks"
+figures = set(re.findall(r"\((figures/[^)\s]+\.png)\)", text))
+assert figures, "the handout shows no figures?"
+for figure in figures:
+    assert os.path.isfile(os.path.join(kit, "handout", figure)), f"the handout shows {figure}, which the kit lacks"
+print(f"the kit's handout and its {len(figures)} figures")
+PY
+ok "the kit ships the handout its README cites, with every figure the handout shows"
 (cd "$kit" && make -s >/dev/null 2>&1) || fail "the kit does not build alone"
 [ -x "$kit/raycaster" ] || fail "the kit built no ./raycaster"
 (cd "$kit" && ./raycaster --png start.png --view both) || fail "the kit's viewer does not render"

@@ -7,18 +7,14 @@
 # its signature, and declared so in its header; that every skeleton stub holds
 # a TODO; the list of functions is skeleton/tools/kit_api.def. Then it makes sure
 # the checker fails on copies with each kind of drift put in on purpose.
-# KIT_SPEC=path/to/SPEC.md also checks the list against the contract's text.
 . tests/suites/lib.sh
 # The interpreter itself, not a wrapper that looks it up on every call (a pyenv shim costs a second under load).
 python=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null) && [ -n "$python" ] || fail "python3 is not installed"
 
-spec_args=""
-[ -n "${KIT_SPEC:-}" ] && spec_args="--spec $KIT_SPEC"
-# shellcheck disable=SC2086
-expect_status 0 "$python" tests/kit/check_drift.py $spec_args
+expect_status 0 "$python" tests/kit/check_drift.py
 printf '%s\n' "$OUT" | sed 's/^/    /'
 [ "$(printf '%s\n' "$OUT" | grep -c '^ok ')" -ge 20 ] || fail "check_drift.py made fewer checks than expected"
-ok "check_drift.py: skeleton and reference agree$([ -n "$spec_args" ] && echo ", and with $KIT_SPEC")"
+ok "check_drift.py: skeleton and reference agree"
 
 # The checker must catch drift: each case is a fresh copy with one change.
 scratchdir=$(scratch kit-drift)

@@ -1,5 +1,5 @@
 #!/bin/sh
-# kit-provided: the provided API is the 2015 kit's (shared/KIT2015.md). The
+# kit-provided: the provided API is the 2015 kit's (handout/contracts.md, section 3). The
 # 373gfx calls draw headless and survive any argument (tests/unit/gfx_test.c);
 # the tile lookups give the 2015 cells inside the world and off-map cells for
 # NaN or huge vectors, and the movement keeps the 2015 rules with the '>='

@@ -50,6 +50,15 @@ done
 python3 "$checker" "$@" >"$work/checked-2.txt" 2>&1 || fail "--part 2: $(grep -v '^ok ' "$work/checked-2.txt")"
 ok "--part 2: all $count samples got the marks their EXPECT names, each in its own stage"
 
+# The public cases (the student kit's ./check) catch what the hidden ones catch: the truncated start row that
+# reads above the texture on a short wall; and the 2015 template's texel rows, from the screen's centre, pass both.
+for name in buggy-textured-truncated-start correct-2015-centred-texture; do
+    expect_status 0 $grade --part 2 --public-cases --format json "$work/class/$name"
+    printf '%s\n' "$OUT" >"$work/public-$name.json"
+    expect_status 0 python3 "$checker" "$work/public-$name.json" "$samples/$name/EXPECT"
+done
+ok "--public-cases: the truncated start row fails textured as the hidden cases do; the 2015 template passes both"
+
 # --part all: Part 1's six stages come first, full (the reference's files), then the sample's own.
 grade_class all
 mkdir -p "$work/expect-all"
@@ -91,7 +100,7 @@ PY
 ok "--part all: Part 1's stages first, then Part 2's, 20 marks; --part 2 alone: height 3, untextured 2, textured 3, texcol 2"
 ok "every sample's Part 2 stages are the same, check for check and message for message (one that hangs or crashes: mark for mark), under --part 2 and --part all"
 
-# --- The batches' marks.csv: SPEC's columns, and each sample's status ---------------------------------
+# --- The batches' marks.csv: the contract's columns, and each sample's status ---------------------------------
 python3 - "$work" "$samples" <<'PY' || fail "a batch's marks.csv is wrong"
 import csv, os, sys
 work, samples = sys.argv[1:]
@@ -100,7 +109,7 @@ part2 = ["height", "untextured", "textured", "texcol"]
 for part, stages in (("2", part2), ("all", part1 + part2)):
     with open(os.path.join(work, "batch-" + part, "marks.csv")) as f:
         rows = list(csv.reader(f))
-    # SPEC fixes the header's start; who the student is follows the status.
+    # The contract fixes the header's start; who the student is follows the status.
     assert rows[0] == ["submission"] + stages + ["total", "status", "student_id", "student_name"], (part, rows[0])
     for row in rows[1:]:
         row = row[:-2]
@@ -112,7 +121,7 @@ for part, stages in (("2", part2), ("all", part1 + part2)):
     folders = [f for f in os.listdir(samples) if os.path.isdir(os.path.join(samples, f))]
     assert len(rows) - 1 == len(folders), (part, len(rows), len(folders))
 PY
-ok "--batch --part 2 and --part all: marks.csv's header is SPEC's, each sample has the status its EXPECT names"
+ok "--batch --part 2 and --part all: marks.csv's header is the contract's, each sample has the status its EXPECT names"
 mkdir -p "$work/pair"
 cp -R "$work/class/correct-integer-modulo" "$work/class/buggy-texcol-no-flip" "$work/pair/"
 expect_status 0 $grade --batch "$work/pair" --out "$work/batch-pair" --part 2

@@ -4,7 +4,7 @@
 # (AUTOGRADER_ROOT and GRADE_ROOT stand for /autograder and /grade):
 # - make gradescope refuses to pack without a seed, and packs one that the
 #   grader accepts; the zip has setup.sh and an executable run_autograder at
-#   its root, SEED and SCHEME beside them, the sources under raycaster/;
+#   its root, SEED, PART (1 unless given) and SCHEME beside them, the sources under raycaster/;
 # - Gradescope: setup.sh builds the grader from the zip's sources;
 #   run_autograder, copied up to the root as Gradescope does, grades sample
 #   submissions (plain files, a zip, a folder one down, a hostile one) with a
@@ -12,9 +12,12 @@
 #   scheme, and writes a results.json valid under Gradescope's specification,
 #   with the same marks as build/grade, hidden cases' inputs only in tests
 #   hidden from students; a bad or missing SEED writes no results.json;
+# - PART=2 and PART=all pack that part: the results carry its stages (the
+#   reference's renderer.c alone gets full marks under PART=2), and a bad
+#   PART packs nothing;
 # - PrairieLearn: run.sh builds the grader on first use and writes a valid
-#   results.json for /grade/student; a grader that cannot be built gives
-#   "gradable": false, never a mark.
+#   results.json for /grade/student (Part 2's stages with PART=2); a grader
+#   that cannot be built gives "gradable": false, never a mark.
 . tests/suites/lib.sh
 # The samples, assembled from tests/submissions (what each changes in the reference) into build/samples.
 assembled_samples >/dev/null
@@ -46,10 +49,10 @@ archive, into = sys.argv[1:]
 z = zipfile.ZipFile(archive)
 assert z.testzip() is None
 names = z.namelist()
-for required in ["setup.sh", "run_autograder", "SEED", "SCHEME", "raycaster/Makefile", "raycaster/grader/grade.c",
+for required in ["setup.sh", "run_autograder", "SEED", "PART", "SCHEME", "raycaster/Makefile", "raycaster/grader/grade.c",
                  "raycaster/skeleton/linalg.h", "raycaster/reference/raycaster.c"]:
     assert required in names, (required, names[:10])
-assert all(n in ("setup.sh", "run_autograder", "SEED", "SCHEME") or n.startswith("raycaster/") for n in names), names
+assert all(n in ("setup.sh", "run_autograder", "SEED", "PART", "SCHEME") or n.startswith("raycaster/") for n in names), names
 assert not any(n.startswith(("/", "raycaster/build/")) or ".." in n.split("/") for n in names)
 for info in z.infolist():
     mode = info.external_attr >> 16
@@ -59,6 +62,7 @@ for info in z.infolist():
     if mode:
         os.chmod(os.path.join(into, info.filename), mode & 0o777)
 assert open(os.path.join(into, "SEED")).read() == "48213\n"
+assert open(os.path.join(into, "PART")).read() == "1\n"
 PY
 ok "the zip: setup.sh and an executable run_autograder at its root, SEED and SCHEME beside them, the sources in raycaster/"
 
@@ -98,6 +102,8 @@ failed = [t for t in seen if t["status"] == "failed" and not t["output"].startsw
 assert all("hidden case" in t["output"] for t in failed), [t["output"] for t in failed]
 assert len(hidden) == len(failed), (len(hidden), len(failed))
 assert all(t["max_score"] == 0 and "input:" in t["output"] for t in hidden), hidden[:1]
+# renderer.c came too, and a Part 1 assignment does not grade it: said in words, not as grader flags.
+assert "renderer.c   not graded in this assignment" in d["output"] and "--part" not in d["output"], d["output"]
 PY
 done
 ok "run_autograder, copied to the root, grades plain files with a Windows-saved SEED and the scheme: valid results.json, the grader's marks, hidden inputs only in hidden tests"
@@ -127,6 +133,48 @@ assert abs(d["score"] - float(sys.argv[2])) < 1e-9, d["score"]
 assert "inside submission.zip" in d["output"], d["output"]
 PY
 ok "a submission one folder down, or only a submission.zip, is graded from there, and the report says so"
+
+# Part 2 and both parts: the package carries PART, and run_autograder grades that part's stages.
+expect_status 2 make -s gradescope PACKAGE_DIR="$work/dist-part" SEED=48213 PART=3
+expect_output "PART=3: the part is 1"
+[ -e "$work/dist-part/gradescope-autograder.zip" ] && fail "a bad PART still wrote a package"
+for part in 2 all; do
+    expect_status 0 make -s gradescope PACKAGE_DIR="$work/dist-part" SEED=48213 PART=$part SCHEME="$work/scheme.txt"
+    # The rest of the zip is as above (checked there): its PART goes into the unpacked package, already built.
+    python3 - "$work/dist-part/gradescope-autograder.zip" "$gs/source/PART" "$part" <<'PY' || fail "the PART=$part zip's PART is wrong"
+import sys, zipfile
+archive, into, part = sys.argv[1:]
+packed = zipfile.ZipFile(archive).read("PART")
+assert packed == (part + "\n").encode(), packed
+open(into, "wb").write(packed)
+PY
+    rm -rf "$gs/submission" && mkdir -p "$gs/submission"
+    if [ "$part" = 2 ]; then
+        cp reference/renderer.c "$gs/submission/"
+        max=10 stages="height untextured textured texcol" sample=reference-renderer
+    else
+        cp build/samples/buggy-textured-upside-down/*.c "$gs/submission/"
+        max=21 stages="linalg setup rotation rayinit steps raycast height untextured textured texcol"
+        sample=buggy-textured-upside-down
+    fi
+    rm -f "$gs/results/results.json"
+    expect_status 0 env AUTOGRADER_ROOT="$gs" "$gs/run_autograder"
+    expect_status 0 python3 "$validator" gradescope "$gs/results/results.json" --max-score $max
+    wanted=$(build/grade --format json --seed 48213 --scheme "$work/scheme.txt" --part $part "$gs/submission" |
+        python3 -c 'import json, sys; print(json.load(sys.stdin)["score"])')
+    python3 - "$gs/results/results.json" "$wanted" "$stages" <<'PY' || fail "PART=$part: $sample's results.json is wrong"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert abs(d["score"] - float(sys.argv[2])) < 1e-9, (d["score"], sys.argv[2])
+tags = []
+for t in d["tests"]:
+    if t["tags"][0] not in tags:
+        tags.append(t["tags"][0])
+assert tags == sys.argv[3].split(), tags
+PY
+done
+rm -f "$gs/source/PART"
+ok "make gradescope PART=2 and PART=all: the zip carries PART, run_autograder grades that part's stages with the grader's marks (the reference's renderer.c alone: full marks); PART=3 packs nothing"
 
 printf 'forty-two\r\n' >"$gs/source/SEED"
 rm -f "$gs/results/results.json"
@@ -160,6 +208,22 @@ for t in d["tests"]:
 assert any(t["points"] < t["max_points"] and "hidden case" in t["message"] for t in d["tests"])
 PY
 ok "PrairieLearn: run.sh builds the grader on first use, grades /grade/student: a valid results.json, hidden inputs kept back"
+
+expect_status 0 make -s prairielearn PACKAGE_DIR="$work/dist-part" SEED=48213 PART=2
+[ "$(cat "$work/dist-part/prairielearn/raycaster-grader/PART")" = 2 ] || fail "make prairielearn PART=2 packed no PART"
+cp "$work/dist-part/prairielearn/raycaster-grader/PART" "$pl/serverFilesCourse/raycaster-grader/PART"
+rm -f "$pl/student/"*.c && cp reference/renderer.c "$pl/student/"
+expect_status 0 env GRADE_ROOT="$pl" "$pl/serverFilesCourse/raycaster-grader/run.sh"
+expect_status 0 python3 "$validator" prairielearn "$pl/results/results.json" --max-score 10
+python3 - "$pl/results/results.json" <<'PY' || fail "PrairieLearn PART=2: the reference's renderer.c is not graded in full"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["gradable"] is True and abs(d["score"] - 1) < 1e-9, d["score"]
+part2 = ("calculateWallColumnHeight", "getUndistortedRayLength", "drawUntexturedWallColumn", "drawTexturedWallColumn",
+         "getTextureColumnNumberForRay")
+assert all(t["name"].startswith(part2) for t in d["tests"]), [t["name"] for t in d["tests"]]
+PY
+ok "make prairielearn PART=2: run.sh grades Part 2's stages, and the reference's renderer.c alone gets 1.0"
 
 # A grading image where the grader cannot be built: not gradable, and no mark.
 rm -rf "$pl/serverFilesCourse/raycaster-grader"

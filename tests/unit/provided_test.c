@@ -32,7 +32,7 @@ static float randomIn(float low, float high)
     return low + (high - low) * (float)rand() / (float)RAND_MAX;
 }
 
-/* KIT2015.md's formula for the vertical lookup, for a crossing inside the world. */
+/* The 2015 kit's formula for the vertical lookup (contracts, section 3), for a crossing inside the world. */
 static Vector3f kit2015VerticalTile(Vector3f ray, Vector3f rayStart)
 {
     Vector3f pos = homogeneousVectorAdd(rayStart, ray), tile = {0, 0, 1};

@@ -5,8 +5,10 @@
 # /grade/student (one file-upload element per file), and the results go to
 # /grade/results/results.json. The grader is built here from its sources
 # first (a C compiler and make are all it needs: about 15 s on two cores),
-# unless the image already holds a build. Students see each check's marks
-# and hint, never the inputs or answers of the hidden cases.
+# unless the image already holds a build. The seed, the part graded (1, 2
+# or all) and the mark scheme are the files SEED, PART and SCHEME here.
+# Students see each check's marks and hint, never the inputs or answers of
+# the hidden cases.
 #
 # GRADE_ROOT stands for /grade, to try the folder elsewhere.
 root=${GRADE_ROOT:-/grade}
@@ -37,6 +39,10 @@ if [ ! -x "$grade" ]; then
     fi
 fi
 set -- --format prairielearn --seed-file "$here/SEED"
+# The part the package was made for (make ... PART=1|2|all); a package without PART grades Part 1.
+if [ -f "$here/PART" ]; then
+    set -- "$@" --part "$(tr -d '[:space:]' <"$here/PART")"
+fi
 if [ -f "$here/SCHEME" ]; then
     set -- "$@" --scheme "$here/SCHEME"
 fi
