@@ -270,7 +270,7 @@ static const CheckSpec CHECKS[] = {
      .function = FN_RAYCAST, .aspect = ASPECT_HIT, .weight = 1, .cases = 41, .publicCases = 41,
      .fill = fillDefaultMapCases},
     {.id = "raycast.random", .name = "raycast finds the nearest wall in random maps", .function = FN_RAYCAST,
-     .aspect = ASPECT_HIT, .weight = 2, .cases = 50, .publicCases = 12, .fill = fillRandomCases},
+     .aspect = ASPECT_HIT, .weight = 2, .cases = 50, .publicCases = 25, .fill = fillRandomCases},
     {.id = "raycast.type", .name = "raycast reports which kind of grid line it hit", .function = FN_RAYCAST,
      .aspect = ASPECT_HIT_TYPE, .weight = 1, .cases = 40, .publicCases = 12, .fill = fillRandomCases},
     {.id = "raycast.axis", .name = "raycast follows rays along the grid lines (straight north, south, east, west)",

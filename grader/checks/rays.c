@@ -1,9 +1,12 @@
 /*
  * rays.c - the checks of stage 4: initializeRayDirections spreads the rays.
  *
- * The globals are set to any facing, either handedness of viewplaneDir and
- * any viewplane distance, so that only code which reads them passes. rays[]
- * starts as NaN in the probe, so a ray left unset is seen.
+ * The globals are set to any facing and any viewplane distance, so that only
+ * code which reads them passes; viewplaneDir is always a quarter turn to the
+ * right of playerDir, as the program keeps it (setupPlayer starts it so and
+ * rotatePlayer turns both alike): a state the program never reaches, such as
+ * viewplaneDir on the other side, is never marked (contracts, section 1).
+ * rays[] starts as NaN in the probe, so a ray left unset is seen.
  */
 #include <math.h>
 #include "checks/generate.h"
@@ -61,19 +64,12 @@ static Interval *rayAnswer(Arena *arena, const ProbeCase *input, RaySet kind)
     return answer;
 }
 
-/*
- * The kit carries the two commonest mistakes only: each is 1280 numbers a
- * case. With viewplaneDir reversed, rays that look mirrored are rays that
- * ignore which way viewplaneDir points, and the hint says so.
- */
-static void expectRays(Arena *arena, TestCase *test, int publicOnly, int mirroredCamera)
+/* The kit carries the two commonest mistakes only: each is 1280 numbers a case. */
+static void expectRays(Arena *arena, TestCase *test, int publicOnly)
 {
     addAccepted(&test->expect, rayAnswer(arena, &test->input, RAYS_RIGHT));
     addMistake(&test->expect, rayAnswer(arena, &test->input, RAYS_MIRRORED),
-               mirroredCamera ? "your rays ignore which way viewplaneDir points: build each ray from both playerDir "
-                                "and viewplaneDir, as vdd - vn, not from playerDir alone"
-                              : "rays are mirrored: check the sign of (VIEWPLANE_LENGTH / 2 - n), and that vn is "
-                                "subtracted from vdd");
+               "rays are mirrored: check the sign of (VIEWPLANE_LENGTH / 2 - n), and that vn is subtracted from vdd");
     addMistake(&test->expect, rayAnswer(arena, &test->input, RAYS_UNNORMALIZED),
                "normalize each ray: rays[n].vec must be a unit vector");
     if (publicOnly)
@@ -98,13 +94,12 @@ static void describeGlobals(Arena *arena, TestCase *test)
                                     test->input.viewplaneDir.y, test->input.distFromViewplane);
 }
 
-/* A random camera; mirrored puts viewplaneDir on the other side. */
-static void randomCamera(Random *random, ProbeCase *input, int mirrored)
+/* A random camera, its viewplaneDir a quarter turn to the right of playerDir. */
+static void randomCamera(Random *random, ProbeCase *input)
 {
     baseCase(input);
     input->playerDir = randomUnitVector(random);
-    double side = mirrored ? -1 : 1;
-    input->viewplaneDir = floatVector(-side * input->playerDir.y, side * input->playerDir.x, 1);
+    input->viewplaneDir = floatVector(-input->playerDir.y, input->playerDir.x, 1);
     input->distFromViewplane = (float)uniform(random, 100, 2000);
 }
 
@@ -113,20 +108,16 @@ static void fillStartPoseCase(Generator *g, Check *check)
     TestCase *test = &check->cases[0];
     baseCase(&test->input);
     describeGlobals(g->set->arena, test);
-    expectRays(g->set->arena, test, g->publicOnly, 0);
+    expectRays(g->set->arena, test, g->publicOnly);
 }
-
-/* Variant: the camera's viewplaneDir on its usual side, or mirrored. */
-enum { USUAL_CAMERA, MIRRORED_CAMERA };
 
 static void fillRandomCameraCases(Generator *g, Check *check)
 {
-    int mirrored = g->variant == MIRRORED_CAMERA;
     for (int i = 0; i < check->caseCount; i++) {
         TestCase *test = &check->cases[i];
-        randomCamera(&g->random, &test->input, mirrored);
+        randomCamera(&g->random, &test->input);
         describeGlobals(g->set->arena, test);
-        expectRays(g->set->arena, test, g->publicOnly, mirrored);
+        expectRays(g->set->arena, test, g->publicOnly);
     }
 }
 
@@ -148,12 +139,7 @@ static const CheckSpec CHECKS[] = {
      .fill = fillStartPoseCase},
     {.id = "rayinit.random", .name = "initializeRayDirections follows any camera and viewplane distance",
      .function = FN_RAY_DIRECTIONS, .aspect = ASPECT_RAYS, .weight = 2, .cases = 10, .publicCases = 3,
-     .variant = USUAL_CAMERA, .fill = fillRandomCameraCases},
-    {.id = "rayinit.mirrored-camera",
-     .name = "initializeRayDirections spreads the rays along viewplaneDir, whichever way it points",
-     .function = FN_RAY_DIRECTIONS, .aspect = ASPECT_RAYS, .weight = 0.5, .dependsOn = "rayinit.random",
-     .hint = "build each ray from both playerDir and viewplaneDir, as vdd - vn", .cases = 3, .publicCases = 1,
-     .variant = MIRRORED_CAMERA, .fill = fillRandomCameraCases},
+     .fill = fillRandomCameraCases},
     {.id = "rayinit.z", .name = "initializeRayDirections gives every ray z = 1", .function = FN_RAY_DIRECTIONS,
      .aspect = ASPECT_RAYS_Z, .weight = 0.25, .dependsOn = "rayinit.start",
      .hint = "every ray is a homogeneous vector with z = 1", .cases = 1, .publicCases = 1, .fill = fillZCase},

@@ -16,7 +16,7 @@ pick_sanitizers "$scratchdir"
 
 unit gfx_test skeleton/engine/gfx.c
 unit provided_test skeleton/engine/grid.c skeleton/engine/globals.c skeleton/engine/player_given.c \
-    skeleton/engine/linalg_given.c
+    skeleton/engine/linalg_given.c skeleton/engine/guard.c
 
 # shellcheck disable=SC2086
 "$cc" -std=gnu99 -Wall -Wextra -Werror $includes -c -o "$scratchdir/api.o" tests/unit/api_matches_headers.c \
