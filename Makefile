@@ -52,17 +52,22 @@ $(BUILD)/%/raycaster: $(ENGINE_OBJECTS) $(STUDENT_FILES:%=$(BUILD)/\%/%.o)
 
 # --- The grader ---------------------------------------------------------------
 
-# One folder of the grader's headers: every grader include names its folder ("core/grading.h").
+# One folder of the grader's headers: every grader include names its folder ("grading/grading.h").
 GRADER_INCLUDES := -Igrader \
                    $(KIT_INCLUDES)
-# Shared by the grader and the student kit's self-check.
-# compile/undefine.c is a build tool of its own (a main), not part of the grader.
-COMMON_SOURCES := $(wildcard grader/core/*.c grader/sandbox/*.c grader/reports/*.c) \
-                  $(filter-out grader/compile/undefine.c,$(wildcard grader/compile/*.c)) grader/kit/vectors.c \
-                  skeleton/tools/linkage.c
-# The grader's alone: the oracle, the generators, batches, reading class downloads, comparisons.
-GRADER_SOURCES := $(COMMON_SOURCES) $(wildcard grader/oracle/*.c grader/checks/*.c grader/batch/*.c \
-                  grader/intake/*.c grader/compare/*.c grader/similarity/*.c) grader/kit/publish.c grader/grade.c
+# The grader's folders, the lowest layer first: a file includes headers of its own folder and of folders
+# before it, never after (tests/suites/layers.sh checks it). core is the base; grade.c, on top, uses them all.
+GRADER_LAYERS := core sandbox probe compile grading reports oracle checks compare kit publish html intake \
+                 similarity batch platforms tools
+# The folders the student kit's self-check ships whole (make dist), built there by grader/kit/selfcheck.mk:
+# nothing of the reference, the oracle or the generators.
+KIT_FOLDERS := core sandbox probe compile grading reports compare kit
+# Files with a main of their own, each built into its program below, not into build/grade.
+GRADER_MAINS := grader/probe/probe.c grader/compare/render_probe.c grader/kit/check.c grader/kit/compare.c
+# build/grade: every layer but the probe's, the platforms' and the build tools', which are programs of their own.
+GRADER_SOURCES := $(filter-out $(GRADER_MAINS),$(wildcard $(patsubst %,grader/%/*.c,\
+                  $(filter-out probe platforms tools,$(GRADER_LAYERS))))) \
+                  skeleton/tools/linkage.c grader/grade.c grader/commands.c
 GRADER_OBJECTS := $(patsubst skeleton/tools/%.c,$(BUILD)/tools/%.o,$(GRADER_SOURCES:grader/%.c=$(BUILD)/grader/%.o))
 
 $(BUILD)/grader/%.o: grader/%.c
@@ -74,14 +79,14 @@ $(BUILD)/tools/%.o: skeleton/tools/%.c
 	$(CC) $(CFLAGS) $(KIT_INCLUDES) -MMD -MP -c $< -o $@
 
 # The grader writes PNGs (comparisons) with the engine's encoder.
-$(BUILD)/grade: $(filter-out $(BUILD)/grader/compare/render_probe.o,$(GRADER_OBJECTS)) $(BUILD)/engine/png.o
+$(BUILD)/grade: $(GRADER_OBJECTS) $(BUILD)/engine/png.o
 	$(CC) $(CFLAGS) -o $@ $^ -ldl -lm
 
 # Probes. The probe for function F holds the reference's code for every other
 # student function, exported so that the student's library binds to it, and F
 # itself undefined, so that every call to F reaches the student's.
 UNDEFINE := $(BUILD)/grader/tools/undefine
-$(UNDEFINE): $(BUILD)/grader/compile/undefine.o $(BUILD)/grader/compile/objectfile.o $(BUILD)/grader/core/memory.o
+$(UNDEFINE): $(BUILD)/grader/tools/undefine.o $(BUILD)/grader/compile/objectfile.o $(BUILD)/grader/core/memory.o
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -o $@ $^
 
@@ -154,19 +159,14 @@ grader: $(BUILD)/grade $(PROBES) $(SKELETON_LIBRARIES) $(RENDER_PROBE) $(REFEREN
 
 # --- The student kit -------------------------------------------------------------
 
-# The self-check's sources: what the grader and the kit share, and nothing of
-# the reference, the oracle or the generators.
-DIST := dist/raycaster-student
-SELFCHECK_FILES := $(wildcard grader/core/*.[ch] grader/sandbox/*.[ch] grader/reports/*.[ch]) \
-                   $(filter-out grader/compile/undefine.c,$(wildcard grader/compile/*.[ch])) \
-                   grader/probe/canvas.c grader/probe/canvas.h \
-                   grader/kit/vectors.c grader/kit/vectors.h grader/kit/check.c grader/kit/compare.c \
-                   grader/probe/probe.c grader/probe/protocol.h grader/probe/channel.c grader/probe/channel.h \
-                   $(addprefix grader/compare/,render.c render.h render_probe.c diff.c diff.h stored.c stored.h \
-                                               png_decode.c png_decode.h)
+# The self-check's sources: the kit's folders of the grader (KIT_FOLDERS).
+# make dist DIST_DIR=FOLDER writes the kit elsewhere (the tests write theirs into build/test-kit).
+DIST_DIR ?= dist
+DIST := $(DIST_DIR)/raycaster-student
+SELFCHECK_FILES := $(wildcard $(patsubst %,grader/%/*.[ch],$(KIT_FOLDERS)))
 
 dist: grader
-	rm -rf $(DIST) dist/raycaster-student.tar.gz
+	rm -rf $(DIST) $(DIST).tar.gz
 	mkdir -p $(DIST)/selfcheck/src
 	cp -R skeleton/*.h skeleton/*.c skeleton/Makefile skeleton/engine skeleton/tools $(DIST)/
 	rm -rf $(DIST)/build
@@ -179,12 +179,12 @@ dist: grader
 	cp skeleton/renderer.c $(DIST)/selfcheck/skeleton/renderer.c
 	cp grader/kit/README-student.md $(DIST)/README.md
 	mkdir -p $(DIST)/handout/figures
-	cp handout/handout.md $(DIST)/handout/handout.md
+	cp handout/handout.md handout/contracts.md $(DIST)/handout/
 	cp handout/figures/*.png $(DIST)/handout/figures/
 	$(BUILD)/grade --write-public-vectors $(DIST)/selfcheck/public-vectors.txt
 	$(BUILD)/grade --write-compare-fixtures $(DIST)/selfcheck/compare
-	tar -czf dist/raycaster-student.tar.gz -C dist raycaster-student
-	@echo "wrote $(DIST)/ and dist/raycaster-student.tar.gz"
+	tar -czf $(DIST).tar.gz -C $(DIST_DIR) raycaster-student
+	@echo "wrote $(DIST)/ and $(DIST).tar.gz"
 
 # --- The platform packages (grader/platforms/package.sh says what is in each) -----
 

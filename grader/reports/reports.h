@@ -1,11 +1,8 @@
 /*
- * reports.h - one graded submission, written for people and for programs.
- *
- *   text          the report a student acts on: every check, and for each failure
- *                 the input, the expected value, what the code returned and a hint
- *   json          the shape of handout/contracts.md, section 4, exactly
- *   gradescope    the results.json Gradescope's autograder reads
- *   prairielearn  the results.json PrairieLearn's external grader reads
+ * reports.h - one graded submission, written for people and for programs:
+ * the text report a student acts on, the JSON of handout/contracts.md
+ * (section 4), the results.json files of
+ * Gradescope and PrairieLearn, and a batch's record (formats.h is their table).
  *
  * Nothing the student's code printed goes into a report unescaped; in the
  * instructor's reports it is left out unless asked for.
@@ -13,7 +10,7 @@
 #ifndef GRADER_REPORTS_H
 #define GRADER_REPORTS_H
 
-#include "core/grading.h"
+#include "grading/grading.h"
 #include "core/paths.h"
 #include "core/text_buffer.h"
 
@@ -44,8 +41,8 @@ void writePrairieLearnReport(const GradeResult *result, int revealHidden, Text *
 void writeMarksRecord(const GradeResult *result, Text *out);
 
 /*
- * Writes report.txt, result.json, results.json (Gradescope's, what students
- * may see, as above) and marks.txt into dir. Returns 0, or -1 with a message.
+ * Writes into dir the file of each format that has one (formats.h; those
+ * students read, as above). Returns 0, or -1 with a message.
  */
 int writeReportFolder(const GradeResult *result, const char *dir, int revealHidden, char *error, size_t errorSize);
 
