@@ -210,6 +210,9 @@ print(f"compared {compared} stages of {len(grader)} samples")
 assert compared > 150, compared
 PY
 ok "the self-check's stage marks are the grader's (within a tenth) on every buggy sample, except where it says 'fix ... first'"
+grep -q "a column of exactly WORLD_GRID_COLUMNS" "$work/kit-buggy-raycast-far-edge.txt" ||
+    fail "the self-check does not name the far map bound off by one: $(grep -A3 'FAIL.*raycast' "$work/kit-buggy-raycast-far-edge.txt" | head -5)"
+ok "the self-check names a walk past the map's far edge (its public vectors keep the hang hint)"
 cp reference/linalg.c reference/player.c reference/raycaster.c reference/renderer.c "$kit/"
 
 (cd "$kit" && make -s compare >"$work/compare.txt" 2>&1) || fail "make compare failed: $(tail -5 "$work/compare.txt")"
