@@ -20,7 +20,7 @@
 static int writeResult(const GradeResult *result, const Options *options)
 {
     Text out = {0};
-    TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), options->showOutput, 0, NULL};
+    TextReportOptions text = {isatty(STDOUT_FILENO) && !getenv("NO_COLOR"), options->showOutput, 0, NULL, 0};
     char hint[COMPARE_HINT_LIMIT];
     writeCompareHint(result, hint, sizeof hint);
     text.compareHint = hint;

@@ -212,7 +212,7 @@ static int writeMarksTable(Batch *batch, char *error, size_t errorSize)
     for (int s = 0; s < STAGE_COUNT; s++)
         if (stageInBatch(batch, s))
             textPrintf(&csv, ",%s", STAGES[s].id);
-    /* SPEC fixes the columns up to total; who the student is comes after the status. */
+    /* The columns up to total are fixed (contracts, section 5); who the student is comes after the status. */
     textAppend(&csv, ",total,status,student_id,student_name,late\n");
     for (int i = 0; i < batch->count; i++) {
         Entry *entry = &batch->entries[i];

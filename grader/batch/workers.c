@@ -127,10 +127,12 @@ static void showProgress(Batch *batch)
     double elapsed = batchClock() - batch->started;
     int done = graded + failed;
     int fresh = batch->finished > 0 ? batch->finished : 1;
-    double left = batch->finished ? elapsed / fresh * (batch->count - done) : 0;
-    fprintf(stderr, "\r\033[K[%*d/%d] %d graded (%d unchanged), %d running%s%.*d%s, %.1f s%s%.0f s left", 3, done,
+    fprintf(stderr, "\r\033[K[%*d/%d] %d graded (%d unchanged), %d running%s%.*d%s, %.1f s", 3, done,
             batch->count, graded, batch->upToDate, batch->running, failed ? ", " : "", failed ? 1 : 0,
-            failed, failed ? " failed" : "", elapsed, batch->finished ? ", about " : "", left);
+            failed, failed ? " failed" : "", elapsed);
+    /* Time left only once one submission has been graded here: there is nothing to estimate it from before. */
+    if (batch->finished)
+        fprintf(stderr, ", about %.0f s left", elapsed / fresh * (batch->count - done));
     fflush(stderr);
 }
 

@@ -24,7 +24,7 @@ int writeReportFolder(const GradeResult *result, const char *dir, int revealHidd
     }
     char hint[COMPARE_HINT_LIMIT];
     writeCompareHint(result, hint, sizeof hint);
-    TextReportOptions plain = {0, 0, 0, hint};
+    TextReportOptions plain = {0, 0, 0, hint, 0};
     const ReportSettings settings = {&plain, revealHidden};
     for (int i = 0; i < REPORT_FORMAT_COUNT; i++) {
         const ReportFormat *format = &REPORT_FORMATS[i];
