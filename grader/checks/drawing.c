@@ -55,36 +55,40 @@ static int truncatesAlike(uint32_t color, double illumination)
     return 1;
 }
 
-static int paletteIsClear(const DrawCase *draw)
+static int paletteIsClear(const uint32_t *palette)
 {
     for (int i = PIXEL_FIRST_WALL; i < PIXEL_FLOOR; i++)
-        if (draw->palette[i] == CEILING_COLOR || draw->palette[i] == FLOOR_COLOR)
+        if (palette[i] == CEILING_COLOR || palette[i] == FLOOR_COLOR)
             return 0;
     return 1;
 }
 
-int setFlatColour(DrawCase *draw, uint32_t color)
+int setFlatColour(TestCase *test, uint32_t color)
 {
+    DrawCase *draw = &test->input.draw;
+    uint32_t *palette = test->expect.palette;
     draw->color = color;
-    draw->palette[PIXEL_CEILING] = CEILING_COLOR;
-    draw->palette[PIXEL_FLOOR] = FLOOR_COLOR;
+    palette[PIXEL_CEILING] = CEILING_COLOR;
+    palette[PIXEL_FLOOR] = FLOOR_COLOR;
     for (int i = PIXEL_FIRST_WALL; i < PIXEL_FLOOR; i++)
-        draw->palette[i] = oracleShade(color, draw->illumination);
-    return truncatesAlike(color, draw->illumination) && paletteIsClear(draw);
+        palette[i] = oracleShade(color, draw->illumination);
+    return truncatesAlike(color, draw->illumination) && paletteIsClear(palette);
 }
 
-int setTextureColumn(DrawCase *draw, int textureCol)
+int setTextureColumn(TestCase *test, int textureCol)
 {
+    DrawCase *draw = &test->input.draw;
+    uint32_t *palette = test->expect.palette;
     int alike = 1;
     draw->textureCol = textureCol;
-    draw->palette[PIXEL_CEILING] = CEILING_COLOR;
-    draw->palette[PIXEL_FLOOR] = FLOOR_COLOR;
+    palette[PIXEL_CEILING] = CEILING_COLOR;
+    palette[PIXEL_FLOOR] = FLOOR_COLOR;
     for (int row = 0; row < TEXTURE_SIZE; row++) {
         uint32_t texel = canvasTexel(row, textureCol);
-        draw->palette[PIXEL_FIRST_WALL + row] = oracleShade(texel, draw->illumination);
+        palette[PIXEL_FIRST_WALL + row] = oracleShade(texel, draw->illumination);
         alike &= truncatesAlike(texel, draw->illumination);
     }
-    return alike && paletteIsClear(draw);
+    return alike && paletteIsClear(palette);
 }
 
 static uint32_t randomColour(Random *random)
@@ -97,18 +101,18 @@ static uint32_t randomColour(Random *random)
     return RGBtoABGR(randomInt(random, 0, 255), randomInt(random, 0, 255), randomInt(random, 0, 255));
 }
 
-void pickFlatColour(Random *random, DrawCase *draw, double illumination, int randomIllumination)
+void pickFlatColour(Random *random, TestCase *test, double illumination, int randomIllumination)
 {
     do
-        draw->illumination = (float)(randomIllumination ? uniform(random, 0.05, 1) : illumination);
-    while (!setFlatColour(draw, randomColour(random)));
+        test->input.draw.illumination = (float)(randomIllumination ? uniform(random, 0.05, 1) : illumination);
+    while (!setFlatColour(test, randomColour(random)));
 }
 
-void pickTextureColumn(Random *random, DrawCase *draw, int textureCol, double illumination, int randomIllumination)
+void pickTextureColumn(Random *random, TestCase *test, int textureCol, double illumination, int randomIllumination)
 {
     do
-        draw->illumination = (float)(randomIllumination ? uniform(random, 0.05, 1) : illumination);
-    while (!setTextureColumn(draw, textureCol) && randomIllumination);
+        test->input.draw.illumination = (float)(randomIllumination ? uniform(random, 0.05, 1) : illumination);
+    while (!setTextureColumn(test, textureCol) && randomIllumination);
 }
 
 static RowKind rowKind(const DrawCase *draw, int y)
@@ -156,11 +160,11 @@ static Interval codesOfRows(const double *codes, int low, int high)
 }
 
 /* Fills codes[y] with what a right wall row y shows: the palette's first match of each accepted texel. */
-static void wallCodesOfRows(const DrawCase *draw, int textured, Interval *codes)
+static void wallCodesOfRows(const DrawCase *draw, const uint32_t *palette, int textured, Interval *codes)
 {
     double texelCodes[TEXTURE_SIZE];
     for (int r = 0; r < TEXTURE_SIZE; r++)
-        texelCodes[r] = pixelCode(draw, draw->palette[PIXEL_FIRST_WALL + r]);
+        texelCodes[r] = pixelCode(palette, palette[PIXEL_FIRST_WALL + r]);
     for (int y = 0; y < WINDOW_HEIGHT; y++) {
         int low, high;
         texelRange(draw, formulaRow, y, &low, &high);
@@ -168,10 +172,10 @@ static void wallCodesOfRows(const DrawCase *draw, int textured, Interval *codes)
     }
 }
 
-static Interval *expectedColumn(Arena *arena, const DrawCase *draw, int textured)
+static Interval *expectedColumn(Arena *arena, const DrawCase *draw, const uint32_t *palette, int textured)
 {
     Interval walls[WINDOW_HEIGHT];
-    wallCodesOfRows(draw, textured, walls);
+    wallCodesOfRows(draw, palette, textured, walls);
     Interval *values = newIntervals(arena, COLUMN_VALUES);
     values[0] = exactly(0);
     values[1] = values[2] = anything();
@@ -230,14 +234,15 @@ static double rowWithoutTop(const DrawCase *draw, double y)
     return y * TEXTURE_SIZE / draw->length;
 }
 
-static Interval *textureMistake(Arena *arena, const DrawCase *draw, const TextureMistake *mistake)
+static Interval *textureMistake(Arena *arena, const DrawCase *draw, const uint32_t *palette,
+                                const TextureMistake *mistake)
 {
     /* The code of the colour each texel row gives this mistake, worked out once for all the rows. */
     double codes[TEXTURE_SIZE];
     for (int r = 0; r < TEXTURE_SIZE; r++) {
         int col = mistake->columnZero ? 0 : draw->textureCol;
         uint32_t texel = mistake->transposed ? canvasTexel(col, r) : canvasTexel(r, col);
-        codes[r] = pixelCode(draw, mistake->unshaded ? texel : oracleShade(texel, draw->illumination));
+        codes[r] = pixelCode(palette, mistake->unshaded ? texel : oracleShade(texel, draw->illumination));
     }
     Interval *values = freeColumn(arena);
     for (int y = 0; y < WINDOW_HEIGHT; y++) {
@@ -251,9 +256,9 @@ static Interval *textureMistake(Arena *arena, const DrawCase *draw, const Textur
 }
 
 /* A flat wall in the wrong colour, every wall row. */
-static Interval *flatMistake(Arena *arena, const DrawCase *draw, uint32_t color)
+static Interval *flatMistake(Arena *arena, const DrawCase *draw, const uint32_t *palette, uint32_t color)
 {
-    Interval *values = freeColumn(arena), code = exactly(pixelCode(draw, color));
+    Interval *values = freeColumn(arena), code = exactly(pixelCode(palette, color));
     for (int y = 0; y < WINDOW_HEIGHT; y++)
         if (rowKind(draw, y) == ROW_WALL)
             values[COLUMN_ROW_VALUE(y)] = code;
@@ -317,7 +322,7 @@ static void describeColumn(Arena *arena, TestCase *test, int textured)
     else
         test->description = arenaPrintf(arena, "%s, abgrColor = 0x%08X, illumination = %.7g (so the wall's colour "
                                                "is 0x%08X)", place, draw->color, draw->illumination,
-                                        draw->palette[PIXEL_FIRST_WALL]);
+                                        test->expect.palette[PIXEL_FIRST_WALL]);
 }
 
 #define OUTSIDE_HINT "only column x of the screen may change: pixel (x, y) is " \
@@ -329,8 +334,9 @@ static void describeColumn(Arena *arena, TestCase *test, int textured)
 void finishColumnCase(Arena *arena, TestCase *test, int textured)
 {
     const DrawCase *draw = &test->input.draw;
+    const uint32_t *palette = test->expect.palette;
     describeColumn(arena, test, textured);
-    addAccepted(&test->expect, expectedColumn(arena, draw, textured));
+    addAccepted(&test->expect, expectedColumn(arena, draw, palette, textured));
     addMistake(&test->expect, wroteElsewhere(arena), OUTSIDE_HINT);
     addMistake(&test->expect, nothingDrawn(arena, draw), NOTHING_HINT);
     Interval *swapped = swappedBackground(arena, draw);
@@ -338,9 +344,9 @@ void finishColumnCase(Arena *arena, TestCase *test, int textured)
         addMistake(&test->expect, swapped, "the ceiling is above the wall (CEILING_COLOR) and the floor below it "
                                            "(FLOOR_COLOR): they are swapped");
     if (!textured) {
-        addMistake(&test->expect, flatMistake(arena, draw, draw->color),
+        addMistake(&test->expect, flatMistake(arena, draw, palette, draw->color),
                    "the colour is not shaded: draw shadeColor(abgrColor, illumination)");
-        addMistake(&test->expect, flatMistake(arena, draw, DARKEN_COLOR(draw->color)),
+        addMistake(&test->expect, flatMistake(arena, draw, palette, DARKEN_COLOR(draw->color)),
                    "the colour is darkened by half whatever the illumination: draw "
                    "shadeColor(abgrColor, illumination)");
         addMistake(&test->expect, fromRowZero(arena, draw),
@@ -361,5 +367,5 @@ void finishColumnCase(Arena *arena, TestCase *test, int textured)
                                  "the wall, r = (y - wallYStart) * TEXTURE_SIZE / length"},
     };
     for (size_t m = 0; m < sizeof MISTAKES / sizeof MISTAKES[0]; m++)
-        addMistake(&test->expect, textureMistake(arena, draw, &MISTAKES[m]), MISTAKES[m].hint);
+        addMistake(&test->expect, textureMistake(arena, draw, palette, &MISTAKES[m]), MISTAKES[m].hint);
 }

@@ -26,18 +26,20 @@ void startColumnCase(TestCase *test, int x, double top, double length);
 double centredTop(double length, double shift);
 
 /*
- * Fills the palette: a flat colour, or a column of the test texture, shaded.
- * Returns FALSE when the case is a poor one: a wall colour that equals the
- * ceiling's or the floor's, or a channel times the illumination so near a
- * whole number that float and double arithmetic could truncate it apart.
+ * Sets the case's colour argument or texture column, and fills its palette
+ * (the grader's side of the case, in test->expect): a flat colour, or a
+ * column of the test texture, shaded. Returns FALSE when the case is a poor
+ * one: a wall colour that equals the ceiling's or the floor's, or a channel
+ * times the illumination so near a whole number that float and double
+ * arithmetic could truncate it apart.
  */
-int setFlatColour(DrawCase *draw, uint32_t color);
-int setTextureColumn(DrawCase *draw, int textureCol);
+int setFlatColour(TestCase *test, uint32_t color);
+int setTextureColumn(TestCase *test, int textureCol);
 
 /* Sets the illumination (or picks one in 0.05..1) and, for a flat wall, picks a colour, so that the palette
    is a good one. */
-void pickFlatColour(Random *random, DrawCase *draw, double illumination, int randomIllumination);
-void pickTextureColumn(Random *random, DrawCase *draw, int textureCol, double illumination, int randomIllumination);
+void pickFlatColour(Random *random, TestCase *test, double illumination, int randomIllumination);
+void pickTextureColumn(Random *random, TestCase *test, int textureCol, double illumination, int randomIllumination);
 
 /* Describes the case for the report; adds its accepted answer and the known mistakes. */
 void finishColumnCase(Arena *arena, TestCase *test, int textured);

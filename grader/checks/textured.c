@@ -50,7 +50,7 @@ static void fillColumnCases(Generator *g, Check *check)
         if (anyColumn && i < 2)
             textureCol = i == 0 ? 0 : TEXTURE_SIZE - 1;
         double illumination = i % 2 ? 1.0 : 0.5;
-        pickTextureColumn(&g->random, &test->input.draw, textureCol, illumination, randomIllumination);
+        pickTextureColumn(&g->random, test, textureCol, illumination, randomIllumination);
         finishColumnCase(g->set->arena, test, 1);
     }
 }

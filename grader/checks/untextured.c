@@ -50,7 +50,7 @@ static void fillColumnCases(Generator *g, Check *check)
         double illumination = i % 2 ? 1.0 : 0.5;
         if (randomIllumination && i < 2)
             illumination = i == 0 ? 0.0 : 1.0;
-        pickFlatColour(&g->random, &test->input.draw, illumination, randomIllumination && i >= 2);
+        pickFlatColour(&g->random, test, illumination, randomIllumination && i >= 2);
         finishColumnCase(g->set->arena, test, 0);
     }
 }

@@ -70,8 +70,8 @@ static void observeFarAlongRay(Vector3f got, Vector3f ray, double *values)
     values[2] = length > 0 ? log10(length) : -300;
 }
 
-void observe(Aspect aspect, const ProbeCase *input, const ProbeResult *result, const void *extra,
-             double *values)
+void observe(Aspect aspect, const ProbeCase *input, const Expectation *expect, const ProbeResult *result,
+             const void *extra, double *values)
 {
     const Ray *rays = extra;
     switch (aspect) {
@@ -125,7 +125,7 @@ void observe(Aspect aspect, const ProbeCase *input, const ProbeResult *result, c
         values[0] = (double)(int)result->ray.intersectionType;
         break;
     case ASPECT_WALL_COLUMN: case ASPECT_TEXTURED_COLUMN:
-        observeColumn(input, extra, values);
+        observeColumn(expect->palette, extra, values);
         break;
     default:
         break;

@@ -49,11 +49,14 @@ typedef struct {
     Interval *values;
 } Mistake;
 
+/* Everything here stays on the grader's side: the probe is sent a case's input (ProbeCase) alone. */
 typedef struct {
     int accepted;                       /* how many accepted answers */
     Interval *answers[MAX_ACCEPTED];    /* each aspectSize(aspect) intervals */
     int mistakeCount;
     Mistake mistakes[MAX_MISTAKES];
+    /* A drawing case's colours, which its pixels are read against (pixels.h); unused by the others. */
+    uint32_t palette[CANVAS_PALETTE_SIZE];
 } Expectation;
 
 /* How many numbers an aspect observes. */
@@ -61,9 +64,10 @@ int aspectSize(Aspect aspect);
 const char *aspectName(Aspect aspect);
 int aspectFromName(const char *name);
 
-/* Fills values (aspectSize numbers) from what a call returned, and what came after it (CaseOutcome's extra). */
-void observe(Aspect aspect, const ProbeCase *input, const ProbeResult *result, const void *extra,
-             double *values);
+/* Fills values (aspectSize numbers) from what a call on input returned, and what came after it (CaseOutcome's
+   extra); a drawn column is read against expect's palette. */
+void observe(Aspect aspect, const ProbeCase *input, const Expectation *expect, const ProbeResult *result,
+             const void *extra, double *values);
 
 /* Returns TRUE when every value lies in its interval (NaN lies in none). */
 int valuesFit(const Interval *intervals, const double *values, int count);

@@ -20,11 +20,28 @@ const Stage STAGES[STAGE_COUNT] = {
     {"texcol", "Part 2, stage 4: texture columns", 2},
 };
 
+const CallShapeInfo CALL_SHAPES[CALL_SHAPE_COUNT] = {
+    [CALL_VECTORS_TO_VECTOR] = {PASSES_V1 | PASSES_V2, READS_NOTHING_MORE},
+    [CALL_VECTOR_AND_SCALAR_TO_VECTOR] = {PASSES_V1 | PASSES_S, READS_NOTHING_MORE},
+    [CALL_VECTOR_TO_VECTOR] = {PASSES_V1, READS_NOTHING_MORE},
+    [CALL_VECTORS_TO_SCALAR] = {PASSES_V1 | PASSES_V2, READS_NOTHING_MORE},
+    [CALL_MATRIX_ON_VECTOR] = {PASSES_M | PASSES_V2, READS_NOTHING_MORE},
+    [CALL_MATRIX_REPEATED] = {PASSES_M | PASSES_REPEAT, READS_NOTHING_MORE},
+    [CALL_NO_ARGUMENTS] = {0, READS_NOTHING_MORE},
+    [CALL_NO_ARGUMENTS_SETS_RAYS] = {0, READS_RAYS},
+    [CALL_RAY_AND_START_TO_RAY] = {PASSES_RAY | PASSES_V2, READS_NOTHING_MORE},
+    [CALL_SCALAR_TO_SCALAR] = {PASSES_S, READS_NOTHING_MORE},
+    [CALL_RAY_TO_SCALAR] = {PASSES_RAY, READS_NOTHING_MORE},
+    [CALL_RAY_AND_START_TO_INT] = {PASSES_RAY | PASSES_V2, READS_NOTHING_MORE},
+    [CALL_UNTEXTURED_COLUMN] = {PASSES_DRAW, READS_CANVAS},
+    [CALL_TEXTURED_COLUMN] = {PASSES_DRAW, READS_CANVAS},
+};
+
 const StudentFunction STUDENT_FUNCTIONS[FUNCTION_COUNT] = {
-#define PART1_FUNCTION(id, name, file, stage, returns, parameters) \
-    {#name, FILE_##file, STAGE_##stage, #returns " " #name #parameters, PART_1},
-#define PART2_FUNCTION(id, name, file, stage, returns, parameters) \
-    {#name, FILE_##file, STAGE_##stage, #returns " " #name #parameters, PART_2},
+#define PART1_FUNCTION(id, name, file, stage, call, returns, parameters) \
+    {#name, FILE_##file, STAGE_##stage, #returns " " #name #parameters, PART_1, CALL_##call},
+#define PART2_FUNCTION(id, name, file, stage, call, returns, parameters) \
+    {#name, FILE_##file, STAGE_##stage, #returns " " #name #parameters, PART_2, CALL_##call},
 #include "kit_api.def"
 };
 
@@ -120,9 +137,14 @@ void stageIdsOfParts(int parts, char *out, size_t size)
     }
 }
 
+AfterCall readAfterCall(FunctionId function)
+{
+    return CALL_SHAPES[STUDENT_FUNCTIONS[function].call].reads;
+}
+
 int isDrawingFunction(FunctionId function)
 {
-    return function == FN_UNTEXTURED_COLUMN || function == FN_TEXTURED_COLUMN;
+    return readAfterCall(function) == READS_CANVAS;
 }
 
 /* The engine's own functions and every global of the student API. */

@@ -145,7 +145,7 @@ static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckRes
         const CaseOutcome *outcome = &outcomes[i];
         int accepted = 0;
         if (outcome->status == CASE_ANSWERED) {
-            observe(check->aspect, &test->input, &outcome->result, outcome->extra, values);
+            observe(check->aspect, &test->input, &test->expect, &outcome->result, outcome->extra, values);
             accepted = answerAccepted(&test->expect, check->aspect, values);
             for (int m = 0; !accepted && m < test->expect.mistakeCount; m++)
                 if (valuesFit(test->expect.mistakes[m].values, values, size))
@@ -169,7 +169,7 @@ static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckRes
     const CaseOutcome *outcome = &outcomes[shown];
     const TestCase *test = &check->cases[shown];
     if (outcome->status == CASE_ANSWERED) {
-        observe(check->aspect, &test->input, &outcome->result, outcome->extra, values);
+        observe(check->aspect, &test->input, &test->expect, &outcome->result, outcome->extra, values);
         /* A global left as the probe filled it says more than the check's general advice. */
         int focus = test->expect.accepted ? firstMisfit(check->aspect, test->expect.answers[0], values) : 0;
         if (!hint)

@@ -5,15 +5,15 @@
 #include <math.h>
 #include "core/pixels.h"
 
-double pixelCode(const DrawCase *draw, uint32_t pixel)
+double pixelCode(const uint32_t *palette, uint32_t pixel)
 {
     for (int i = 0; i < CANVAS_PALETTE_SIZE; i++)
-        if (draw->palette[i] == pixel)
+        if (palette[i] == pixel)
             return i;
     return pixel == CANVAS_SENTINEL ? PIXEL_UNTOUCHED : -(1.0 + pixel);
 }
 
-void observeColumn(const ProbeCase *input, const void *pixels, double *values)
+void observeColumn(const uint32_t *palette, const void *pixels, double *values)
 {
     const ColumnPixels *column = pixels;
     if (!column) {
@@ -25,7 +25,7 @@ void observeColumn(const ProbeCase *input, const void *pixels, double *values)
     values[1] = column->firstElsewhereX;
     values[2] = column->firstElsewhereY;
     for (int row = 0; row < CANVAS_COLUMN_ROWS; row++)
-        values[COLUMN_HEADER_VALUES + row] = pixelCode(&input->draw, column->column[row]);
+        values[COLUMN_HEADER_VALUES + row] = pixelCode(palette, column->column[row]);
 }
 
 int tellingColumnMisfit(const Interval *intervals, const double *values)

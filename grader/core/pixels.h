@@ -36,11 +36,11 @@
 #define PIXEL_FLOOR (CANVAS_PALETTE_SIZE - 1)
 #define PIXEL_UNTOUCHED CANVAS_PALETTE_SIZE
 
-/* The number a pixel becomes (see above). */
-double pixelCode(const DrawCase *draw, uint32_t pixel);
+/* The number a pixel becomes against the case's palette (CANVAS_PALETTE_SIZE colours; see above). */
+double pixelCode(const uint32_t *palette, uint32_t pixel);
 
 /* Fills COLUMN_VALUES values from what the probe sent (NULL: nothing came, every value NaN). */
-void observeColumn(const ProbeCase *input, const void *pixels, double *values);
+void observeColumn(const uint32_t *palette, const void *pixels, double *values);
 
 /*
  * The index to show of a column that fails: the header when pixels changed

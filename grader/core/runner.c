@@ -39,9 +39,7 @@ static int writeRequest(Run *run, int firstCase, char *error, size_t errorSize)
     }
     ProbeRequestHeader header = {PROBE_MAGIC, PROBE_VERSION, (uint32_t)run->function, (uint32_t)run->count,
                                  (uint32_t)firstCase};
-    int ok = fwrite(&header, sizeof header, 1, file) == 1;
-    for (int i = 0; ok && i < run->count; i++)
-        ok = fwrite(run->cases[i], sizeof(ProbeCase), 1, file) == 1;
+    int ok = writeProbeRequest(file, &header, run->cases, run->count) == 0;
     if (fclose(file) != 0 || !ok) {
         formatText(error, errorSize, "cannot write %s", run->requestPath);
         return -1;

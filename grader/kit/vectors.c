@@ -32,17 +32,18 @@ static int inputFields(ProbeCase *input, float **fields)
     return n; /* 18 + 2 + 27 = 47; the ray's type and repeat are written apart */
 }
 
-/* The drawing functions' case, on a line of its own: x top length color illumination textureCol split palette... */
-static void writeDrawCase(Text *out, const DrawCase *draw)
+/* The drawing functions' case, on a line of its own: x top length color illumination textureCol split, then the
+   palette its pixels are read against (the grader's side of the case: it is kept in the expectation). */
+static void writeDrawCase(Text *out, const DrawCase *draw, const uint32_t *palette)
 {
     textPrintf(out, "draw %d %a %a %u %a %d %d", (int)draw->x, (double)draw->top, (double)draw->length,
                (unsigned)draw->color, (double)draw->illumination, (int)draw->textureCol, (int)draw->split);
     for (int i = 0; i < CANVAS_PALETTE_SIZE; i++)
-        textPrintf(out, " %u", (unsigned)draw->palette[i]);
+        textPrintf(out, " %u", (unsigned)palette[i]);
     textAppend(out, "\n");
 }
 
-static int readDrawCase(char *text, DrawCase *draw)
+static int readDrawCase(char *text, DrawCase *draw, uint32_t *palette)
 {
     double numbers[7 + CANVAS_PALETTE_SIZE];
     int n = 0;
@@ -63,7 +64,7 @@ static int readDrawCase(char *text, DrawCase *draw)
     draw->textureCol = (int32_t)numbers[5];
     draw->split = (int32_t)numbers[6];
     for (int i = 0; i < CANVAS_PALETTE_SIZE; i++)
-        draw->palette[i] = (uint32_t)numbers[7 + i];
+        palette[i] = (uint32_t)numbers[7 + i];
     return 0;
 }
 
@@ -116,7 +117,7 @@ void formatPublicVectors(const CheckSet *set, Text *out)
                     textPrintf(out, " %d", test.input.grid[r][k]);
             textAppend(out, "\n");
             if (isDrawingFunction(check->function))
-                writeDrawCase(out, &test.input.draw);
+                writeDrawCase(out, &test.input.draw, test.expect.palette);
             for (int a = 0; a < test.expect.accepted; a++)
                 writeIntervals(out, "answer", test.expect.answers[a], size);
             for (int m = 0; m < test.expect.mistakeCount; m++) {
@@ -247,7 +248,7 @@ static int readCase(Reader *reader, const Check *check, TestCase *test)
             test->input.grid[n / WORLD_GRID_COLUMNS][n % WORLD_GRID_COLUMNS] = (short)atoi(token);
     if (n != WORLD_GRID_ROWS * WORLD_GRID_COLUMNS)
         return refuse(reader, "'grid' holds the wrong number of cells");
-    if (peekIs(reader, "draw") && readDrawCase(expectLine(reader, "draw"), &test->input.draw) != 0)
+    if (peekIs(reader, "draw") && readDrawCase(expectLine(reader, "draw"), &test->input.draw, test->expect.palette) != 0)
         return refuse(reader, "'draw' holds the wrong values");
     while (peekIs(reader, "answer") || peekIs(reader, "mistake")) {
         int isAnswer = peekIs(reader, "answer");

@@ -34,10 +34,12 @@
 /* Alpha 0x5A: no colour shadeColor returns (always alpha 0xFF), so an untouched pixel is never a right one. */
 #define CANVAS_SENTINEL 0x5A3C1E0Fu
 
-/* The palette a column's pixels are read against (pixels.h): the ceiling, 64 wall colours, the floor. */
+/* The palette a column's pixels are read against, on the grader's side only (pixels.h): the ceiling, 64 wall
+   colours, the floor. */
 #define CANVAS_PALETTE_SIZE (TEXTURE_SIZE + 2)
 
-/* One drawing call: its arguments and the state of column x before it. */
+/* One drawing call: its arguments and the state of column x before it. What a right column shows is never
+   here: the probe is given what the call needs and nothing the grader will compare against. */
 typedef struct {
     int32_t x;
     float top, length;        /* wallYStart and length */
@@ -45,8 +47,6 @@ typedef struct {
     float illumination;
     int32_t textureCol;       /* drawTexturedWallColumn's textureCol (the texture is the test texture) */
     int32_t split;            /* column x holds CEILING_COLOR above this row, FLOOR_COLOR from it down */
-    /* Read by the grader only, never by the probe: the colours a right answer may show, from the oracle. */
-    uint32_t palette[CANVAS_PALETTE_SIZE];
 } DrawCase;
 
 /* What a drawing call left on the canvas. */

@@ -99,7 +99,7 @@ static void setState(const ProbeCase *input, FunctionId function)
     memcpy(clockwiseRotation, input->clockwiseRotation, sizeof(Matrix3f));
     memcpy(counterClockwiseRotation, input->counterClockwiseRotation, sizeof(Matrix3f));
     memcpy(WORLD_GRID, input->grid, sizeof WORLD_GRID);
-    if (function == FN_RAY_DIRECTIONS) {
+    if (readAfterCall(function) == READS_RAYS) {
         /* Rays the function forgets to set must not look right by accident. */
         Vector3f unset = {NAN, NAN, NAN};
         for (int n = 0; n < VIEWPLANE_LENGTH; n++) {
@@ -122,76 +122,118 @@ static void collectState(const ProbeCase *input, ProbeResult *result)
     result->gridChanged = memcmp(WORLD_GRID, input->grid, sizeof WORLD_GRID) != 0;
 }
 
-typedef Vector3f (*TwoVectorsToVector)(Vector3f, Vector3f);
-typedef Vector3f (*VectorToVector)(Vector3f);
-typedef Vector3f (*VectorAndScalarToVector)(Vector3f, float);
-typedef float (*TwoVectorsToScalar)(Vector3f, Vector3f);
-typedef void (*MatrixAndVector)(Matrix3f *, Vector3f *);
-typedef void (*MatrixOnly)(Matrix3f *);
-typedef void (*NoArguments)(void);
-typedef Ray (*RayAndStartToRay)(Ray, Vector3f);
-typedef float (*ScalarToScalar)(float);
-typedef float (*RayToScalar)(Ray);
-typedef int (*RayAndStartToInt)(Ray, Vector3f);
-typedef void (*UntexturedColumn)(int, float, float, Uint32, float);
-typedef void (*TexturedColumn)(int, float, float, Uint32 *, int, float);
+/*
+ * One caller per call shape (functions.h's CallShape, which kit_api.def gives
+ * each function): it calls the code with the case's arguments as the shape
+ * passes them and puts what came back in *result. The matrix and the vector
+ * an argument points to are the caller's copies, sent back after the call.
+ */
+typedef struct {
+    const ProbeCase *input;
+    Matrix3f matrix;
+    Vector3f vector;
+    ProbeResult *result;
+} Call;
 
-/* Calls the function under test as the case says; fills the returned values in *result. */
+typedef void Caller(void *code, Call *call);
+
+static void vectorsToVector(void *code, Call *call)
+{
+    call->result->vec = ((Vector3f (*)(Vector3f, Vector3f))code)(call->input->v1, call->input->v2);
+}
+
+static void vectorAndScalarToVector(void *code, Call *call)
+{
+    call->result->vec = ((Vector3f (*)(Vector3f, float))code)(call->input->v1, call->input->s);
+}
+
+static void vectorToVector(void *code, Call *call)
+{
+    call->result->vec = ((Vector3f (*)(Vector3f))code)(call->input->v1);
+}
+
+static void vectorsToScalar(void *code, Call *call)
+{
+    call->result->scalar = ((float (*)(Vector3f, Vector3f))code)(call->input->v1, call->input->v2);
+}
+
+static void matrixOnVector(void *code, Call *call)
+{
+    ((void (*)(Matrix3f *, Vector3f *))code)(&call->matrix, &call->vector);
+}
+
+static void matrixRepeated(void *code, Call *call)
+{
+    int repeat = call->input->repeat > 0 ? call->input->repeat : 1;
+    for (int i = 0; i < repeat; i++)
+        ((void (*)(Matrix3f *))code)(&call->matrix);
+}
+
+static void noArguments(void *code, Call *call)
+{
+    (void)call;
+    ((void (*)(void))code)();
+}
+
+static void rayAndStartToRay(void *code, Call *call)
+{
+    call->result->ray = ((Ray (*)(Ray, Vector3f))code)(call->input->ray, call->input->v2);
+}
+
+static void scalarToScalar(void *code, Call *call)
+{
+    call->result->scalar = ((float (*)(float))code)(call->input->s);
+}
+
+static void rayToScalar(void *code, Call *call)
+{
+    call->result->scalar = ((float (*)(Ray))code)(call->input->ray);
+}
+
+static void rayAndStartToInt(void *code, Call *call)
+{
+    call->result->scalar = (float)((int (*)(Ray, Vector3f))code)(call->input->ray, call->input->v2);
+}
+
+static void untexturedColumn(void *code, Call *call)
+{
+    const DrawCase *draw = &call->input->draw;
+    ((void (*)(int, float, float, Uint32, float))code)(draw->x, draw->top, draw->length, draw->color,
+                                                       draw->illumination);
+}
+
+static void texturedColumn(void *code, Call *call)
+{
+    const DrawCase *draw = &call->input->draw;
+    ((void (*)(int, float, float, Uint32 *, int, float))code)(draw->x, draw->top, draw->length, canvasTexture(),
+                                                              draw->textureCol, draw->illumination);
+}
+
+static Caller *const CALLERS[CALL_SHAPE_COUNT] = {
+    [CALL_VECTORS_TO_VECTOR] = vectorsToVector,
+    [CALL_VECTOR_AND_SCALAR_TO_VECTOR] = vectorAndScalarToVector,
+    [CALL_VECTOR_TO_VECTOR] = vectorToVector,
+    [CALL_VECTORS_TO_SCALAR] = vectorsToScalar,
+    [CALL_MATRIX_ON_VECTOR] = matrixOnVector,
+    [CALL_MATRIX_REPEATED] = matrixRepeated,
+    [CALL_NO_ARGUMENTS] = noArguments,
+    [CALL_NO_ARGUMENTS_SETS_RAYS] = noArguments,
+    [CALL_RAY_AND_START_TO_RAY] = rayAndStartToRay,
+    [CALL_SCALAR_TO_SCALAR] = scalarToScalar,
+    [CALL_RAY_TO_SCALAR] = rayToScalar,
+    [CALL_RAY_AND_START_TO_INT] = rayAndStartToInt,
+    [CALL_UNTEXTURED_COLUMN] = untexturedColumn,
+    [CALL_TEXTURED_COLUMN] = texturedColumn,
+};
+
+/* Calls the function under test as its shape says; fills the returned values in *result. */
 static void callFunction(FunctionId function, void *code, const ProbeCase *input, ProbeResult *result)
 {
-    Matrix3f matrix;
-    memcpy(matrix, input->m, sizeof matrix);
-    Vector3f vector = input->v2;
-    const DrawCase *draw = &input->draw;
-    int repeat = input->repeat > 0 ? input->repeat : 1;
-    switch (function) {
-    case FN_SUBTRACT: case FN_PROJECTION: case FN_RECIPROCAL:
-    case FN_INITIAL_VERTICAL: case FN_INITIAL_HORIZONTAL:
-        result->vec = ((TwoVectorsToVector)code)(input->v1, input->v2);
-        break;
-    case FN_SCALE:
-        result->vec = ((VectorAndScalarToVector)code)(input->v1, input->s);
-        break;
-    case FN_NORMALIZE: case FN_VERTICAL_STEP: case FN_HORIZONTAL_STEP:
-        result->vec = ((VectorToVector)code)(input->v1);
-        break;
-    case FN_DOT:
-        result->scalar = ((TwoVectorsToScalar)code)(input->v1, input->v2);
-        break;
-    case FN_MATRIX_VECTOR:
-        ((MatrixAndVector)code)(&matrix, &vector);
-        break;
-    case FN_ROTATE:
-        for (int i = 0; i < repeat; i++)
-            ((MatrixOnly)code)(&matrix);
-        break;
-    case FN_SETUP: case FN_RAY_DIRECTIONS:
-        ((NoArguments)code)();
-        break;
-    case FN_RAYCAST:
-        result->ray = ((RayAndStartToRay)code)(input->ray, input->v2);
-        break;
-    case FN_WALL_HEIGHT:
-        result->scalar = ((ScalarToScalar)code)(input->s);
-        break;
-    case FN_UNDISTORTED_LENGTH:
-        result->scalar = ((RayToScalar)code)(input->ray);
-        break;
-    case FN_UNTEXTURED_COLUMN:
-        ((UntexturedColumn)code)(draw->x, draw->top, draw->length, draw->color, draw->illumination);
-        break;
-    case FN_TEXTURED_COLUMN:
-        ((TexturedColumn)code)(draw->x, draw->top, draw->length, canvasTexture(), draw->textureCol,
-                               draw->illumination);
-        break;
-    case FN_TEXTURE_COLUMN:
-        result->scalar = (float)((RayAndStartToInt)code)(input->ray, input->v2);
-        break;
-    default:
-        break;
-    }
-    result->v2 = vector;
-    memcpy(result->m, matrix, sizeof matrix);
+    Call call = {input, {{0}}, input->v2, result};
+    memcpy(call.matrix, input->m, sizeof call.matrix);
+    CALLERS[STUDENT_FUNCTIONS[function].call](code, &call);
+    result->v2 = call.vector;
+    memcpy(result->m, call.matrix, sizeof call.matrix);
 }
 
 int main(int argc, char **argv)
@@ -232,7 +274,7 @@ int main(int argc, char **argv)
         fflush(NULL);
         collectState(&input, &result);
         ColumnPixels pixels;
-        const void *extra = function == FN_RAY_DIRECTIONS ? (const void *)rays : NULL;
+        const void *extra = readAfterCall(function) == READS_RAYS ? (const void *)rays : NULL;
         if (isDrawingFunction(function)) {
             readCanvas(&input.draw, &pixels);
             extra = &pixels;

@@ -11,8 +11,8 @@
 #include "linkage.h"
 
 static const char *const KIT_API_NAMES[] = {
-#define PART1_FUNCTION(id, name, file, stage, returns, parameters) #name,
-#define PART2_FUNCTION(id, name, file, stage, returns, parameters) #name,
+#define PART1_FUNCTION(id, name, file, stage, call, returns, parameters) #name,
+#define PART2_FUNCTION(id, name, file, stage, call, returns, parameters) #name,
 #define PROVIDED_FUNCTION(name) #name,
 #define PROVIDED_GLOBAL(name) #name,
 #include "kit_api.def"

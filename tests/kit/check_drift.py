@@ -28,8 +28,8 @@ import os
 import re
 import sys
 
-# The kit's one list of functions: PART1_FUNCTION(id, name, FILE, STAGE, returns, (parameters)) lines.
-API_ENTRY = re.compile(r"^PART[12]_FUNCTION\(\s*\w+\s*,\s*(\w+)\s*,\s*(\w+)\s*,\s*\w+\s*,\s*([^,]+?)\s*,\s*(\(.*\))\)\s*$")
+# The kit's one list of functions: PART1_FUNCTION(id, name, FILE, STAGE, call, returns, (parameters)) lines.
+API_ENTRY = re.compile(r"^PART[12]_FUNCTION\(\s*\w+\s*,\s*(\w+)\s*,\s*(\w+)\s*,\s*\w+\s*,\s*\w+\s*,\s*([^,]+?)\s*,\s*(\(.*\))\)\s*$")
 
 
 def student_functions(root):

@@ -24,7 +24,7 @@ unit provided_test skeleton/engine/grid.c skeleton/engine/globals.c skeleton/eng
 ok "the headers declare every function of kit_api.def with its signature, and every provided name"
 # The same file must fail when they disagree: a copy of the list with one signature changed.
 mkdir -p "$scratchdir/changed"
-sed 's/PART1_FUNCTION(FN_SCALE, homogeneousVectorScale, LINALG, LINALG, Vector3f, (Vector3f v, float s))/PART1_FUNCTION(FN_SCALE, homogeneousVectorScale, LINALG, LINALG, Vector3f, (Vector3f v, double s))/' \
+sed 's/PART1_FUNCTION(FN_SCALE, homogeneousVectorScale, LINALG, LINALG, VECTOR_AND_SCALAR_TO_VECTOR, Vector3f, (Vector3f v, float s))/PART1_FUNCTION(FN_SCALE, homogeneousVectorScale, LINALG, LINALG, VECTOR_AND_SCALAR_TO_VECTOR, Vector3f, (Vector3f v, double s))/' \
     skeleton/tools/kit_api.def >"$scratchdir/changed/kit_api.def"
 cmp -s skeleton/tools/kit_api.def "$scratchdir/changed/kit_api.def" && fail "the sed did not change the list"
 # shellcheck disable=SC2086

@@ -13,8 +13,8 @@
 #include "raycaster.h"
 #include "renderer.h"
 
-#define PART1_FUNCTION(id, name, file, stage, returns, parameters) returns name parameters;
-#define PART2_FUNCTION(id, name, file, stage, returns, parameters) returns name parameters;
+#define PART1_FUNCTION(id, name, file, stage, call, returns, parameters) returns name parameters;
+#define PART2_FUNCTION(id, name, file, stage, call, returns, parameters) returns name parameters;
 #include "kit_api.def"
 
 /* Every provided name must be declared by some header: taking its address fails to compile otherwise. */
