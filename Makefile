@@ -116,6 +116,13 @@ $(BUILD)/grader/probes/$(1): $(PROBE_OBJECTS) $(BUILD)/grader/without/$(1)/$(2).
 
 PROBES += $(BUILD)/grader/probes/$(1)
 endef
+# And one that holds none of the reference, where the student's functions call only each other
+# (grader/core/together.h: functions that call each other in a cycle are run so once more).
+$(BUILD)/grader/probes/together: $(PROBE_OBJECTS)
+	@mkdir -p $(@D)
+	$(CC) $(PROBE_LDFLAGS) -o $@ $^ $(PROBE_LIBRARIES)
+PROBES += $(BUILD)/grader/probes/together
+
 $(foreach f,$(FUNCTIONS_linalg),$(eval $(call PROBE_RULES,$(f),linalg)))
 $(foreach f,$(FUNCTIONS_player),$(eval $(call PROBE_RULES,$(f),player)))
 $(foreach f,$(FUNCTIONS_raycaster),$(eval $(call PROBE_RULES,$(f),raycaster)))

@@ -40,8 +40,10 @@ static int startCompile(Builder *builder, Job *job)
     char *argv[32];
     int argc = 0;
     argv[argc++] = (char *)builder->compiler;
-    static const char *const flags[] = {"-std=gnu99", "-fPIC", "-O0", "-fsemantic-interposition",
-                                        "-fno-common", "-Wall", "-Wextra",
+    /* A function in a section of its own, so that every call, to a static helper too, leaves a relocation
+       that tells the call graph (core/together.h). */
+    static const char *const flags[] = {"-std=gnu99", "-fPIC", "-O0", "-ffunction-sections",
+                                        "-fsemantic-interposition", "-fno-common", "-Wall", "-Wextra",
                                         "-fdiagnostics-color=never", "-MD"};
     for (size_t i = 0; i < sizeof flags / sizeof flags[0]; i++)
         argv[argc++] = (char *)flags[i];

@@ -1,5 +1,5 @@
 /*
- * objectfile.c - reading symbols, checking for load-time code, undefining a symbol.
+ * objectfile.c - reading symbols and calls, checking for load-time code, undefining a symbol.
  */
 #include <elf.h>
 #include <errno.h>
@@ -148,6 +148,118 @@ const ObjectSymbol *findSymbol(const SymbolTable *table, const char *name)
             if (!found || (!found->defined && table->symbols[i].defined))
                 found = &table->symbols[i];
     return found;
+}
+
+/* A function of an object: where its code lies. Sorted by section, then address, for lookups. */
+typedef struct {
+    uint16_t section;
+    uint64_t start, end;
+    const Elf64_Sym *symbol;
+} FunctionSpan;
+
+static int compareSpans(const void *a, const void *b)
+{
+    const FunctionSpan *x = a, *y = b;
+    if (x->section != y->section)
+        return x->section < y->section ? -1 : 1;
+    return x->start < y->start ? -1 : x->start > y->start;
+}
+
+/* The function whose code holds address in section, or NULL (a binary search of the sorted spans). */
+static const Elf64_Sym *functionAt(const FunctionSpan *spans, size_t count, unsigned section, uint64_t address)
+{
+    size_t low = 0, high = count;
+    while (low < high) {
+        size_t middle = low + (high - low) / 2;
+        const FunctionSpan *span = &spans[middle];
+        if (span->section < section || (span->section == section && span->end <= address))
+            low = middle + 1;
+        else if (span->section > section || span->start > address)
+            high = middle;
+        else
+            return span->symbol;
+    }
+    return NULL;
+}
+
+static int isPcRelative(uint32_t type)
+{
+    return type == R_X86_64_PC32 || type == R_X86_64_PLT32;
+}
+
+int readObjectCalls(const char *path, size_t limit, CallList *calls, char *error, size_t errorSize)
+{
+    ElfImage image;
+    calls->calls = NULL;
+    calls->count = 0;
+    if (loadImage(path, &image, error, errorSize) != 0)
+        return -1;
+    const Elf64_Shdr *sections = sectionHeaders(&image), *symtab, *strtab;
+    const Elf64_Sym *symbols = NULL;
+    size_t count = 0;
+    if (sections && findSymtab(&image, &symtab, &strtab) == 0) {
+        count = symtab->sh_size / sizeof(Elf64_Sym);
+        symbols = within(&image, symtab->sh_offset, sizeof(Elf64_Sym), count);
+    }
+    if (!symbols) {
+        free(image.bytes);
+        return fail(error, errorSize, path, "has no readable symbol table");
+    }
+    FunctionSpan *spans = allocateZeroed(count + 1, sizeof *spans);
+    size_t spanCount = 0;
+    for (size_t i = 1; i < count; i++)
+        if (ELF64_ST_TYPE(symbols[i].st_info) == STT_FUNC && symbols[i].st_shndx != SHN_UNDEF &&
+            symbols[i].st_shndx < SHN_LORESERVE)
+            spans[spanCount++] = (FunctionSpan){symbols[i].st_shndx, symbols[i].st_value,
+                                                symbols[i].st_value + (symbols[i].st_size ? symbols[i].st_size : 1),
+                                                &symbols[i]};
+    qsort(spans, spanCount, sizeof *spans, compareSpans);
+    size_t capacity = 0;
+    for (unsigned r = 0; r < image.header->e_shnum && calls->count < limit; r++) {
+        const Elf64_Shdr *relocations = &sections[r];
+        if (relocations->sh_type != SHT_RELA || relocations->sh_entsize != sizeof(Elf64_Rela) ||
+            &sections[relocations->sh_link] != symtab || relocations->sh_info >= image.header->e_shnum ||
+            !(sections[relocations->sh_info].sh_flags & SHF_EXECINSTR))
+            continue;
+        size_t entries = relocations->sh_size / sizeof(Elf64_Rela);
+        const Elf64_Rela *rela = within(&image, relocations->sh_offset, sizeof(Elf64_Rela), entries);
+        for (size_t e = 0; rela && e < entries && calls->count < limit; e++) {
+            size_t index = ELF64_R_SYM(rela[e].r_info);
+            const Elf64_Sym *from = functionAt(spans, spanCount, relocations->sh_info, rela[e].r_offset);
+            if (!from || index == 0 || index >= count)
+                continue;
+            const Elf64_Sym *to = &symbols[index];
+            /* Through a section: the function at the place referred to (a call's addend is 4 short of it). */
+            if (ELF64_ST_TYPE(to->st_info) == STT_SECTION)
+                to = functionAt(spans, spanCount, to->st_shndx,
+                                (uint64_t)(rela[e].r_addend + (isPcRelative(ELF64_R_TYPE(rela[e].r_info)) ? 4 : 0)));
+            const char *fromName = stringAt(&image, strtab, from->st_name);
+            const char *toName = to ? stringAt(&image, strtab, to->st_name) : NULL;
+            if (!fromName || !*fromName || !toName || !*toName)
+                continue;
+            if (calls->count == capacity) {
+                capacity = capacity ? 2 * capacity : 64;
+                calls->calls = reallocate(calls->calls, capacity, sizeof *calls->calls);
+            }
+            calls->calls[calls->count++] = (ObjectCall){copyText(fromName), copyText(toName),
+                                                        ELF64_ST_BIND(from->st_info) == STB_LOCAL,
+                                                        ELF64_ST_BIND(to->st_info) == STB_LOCAL};
+        }
+    }
+    free(spans);
+    free(image.bytes);
+    return 0;
+}
+
+void freeCallList(CallList *calls)
+{
+    for (size_t i = 0; i < calls->count; i++) {
+        free(calls->calls[i].from);
+        free(calls->calls[i].to);
+    }
+    free(calls->calls);
+    calls->calls = NULL;
+    calls->count = 0;
 }
 
 /* Translates a virtual address to a file offset through the PT_LOAD segments. */

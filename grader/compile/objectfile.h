@@ -32,6 +32,27 @@ void freeSymbolTable(SymbolTable *table);
 /* Returns the symbol with that name (preferring a definition), or NULL. */
 const ObjectSymbol *findSymbol(const SymbolTable *table, const char *name);
 
+/* One reference from a function's code to a name: a call, or an address taken. */
+typedef struct {
+    char *from, *to;
+    int fromLocal, toLocal;  /* TRUE for a static function (its name means something in its own file only) */
+} ObjectCall;
+
+typedef struct {
+    ObjectCall *calls;
+    size_t count;
+} CallList;
+
+/*
+ * Reads which function of a relocatable object refers to which function or
+ * name, from the relocations of its code. A function compiled into a section
+ * of its own (-ffunction-sections) that is referred to through its section
+ * is named after itself. At most limit references are read (the rest are
+ * left out). Returns 0, or -1 with a message.
+ */
+int readObjectCalls(const char *path, size_t limit, CallList *calls, char *error, size_t errorSize);
+void freeCallList(CallList *calls);
+
 /*
  * Checks that loading a shared library runs none of its own code: no
  * initialisers or finalisers (constructors, _init), no indirect functions

@@ -10,6 +10,7 @@
 #include "core/text_buffer.h"
 #include "core/memory.h"
 #include "core/paths.h"
+#include "core/together.h"
 
 #define OUTPUT_KEPT 4096
 
@@ -375,6 +376,42 @@ static FunctionVerdict verdictOf(const StageResult *stage, FunctionId function)
     return any ? FUNCTION_PASSED : FUNCTION_NOT_RUN;
 }
 
+/*
+ * In the grader, where each function ran against the reference's others:
+ * the functions on call cycles with each other run once more together
+ * (together.h), and each that never ends there loses its checks.
+ */
+static int runCyclesOnTheirOwn(const GradeOptions *options, const CheckSet *set, GradeResult *result, Arena *arena,
+                               char *error, size_t errorSize)
+{
+    TogetherVerdict together;
+    if (!options->isolated || !options->probeDir || findCallCycles(&result->build, set, &together, arena) == 0)
+        return 0;
+    for (int f = 0; f < FUNCTION_COUNT; f++)
+        together.onCycle[f] &= functionNeeded(options, (FunctionId)f) && stageGraded(result, STUDENT_FUNCTIONS[f].stage);
+    char probe[PATH_LIMIT];
+    joinPath(probe, sizeof probe, options->probeDir, TOGETHER_PROBE_NAME);
+    if (runCyclesTogether(probe, &result->build, set, options->caseSeconds > 0 ? options->caseSeconds : 0.5,
+                          &together, result->output, result->runs, arena, error, errorSize) != 0)
+        return -1;
+    for (int s = 0; s < STAGE_COUNT; s++)
+        for (int c = 0; c < result->stages[s].checkCount; c++) {
+            CheckResult *check = &result->stages[s].checks[c];
+            FunctionId function = check->check->function;
+            const char *hint = together.hint[function];
+            if (!hint || check->notAsked)
+                continue;
+            check->passed = 0;
+            check->passedCases = 0;
+            check->hint = hint;
+            check->message = check->studentMessage =
+                arenaPrintf(arena, "not marked: with your own functions together, %s %s\nhint: %s",
+                            STUDENT_FUNCTIONS[function].name,
+                            together.endless[function] ? "never returned" : "returned a wrong answer", hint);
+        }
+    return 0;
+}
+
 int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *options, uint64_t seed,
                     GradeResult *result, Arena *arena, char *error, size_t errorSize)
 {
@@ -434,6 +471,8 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
             at += check->check->caseCount;
         }
     }
+    if (runCyclesOnTheirOwn(options, set, result, arena, error, errorSize) != 0)
+        return -1;
     for (int s = 0; s < STAGE_COUNT; s++)
         applyDependencies(&result->stages[s], arena);
     for (int f = 0; f < FUNCTION_COUNT; f++) {

@@ -1,0 +1,226 @@
+/*
+ * together.c - the call graph of a student's objects, its cycles, and the
+ * calls that show whether they end (together.h).
+ */
+#include <stdlib.h>
+#include <string.h>
+#include "core/memory.h"
+#include "core/paths.h"
+#include "core/text_buffer.h"
+#include "core/together.h"
+
+/* References read from one object at most: a file of the kit's size has a few hundred. */
+#define CALLS_PER_FILE 4096
+
+/* The graph: a node per name (a static function's name is qualified by its file), edges as index pairs. */
+typedef struct {
+    char **names;     /* sorted, distinct */
+    int nodeCount;
+    int *edgeFrom, *edgeTo;
+    int edgeCount;
+} CallGraph;
+
+static int compareNames(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+static int nodeOf(const CallGraph *graph, const char *name)
+{
+    char *const *found = bsearch(&name, graph->names, (size_t)graph->nodeCount, sizeof *graph->names, compareNames);
+    return found ? (int)(found - graph->names) : -1;
+}
+
+/* "linalg.c:helper" for a static function, the name itself for a global one. */
+static char *qualified(Arena *arena, StudentFileId file, const char *name, int local)
+{
+    return local ? arenaPrintf(arena, "%s:%s", STUDENT_FILE_NAMES[file], name) : arenaStrdup(arena, name);
+}
+
+/* Reads every compiled file's references into *graph. */
+static void readCallGraph(const Build *build, CallGraph *graph, Arena *arena)
+{
+    CallList lists[STUDENT_FILE_COUNT];
+    size_t total = 0;
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++) {
+        lists[f].calls = NULL;
+        lists[f].count = 0;
+        char base[32], path[PATH_LIMIT], error[300];
+        formatText(base, sizeof base, "%.*s.o", (int)(strlen(STUDENT_FILE_NAMES[f]) - 2), STUDENT_FILE_NAMES[f]);
+        if (build->files[f].outcome != FILE_COMPILED || joinPath(path, sizeof path, build->workDir, base) < 0)
+            continue;
+        /* An object that cannot be read shows no cycle: its functions are marked as they are alone. */
+        if (readObjectCalls(path, CALLS_PER_FILE, &lists[f], error, sizeof error) == 0)
+            total += lists[f].count;
+    }
+    char **names = arenaAlloc(arena, sizeof(char *) * (2 * total + FUNCTION_COUNT + 1));
+    char **from = arenaAlloc(arena, sizeof(char *) * (total + 1)), **to = arenaAlloc(arena, sizeof(char *) * (total + 1));
+    int count = 0, edges = 0;
+    for (int g = 0; g < FUNCTION_COUNT; g++)
+        names[count++] = (char *)STUDENT_FUNCTIONS[g].name;
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++)
+        for (size_t i = 0; i < lists[f].count; i++) {
+            const ObjectCall *call = &lists[f].calls[i];
+            from[edges] = names[count++] = qualified(arena, (StudentFileId)f, call->from, call->fromLocal);
+            to[edges++] = names[count++] = qualified(arena, (StudentFileId)f, call->to, call->toLocal);
+        }
+    qsort(names, (size_t)count, sizeof *names, compareNames);
+    int distinct = 0;
+    for (int i = 0; i < count; i++)
+        if (distinct == 0 || strcmp(names[distinct - 1], names[i]) != 0)
+            names[distinct++] = names[i];
+    graph->names = names;
+    graph->nodeCount = distinct;
+    graph->edgeFrom = arenaAlloc(arena, sizeof(int) * (size_t)(edges + 1));
+    graph->edgeTo = arenaAlloc(arena, sizeof(int) * (size_t)(edges + 1));
+    graph->edgeCount = edges;
+    for (int e = 0; e < edges; e++) {
+        graph->edgeFrom[e] = nodeOf(graph, from[e]);
+        graph->edgeTo[e] = nodeOf(graph, to[e]);
+    }
+    for (int f = 0; f < STUDENT_FILE_COUNT; f++)
+        freeCallList(&lists[f]);
+}
+
+/* Marks in reached every node a path of one edge or more leads to from start (edges scanned until no change). */
+static void markReached(const CallGraph *graph, int start, char *reached)
+{
+    memset(reached, 0, (size_t)graph->nodeCount);
+    int *queue = allocate(sizeof(int) * (size_t)(graph->nodeCount + 1));
+    int head = 0, tail = 0;
+    queue[tail++] = start;
+    /* Edges grouped by their start would be faster; the graph of a kit-sized file is a few hundred edges. */
+    while (head < tail) {
+        int node = queue[head++];
+        for (int e = 0; e < graph->edgeCount; e++)
+            if (graph->edgeFrom[e] == node && !reached[graph->edgeTo[e]]) {
+                reached[graph->edgeTo[e]] = 1;
+                queue[tail++] = graph->edgeTo[e];
+            }
+    }
+    free(queue);
+}
+
+static int hasChecks(const CheckSet *set, int function)
+{
+    for (int c = 0; c < set->count; c++)
+        if ((int)set->checks[c].function == function && set->checks[c].caseCount > 0)
+            return 1;
+    return 0;
+}
+
+/* "A and B call each other", "A, B and C call one another". */
+static const char *cycleWords(Arena *arena, FunctionId function, const int *partner)
+{
+    Text text = {0};
+    int others = 0;
+    for (int g = 0; g < FUNCTION_COUNT; g++)
+        others += partner[g];
+    textAppend(&text, STUDENT_FUNCTIONS[function].name);
+    for (int g = 0, said = 0; g < FUNCTION_COUNT; g++)
+        if (partner[g])
+            textPrintf(&text, "%s%s", ++said == others ? " and " : ", ", STUDENT_FUNCTIONS[g].name);
+    textPrintf(&text, others == 1 ? " call each other" : " call one another");
+    const char *words = arenaStrdup(arena, text.data);
+    textFree(&text);
+    return words;
+}
+
+int findCallCycles(const Build *build, const CheckSet *set, TogetherVerdict *verdict, Arena *arena)
+{
+    memset(verdict, 0, sizeof *verdict);
+    CallGraph graph;
+    readCallGraph(build, &graph, arena);
+    char *reached[FUNCTION_COUNT];
+    int node[FUNCTION_COUNT];
+    for (int f = 0; f < FUNCTION_COUNT; f++) {
+        node[f] = nodeOf(&graph, STUDENT_FUNCTIONS[f].name);
+        reached[f] = arenaAlloc(arena, (size_t)graph.nodeCount + 1);
+        markReached(&graph, node[f], reached[f]);
+    }
+    int found = 0;
+    for (int f = 0; f < FUNCTION_COUNT; f++) {
+        int partner[FUNCTION_COUNT] = {0}, any = 0;
+        for (int g = 0; g < FUNCTION_COUNT; g++)
+            any |= partner[g] = g != f && reached[f][node[g]] && reached[g][node[f]];
+        if (!any || build->functionProblem[f][0] || !hasChecks(set, f))
+            continue;
+        verdict->onCycle[f] = 1;
+        for (int g = 0; g < FUNCTION_COUNT; g++)
+            verdict->partners[f] |= (unsigned long)partner[g] << g;
+        verdict->hint[f] = arenaPrintf(arena, "%s: each was right only against the reference's others, and with "
+                                              "your own versions together the calls never end (endless recursion "
+                                              "overflows the stack, or it hangs) or end wrong; each must do its "
+                                              "own work", cycleWords(arena, (FunctionId)f, partner));
+        found++;
+    }
+    return found;
+}
+
+/* The first case of the function's first check, as a check of its own. */
+static Check firstCaseOf(const CheckSet *set, FunctionId function)
+{
+    Check only;
+    memset(&only, 0, sizeof only);
+    for (int c = 0; c < set->count; c++)
+        if (set->checks[c].function == function && set->checks[c].caseCount > 0) {
+            only = set->checks[c];
+            only.caseCount = 1;
+            break;
+        }
+    return only;
+}
+
+/* TRUE when the answer is one the case accepts. */
+static int answerRight(const Check *check, const CaseOutcome *outcome, Arena *arena)
+{
+    const TestCase *test = &check->cases[0];
+    double *values = arenaAlloc(arena, sizeof(double) * (size_t)aspectSize(check->aspect));
+    observe(check->aspect, &test->input, &test->expect, &outcome->result, outcome->extra, values);
+    return answerAccepted(&test->expect, check->aspect, values);
+}
+
+int runCyclesTogether(const char *probePath, const Build *build, const CheckSet *set, double caseSeconds,
+                      TogetherVerdict *verdict, Capture *outputs, RunSummary *summaries, Arena *arena, char *error,
+                      size_t errorSize)
+{
+    const char *libraries[STUDENT_FILE_COUNT];
+    RunOptions run;
+    memset(&run, 0, sizeof run);
+    run.probePath = probePath;
+    run.libraryCount = buildLibraries(build, libraries, STUDENT_FILE_COUNT);
+    run.libraries = libraries;
+    run.workDir = build->workDir;
+    run.caseSeconds = caseSeconds;
+    run.deadline = monotonicSeconds() + TOGETHER_SECONDS;
+    run.stageSeconds = TOGETHER_SECONDS;
+    run.crashesPerCheck = 1;
+    run.timeoutsPerFunction = 1;
+    int spent[FUNCTION_COUNT] = {0};
+    for (int f = 0; f < FUNCTION_COUNT; f++) {
+        if (!verdict->onCycle[f])
+            continue;
+        Check only = firstCaseOf(set, (FunctionId)f);
+        const Check *checks[1] = {&only};
+        CaseOutcome outcome;
+        RunSummary summary;
+        memset(&outcome, 0, sizeof outcome);
+        if (runFunctionCases(&run, (FunctionId)f, checks, 1, &outcome, &outputs[f], &summary, arena, error,
+                             errorSize) != 0)
+            return -1;
+        summaries[f].crashes += summary.crashes;
+        summaries[f].timeouts += summary.timeouts;
+        verdict->endless[f] = outcome.status == CASE_CRASHED || outcome.status == CASE_TIMED_OUT;
+        spent[f] = outcome.status == CASE_NOT_RUN && !summary.loadFailure[0];
+        if (outcome.status == CASE_ANSWERED && !answerRight(&only, &outcome, arena))
+            verdict->wrong[f] = 1;
+    }
+    /* One left unrun because its partners' calls used up the time is as endless as they are. */
+    for (int f = 0; f < FUNCTION_COUNT; f++)
+        for (int g = 0; spent[f] && g < FUNCTION_COUNT; g++)
+            verdict->endless[f] |= verdict->endless[g] && (verdict->partners[f] >> g & 1);
+    for (int f = 0; f < FUNCTION_COUNT; f++)
+        if (!verdict->endless[f] && !verdict->wrong[f])
+            verdict->hint[f] = NULL;
+    return 0;
+}
