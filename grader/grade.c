@@ -287,15 +287,23 @@ static int parseOptions(int argc, char **argv, Options *options)
     options->seed = DEFAULT_SEED;
     options->similarityThreshold = SIMILARITY_THRESHOLD;
     options->dirs = allocateZeroed((size_t)argc + 1, sizeof *options->dirs);
+    /* The stages' names and marks in the help, from the stage table. */
+    char firstStages[160], secondStages[160], firstMarks[200], secondMarks[200], partHelp[600], schemeHelp[600];
+    stageIdsOfParts(PART_1, firstStages, sizeof firstStages);
+    stageIdsOfParts(PART_2, secondStages, sizeof secondStages);
+    stageMarksOfParts(PART_1, firstMarks, sizeof firstMarks);
+    stageMarksOfParts(PART_2, secondMarks, sizeof secondMarks);
+    formatText(partHelp, sizeof partHelp, "which part to grade: 1 (the default:\n%s),\n2 (renderer.c: %s) or all\n"
+               "(both, Part 1's stages first); --batch, --compare, --stage,\n--scheme and --list-checks follow it",
+               firstStages, secondStages);
+    formatText(schemeHelp, sizeof schemeHelp, "stage marks and check weights (see --list-checks; the default\n"
+               "is %s for\nPart 1, and %s for Part 2)", firstMarks, secondMarks);
     /* Every option of grade, once: reading them, --help and their usage errors all come from here. */
     const Option table[] = {
         {OPTION_HEADING, .help = "What is graded:"},
         {OPTION_PARSED, "--part", .value = "P", .parse = parsePartOption, .field = &options->parts,
          .given = &options->partGiven,
-         .help = "which part to grade: 1 (the default: linalg setup rotation rayinit\n"
-                 "steps raycast), 2 (renderer.c: height untextured textured texcol)\n"
-                 "or all (both, Part 1's stages first); --batch, --compare, --stage,\n"
-                 "--scheme and --list-checks follow it"},
+         .help = partHelp},
         {OPTION_PARSED, "--stage", .value = "ID", .parse = parseStageOption, .field = &options->stage,
          .help = "check one stage only (of the part; a Part 2 stage alone implies --part 2)"},
         {OPTION_PARSED, "--seed", .value = "N", .parse = parseSeed, .field = &options->seed,
@@ -304,9 +312,7 @@ static int parseOptions(int argc, char **argv, Options *options)
         {OPTION_TEXT, "--seed-file", .value = "FILE", .field = &options->seedFile, .given = &options->seedGiven,
          .help = "the seed, from a file of its own (spaces, CRLF, a BOM are fine)"},
         {OPTION_TEXT, "--scheme", .value = "FILE", .field = &options->schemePath,
-         .help = "stage marks and check weights (see --list-checks; the default\n"
-                 "is linalg 2, setup 1, rotation 1, rayinit 2, steps 2, raycast 2 for\n"
-                 "Part 1, and height 3, untextured 2, textured 3, texcol 2 for Part 2)"},
+         .help = schemeHelp},
         {OPTION_FLAG, "--public-cases", .field = &options->publicCases,
          .help = "grade on the student kit's public cases instead of hidden ones"},
 

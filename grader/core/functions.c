@@ -1,6 +1,7 @@
 /*
  * functions.c - the tables of student functions, stages and files.
  */
+#include <stdio.h>
 #include <string.h>
 #include "core/functions.h"
 
@@ -140,6 +141,19 @@ void stageIdsOfParts(int parts, char *out, size_t size)
 AfterCall readAfterCall(FunctionId function)
 {
     return CALL_SHAPES[STUDENT_FUNCTIONS[function].call].reads;
+}
+
+void stageMarksOfParts(int parts, char *out, size_t size)
+{
+    size_t used = 0;
+    if (size)
+        out[0] = '\0';
+    for (int s = 0; s < STAGE_COUNT && used < size; s++)
+        if (stageInParts(s, parts)) {
+            int wrote = snprintf(out + used, size - used, "%s%s %g", used ? ", " : "", STAGES[s].id,
+                                 STAGES[s].defaultMarks);
+            used = wrote < 0 || (size_t)wrote >= size - used ? size : used + (size_t)wrote;
+        }
 }
 
 int isDrawingFunction(FunctionId function)

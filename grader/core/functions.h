@@ -122,6 +122,9 @@ int parsePart(const char *text);
 /* Writes the ids of the parts' stages, space-separated ("height untextured textured texcol"). */
 void stageIdsOfParts(int parts, char *out, size_t size);
 
+/* Writes the parts' stages with their default marks, comma-separated ("height 3, untextured 2, ..."). */
+void stageMarksOfParts(int parts, char *out, size_t size);
+
 /* TRUE for the functions that draw into screenBuffer (their probes lend them a guarded screen). */
 int isDrawingFunction(FunctionId function);
 

@@ -388,7 +388,8 @@ static int runCyclesOnTheirOwn(const GradeOptions *options, const CheckSet *set,
     if (!options->isolated || !options->probeDir || findCallCycles(&result->build, set, &together, arena) == 0)
         return 0;
     for (int f = 0; f < FUNCTION_COUNT; f++)
-        together.onCycle[f] &= functionNeeded(options, (FunctionId)f) && stageGraded(result, STUDENT_FUNCTIONS[f].stage);
+        together.onCycle[f] &= functionNeeded(options, (FunctionId)f) &&
+                               stageGraded(result, STUDENT_FUNCTIONS[f].stage);
     char probe[PATH_LIMIT];
     joinPath(probe, sizeof probe, options->probeDir, TOGETHER_PROBE_NAME);
     if (runCyclesTogether(probe, &result->build, set, options->caseSeconds > 0 ? options->caseSeconds : 0.5,

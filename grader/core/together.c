@@ -54,7 +54,8 @@ static void readCallGraph(const Build *build, CallGraph *graph, Arena *arena)
             total += lists[f].count;
     }
     char **names = arenaAlloc(arena, sizeof(char *) * (2 * total + FUNCTION_COUNT + 1));
-    char **from = arenaAlloc(arena, sizeof(char *) * (total + 1)), **to = arenaAlloc(arena, sizeof(char *) * (total + 1));
+    char **from = arenaAlloc(arena, sizeof(char *) * (total + 1));
+    char **to = arenaAlloc(arena, sizeof(char *) * (total + 1));
     int count = 0, edges = 0;
     for (int g = 0; g < FUNCTION_COUNT; g++)
         names[count++] = (char *)STUDENT_FUNCTIONS[g].name;

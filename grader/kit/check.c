@@ -45,13 +45,17 @@ static int parseFormat(const char *value, void *json, char *takes, size_t takesS
 int main(int argc, char **argv)
 {
     int stage = -1, json = 0, quietOutput = 0, parts = 0;
+    /* The stages' names in the help, from the stage table. */
+    char firstStages[160], secondStages[160], partHelp[400];
+    stageIdsOfParts(PART_1, firstStages, sizeof firstStages);
+    stageIdsOfParts(PART_2, secondStages, sizeof secondStages);
+    formatText(partHelp, sizeof partHelp, "1 (%s), 2 (renderer.c:\n%s) or all; by default Part 1, and\n"
+               "Part 2 as well once your renderer.c is no longer the skeleton's", firstStages, secondStages);
     /* Every option of ./check, once: reading them, --help and their errors all come from here. */
     const Option table[] = {
         {OPTION_HEADING, .help = "Options:"},
         {OPTION_PARSED, "--part", .value = "P", .parse = parsePartOption, .field = &parts,
-         .help = "1 (linalg setup rotation rayinit steps raycast), 2 (renderer.c:\n"
-                 "height untextured textured texcol) or all; by default Part 1, and\n"
-                 "Part 2 as well once your renderer.c is no longer the skeleton's"},
+         .help = partHelp},
         {OPTION_PARSED, "--stage", .value = "ID", .parse = parseStageOption, .field = &stage,
          .help = "one stage (of either part)"},
         {OPTION_PARSED, "--format", .value = "F", .parse = parseFormat, .field = &json,
