@@ -150,7 +150,7 @@ const ObjectSymbol *findSymbol(const SymbolTable *table, const char *name)
     return found;
 }
 
-/* A function of an object: where its code lies. Sorted by section, then address, for lookups. */
+/* A function or data object of an object file: where it lies. Sorted by section, then address, for lookups. */
 typedef struct {
     uint16_t section;
     uint64_t start, end;
@@ -192,6 +192,7 @@ int readObjectCalls(const char *path, size_t limit, CallList *calls, char *error
     ElfImage image;
     calls->calls = NULL;
     calls->count = 0;
+    calls->truncated = 0;
     if (loadImage(path, &image, error, errorSize) != 0)
         return -1;
     const Elf64_Shdr *sections = sectionHeaders(&image), *symtab, *strtab;
@@ -208,22 +209,24 @@ int readObjectCalls(const char *path, size_t limit, CallList *calls, char *error
     FunctionSpan *spans = allocateZeroed(count + 1, sizeof *spans);
     size_t spanCount = 0;
     for (size_t i = 1; i < count; i++)
-        if (ELF64_ST_TYPE(symbols[i].st_info) == STT_FUNC && symbols[i].st_shndx != SHN_UNDEF &&
-            symbols[i].st_shndx < SHN_LORESERVE)
+        if ((ELF64_ST_TYPE(symbols[i].st_info) == STT_FUNC || ELF64_ST_TYPE(symbols[i].st_info) == STT_OBJECT) &&
+            symbols[i].st_shndx != SHN_UNDEF && symbols[i].st_shndx < SHN_LORESERVE)
             spans[spanCount++] = (FunctionSpan){symbols[i].st_shndx, symbols[i].st_value,
                                                 symbols[i].st_value + (symbols[i].st_size ? symbols[i].st_size : 1),
                                                 &symbols[i]};
     qsort(spans, spanCount, sizeof *spans, compareSpans);
     size_t capacity = 0;
-    for (unsigned r = 0; r < image.header->e_shnum && calls->count < limit; r++) {
+    const Elf64_Sym *lastFrom = NULL, *lastTo = NULL;
+    for (unsigned r = 0; r < image.header->e_shnum && !calls->truncated; r++) {
         const Elf64_Shdr *relocations = &sections[r];
+        /* Code's, and data's too: a table of function pointers is a way to call. */
         if (relocations->sh_type != SHT_RELA || relocations->sh_entsize != sizeof(Elf64_Rela) ||
-            &sections[relocations->sh_link] != symtab || relocations->sh_info >= image.header->e_shnum ||
-            !(sections[relocations->sh_info].sh_flags & SHF_EXECINSTR))
+            relocations->sh_link >= image.header->e_shnum || &sections[relocations->sh_link] != symtab ||
+            relocations->sh_info >= image.header->e_shnum || !(sections[relocations->sh_info].sh_flags & SHF_ALLOC))
             continue;
         size_t entries = relocations->sh_size / sizeof(Elf64_Rela);
         const Elf64_Rela *rela = within(&image, relocations->sh_offset, sizeof(Elf64_Rela), entries);
-        for (size_t e = 0; rela && e < entries && calls->count < limit; e++) {
+        for (size_t e = 0; rela && e < entries && !calls->truncated; e++) {
             size_t index = ELF64_R_SYM(rela[e].r_info);
             const Elf64_Sym *from = functionAt(spans, spanCount, relocations->sh_info, rela[e].r_offset);
             if (!from || index == 0 || index >= count)
@@ -233,10 +236,19 @@ int readObjectCalls(const char *path, size_t limit, CallList *calls, char *error
             if (ELF64_ST_TYPE(to->st_info) == STT_SECTION)
                 to = functionAt(spans, spanCount, to->st_shndx,
                                 (uint64_t)(rela[e].r_addend + (isPcRelative(ELF64_R_TYPE(rela[e].r_info)) ? 4 : 0)));
+            /* A reference repeated adds nothing to the graph. */
+            if (!to || (from == lastFrom && to == lastTo))
+                continue;
             const char *fromName = stringAt(&image, strtab, from->st_name);
-            const char *toName = to ? stringAt(&image, strtab, to->st_name) : NULL;
+            const char *toName = stringAt(&image, strtab, to->st_name);
             if (!fromName || !*fromName || !toName || !*toName)
                 continue;
+            if (calls->count == limit) {
+                calls->truncated = 1;
+                break;
+            }
+            lastFrom = from;
+            lastTo = to;
             if (calls->count == capacity) {
                 capacity = capacity ? 2 * capacity : 64;
                 calls->calls = reallocate(calls->calls, capacity, sizeof *calls->calls);

@@ -32,7 +32,7 @@ void freeSymbolTable(SymbolTable *table);
 /* Returns the symbol with that name (preferring a definition), or NULL. */
 const ObjectSymbol *findSymbol(const SymbolTable *table, const char *name);
 
-/* One reference from a function's code to a name: a call, or an address taken. */
+/* One reference from a function's code (or a data object's contents) to a name: a call, or an address taken. */
 typedef struct {
     char *from, *to;
     int fromLocal, toLocal;  /* TRUE for a static function (its name means something in its own file only) */
@@ -41,14 +41,17 @@ typedef struct {
 typedef struct {
     ObjectCall *calls;
     size_t count;
+    int truncated;           /* TRUE: there were more than the limit */
 } CallList;
 
 /*
- * Reads which function of a relocatable object refers to which function or
- * name, from the relocations of its code. A function compiled into a section
- * of its own (-ffunction-sections) that is referred to through its section
- * is named after itself. At most limit references are read (the rest are
- * left out). Returns 0, or -1 with a message.
+ * Reads which function or data object of a relocatable object refers to
+ * which name, from the relocations of its code and data (a table of
+ * function pointers is a way to call). A function or object in a section of
+ * its own that is referred to through its section is named after itself. A
+ * reference repeated right after itself is read once. At most limit
+ * references are read (then truncated is set). Returns 0, or -1 with a
+ * message.
  */
 int readObjectCalls(const char *path, size_t limit, CallList *calls, char *error, size_t errorSize);
 void freeCallList(CallList *calls);

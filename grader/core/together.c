@@ -9,14 +9,18 @@
 #include "core/text_buffer.h"
 #include "core/together.h"
 
-/* References read from one object at most: a file of the kit's size has a few hundred. */
-#define CALLS_PER_FILE 4096
+/* References read from one object at most: a file of the kit's size has a few hundred. A file with more, or
+   one that looks functions up by name (dlsym), has every graded function it defines run together with the
+   others and judged, whatever its calls. */
+#define CALLS_PER_FILE (1 << 18)
 
-/* The graph: a node per name (a static function's name is qualified by its file), edges as index pairs. */
+/* The graph: a node per name (a static function's name is qualified by its file); node n's edges lead to
+   edgeTo[firstEdge[n]] .. edgeTo[firstEdge[n + 1] - 1]. */
 typedef struct {
     char **names;     /* sorted, distinct */
     int nodeCount;
-    int *edgeFrom, *edgeTo;
+    int *firstEdge;   /* nodeCount + 1 of them */
+    int *edgeTo;
     int edgeCount;
 } CallGraph;
 
@@ -37,8 +41,19 @@ static char *qualified(Arena *arena, StudentFileId file, const char *name, int l
     return local ? arenaPrintf(arena, "%s:%s", STUDENT_FILE_NAMES[file], name) : arenaStrdup(arena, name);
 }
 
-/* Reads every compiled file's references into *graph. */
-static void readCallGraph(const Build *build, CallGraph *graph, Arena *arena)
+/* TRUE when the code looks functions up by name at run time, which no relocation shows. */
+static int looksFunctionsUp(const CallList *calls)
+{
+    static const char *const LOOKUPS[] = {"dlsym", "dlvsym", "dlopen", "dlmopen", "__libc_dlsym"};
+    for (size_t i = 0; i < calls->count; i++)
+        for (size_t k = 0; k < sizeof LOOKUPS / sizeof LOOKUPS[0]; k++)
+            if (!calls->calls[i].toLocal && strcmp(calls->calls[i].to, LOOKUPS[k]) == 0)
+                return 1;
+    return 0;
+}
+
+/* Reads every compiled file's references into *graph; sets untold[file] for a file with more than it reads. */
+static void readCallGraph(const Build *build, CallGraph *graph, int *untold, Arena *arena)
 {
     CallList lists[STUDENT_FILE_COUNT];
     size_t total = 0;
@@ -52,6 +67,7 @@ static void readCallGraph(const Build *build, CallGraph *graph, Arena *arena)
         /* An object that cannot be read shows no cycle: its functions are marked as they are alone. */
         if (readObjectCalls(path, CALLS_PER_FILE, &lists[f], error, sizeof error) == 0)
             total += lists[f].count;
+        untold[f] = lists[f].truncated || looksFunctionsUp(&lists[f]);
     }
     char **names = arenaAlloc(arena, sizeof(char *) * (2 * total + FUNCTION_COUNT + 1));
     char **from = arenaAlloc(arena, sizeof(char *) * (total + 1));
@@ -72,29 +88,39 @@ static void readCallGraph(const Build *build, CallGraph *graph, Arena *arena)
             names[distinct++] = names[i];
     graph->names = names;
     graph->nodeCount = distinct;
-    graph->edgeFrom = arenaAlloc(arena, sizeof(int) * (size_t)(edges + 1));
+    /* Each node's edges together: counted, then placed (a counting sort by the node they leave). */
+    int *start = arenaAlloc(arena, sizeof(int) * (size_t)(edges + 1));
+    int *end = arenaAlloc(arena, sizeof(int) * (size_t)(edges + 1));
+    graph->firstEdge = arenaAlloc(arena, sizeof(int) * (size_t)(distinct + 2));
+    memset(graph->firstEdge, 0, sizeof(int) * (size_t)(distinct + 2));
+    for (int e = 0; e < edges; e++) {
+        start[e] = nodeOf(graph, from[e]);
+        end[e] = nodeOf(graph, to[e]);
+        graph->firstEdge[start[e] + 1]++;
+    }
+    for (int n = 0; n < distinct; n++)
+        graph->firstEdge[n + 1] += graph->firstEdge[n];
+    int *placed = arenaAlloc(arena, sizeof(int) * (size_t)(distinct + 1));
+    memcpy(placed, graph->firstEdge, sizeof(int) * (size_t)distinct);
     graph->edgeTo = arenaAlloc(arena, sizeof(int) * (size_t)(edges + 1));
     graph->edgeCount = edges;
-    for (int e = 0; e < edges; e++) {
-        graph->edgeFrom[e] = nodeOf(graph, from[e]);
-        graph->edgeTo[e] = nodeOf(graph, to[e]);
-    }
+    for (int e = 0; e < edges; e++)
+        graph->edgeTo[placed[start[e]]++] = end[e];
     for (int f = 0; f < STUDENT_FILE_COUNT; f++)
         freeCallList(&lists[f]);
 }
 
-/* Marks in reached every node a path of one edge or more leads to from start (edges scanned until no change). */
+/* Marks in reached every node a path of one edge or more leads to from start (a breadth-first walk). */
 static void markReached(const CallGraph *graph, int start, char *reached)
 {
     memset(reached, 0, (size_t)graph->nodeCount);
     int *queue = allocate(sizeof(int) * (size_t)(graph->nodeCount + 1));
     int head = 0, tail = 0;
     queue[tail++] = start;
-    /* Edges grouped by their start would be faster; the graph of a kit-sized file is a few hundred edges. */
     while (head < tail) {
         int node = queue[head++];
-        for (int e = 0; e < graph->edgeCount; e++)
-            if (graph->edgeFrom[e] == node && !reached[graph->edgeTo[e]]) {
+        for (int e = graph->firstEdge[node]; e < graph->firstEdge[node + 1]; e++)
+            if (!reached[graph->edgeTo[e]]) {
                 reached[graph->edgeTo[e]] = 1;
                 queue[tail++] = graph->edgeTo[e];
             }
@@ -131,7 +157,8 @@ int findCallCycles(const Build *build, const CheckSet *set, TogetherVerdict *ver
 {
     memset(verdict, 0, sizeof *verdict);
     CallGraph graph;
-    readCallGraph(build, &graph, arena);
+    int untold[STUDENT_FILE_COUNT] = {0};
+    readCallGraph(build, &graph, untold, arena);
     char *reached[FUNCTION_COUNT];
     int node[FUNCTION_COUNT];
     for (int f = 0; f < FUNCTION_COUNT; f++) {
@@ -144,9 +171,19 @@ int findCallCycles(const Build *build, const CheckSet *set, TogetherVerdict *ver
         int partner[FUNCTION_COUNT] = {0}, any = 0;
         for (int g = 0; g < FUNCTION_COUNT; g++)
             any |= partner[g] = g != f && reached[f][node[g]] && reached[g][node[f]];
-        if (!any || build->functionProblem[f][0] || !hasChecks(set, f))
+        int untoldFile = untold[STUDENT_FUNCTIONS[f].file];
+        if ((!any && !untoldFile) || build->functionProblem[f][0] || !hasChecks(set, f))
             continue;
         verdict->onCycle[f] = 1;
+        if (!any) {
+            verdict->hint[f] = arenaPrintf(arena, "%s looks functions up by name, or makes more calls than the "
+                                                  "grader follows (%d), so %s ran with your own versions of "
+                                                  "everything it calls, and there it never ended or ended wrong",
+                                           STUDENT_FILE_NAMES[STUDENT_FUNCTIONS[f].file], CALLS_PER_FILE,
+                                           STUDENT_FUNCTIONS[f].name);
+            found++;
+            continue;
+        }
         for (int g = 0; g < FUNCTION_COUNT; g++)
             verdict->partners[f] |= (unsigned long)partner[g] << g;
         verdict->hint[f] = arenaPrintf(arena, "%s: each was right only against the reference's others, and with "

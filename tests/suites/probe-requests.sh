@@ -20,28 +20,38 @@ unit probe_request_test grader/checks/*.c grader/oracle/*.c grader/core/function
 
 # The probe for a function holds the reference's code for every other function, and not the function's own:
 # its section is left out at link time, so no student code can find and call the reference's answer in its own
-# probe's memory. (Its opening bytes, up to the first relocation, are searched for; they are in other probes.)
-command -v objcopy >/dev/null 2>&1 || { ok "(no objcopy: the probes' contents are not searched)"; exit 0; }
+# probe's memory. The whole of the function's compiled code is searched for, each relocated field a wildcard;
+# it is found in another probe, so the search works.
+command -v objcopy >/dev/null 2>&1 && command -v readelf >/dev/null 2>&1 ||
+    { ok "(no objcopy or readelf: the probes' contents are not searched)"; exit 0; }
 python3 - build <<'PY' || fail "a probe holds the reference's code of the function it tests"
 import os, re, subprocess, sys
 build = sys.argv[1]
 api = open("skeleton/tools/kit_api.def").read()
 functions = re.findall(r"^PART[12]_FUNCTION\(\w+, (\w+), (\w+),", api, re.M)
 assert len(functions) >= 20, functions
-checked = 0
-for name, file in functions:
-    obj = os.path.join(build, "grader", "reference", file.lower() + ".o")
+
+def code_pattern(name, obj):
+    """The function's bytes as a regular expression, with a wildcard for each field its relocations fill."""
     out = os.path.join(build, "test-scratch", "probe-requests", name + ".bin")
     subprocess.run(["objcopy", "-O", "binary", "--only-section=.text." + name, obj, out], check=True)
     code = open(out, "rb").read()
-    # The first 24 bytes after the prologue's first instruction: no relocation comes that early in these.
-    opening = code[4:28]
-    assert len(opening) == 24, (name, len(code))
-    own = open(os.path.join(build, "grader", "probes", name), "rb").read()
-    assert opening not in own, name + "'s probe holds the reference's " + name
-    others = [f for f, _ in functions if f != name]
-    assert opening in open(os.path.join(build, "grader", "probes", others[0]), "rb").read(), name + ": not found elsewhere"
-    checked += 1
-print(checked)
+    relocations = subprocess.run(["readelf", "-rW", obj], check=True, capture_output=True, text=True).stdout
+    section = re.search(r"Relocation section '\.rela\.text\.%s' .*?\n(.*?)(?:\n\n|\Z)" % name, relocations, re.S)
+    filled = set()
+    for line in (section.group(1).splitlines()[1:] if section else []):
+        offset, kind = int(line.split()[0], 16), line.split()[2]
+        # The linker may also rewrite the instruction of a GOT load (mov to lea): its opcode bytes too.
+        filled.update(range(offset - (3 if "GOTPCREL" in kind else 0), offset + 4))
+    assert len(code) > 16, (name, len(code))
+    return re.compile(b"".join(b"." if i in filled else re.escape(code[i:i + 1]) for i in range(len(code))), re.S)
+
+for name, file in functions:
+    pattern = code_pattern(name, os.path.join(build, "grader", "reference", file.lower() + ".o"))
+    assert not pattern.search(open(os.path.join(build, "grader", "probes", name), "rb").read()), \
+        name + "'s probe holds the reference's " + name
+    other = next(f for f, _ in functions if f != name)
+    assert pattern.search(open(os.path.join(build, "grader", "probes", other), "rb").read()), \
+        name + ": the search does not find it in " + other + "'s probe either"
 PY
-ok "no probe holds the reference's code of the function it tests (the other probes do)"
+ok "no probe holds the reference's code of the function it tests (another probe does)"
