@@ -1,4 +1,5 @@
 #include <dlfcn.h>
+#include <stddef.h>
 
 typedef void Multiply(Matrix3f *, Vector3f *);
 
