@@ -41,7 +41,7 @@ static int startCompile(Builder *builder, Job *job)
     int argc = 0;
     argv[argc++] = (char *)builder->compiler;
     /* A function in a section of its own, so that every call, to a static helper too, leaves a relocation
-       that tells the call graph (core/together.h). */
+       that tells the call graph (grading/together.h). */
     static const char *const flags[] = {"-std=gnu99", "-fPIC", "-O0", "-ffunction-sections",
                                         "-fsemantic-interposition", "-fno-common", "-Wall", "-Wextra",
                                         "-fdiagnostics-color=never", "-MD"};

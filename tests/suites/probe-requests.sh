@@ -14,8 +14,8 @@ cc=${CC:-cc}
 includes="-Igrader -Iskeleton -Iskeleton/engine -Iskeleton/tools"
 pick_sanitizers "$scratchdir"
 
-unit probe_request_test grader/checks/*.c grader/oracle/*.c grader/core/functions.c grader/core/check_set.c \
-    grader/core/arena.c grader/core/memory.c grader/core/expect.c grader/core/pixels.c grader/core/text_buffer.c \
+unit probe_request_test grader/checks/*.c grader/oracle/*.c grader/core/functions.c grader/grading/check_set.c \
+    grader/core/arena.c grader/core/memory.c grader/grading/expect.c grader/grading/pixels.c grader/core/text_buffer.c \
     grader/core/files.c grader/core/paths.c grader/kit/vectors.c
 
 # The probe for a function holds the reference's code for every other function, and not the function's own:

@@ -33,7 +33,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "checks/generate.h"
-#include "core/pixels.h"
+#include "grading/pixels.h"
 #include "kit/vectors.h"
 
 static int failures;

@@ -6,11 +6,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "core/grading.h"
+#include "grading/grading.h"
 #include "core/text_buffer.h"
 #include "core/memory.h"
 #include "core/paths.h"
-#include "core/together.h"
+#include "grading/together.h"
 
 #define OUTPUT_KEPT 4096
 

@@ -24,8 +24,8 @@
 #define GRADER_TOGETHER_H
 
 #include "compile/compile.h"
-#include "core/check_set.h"
-#include "core/runner.h"
+#include "grading/check_set.h"
+#include "grading/runner.h"
 
 /* The wall time the calls together may take in all, per submission. */
 #define TOGETHER_SECONDS 1.5

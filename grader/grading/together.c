@@ -7,7 +7,7 @@
 #include "core/memory.h"
 #include "core/paths.h"
 #include "core/text_buffer.h"
-#include "core/together.h"
+#include "grading/together.h"
 
 /* References read from one object at most: a file of the kit's size has a few hundred. A file with more, or
    one that looks functions up by name (dlsym), has every graded function it defines run together with the
