@@ -68,7 +68,7 @@ typedef struct {
     const QuizAnswer *answers;
     int mistakeCount;
     const QuizMistake *mistakes;
-    const Uint32 *palette;    /* a drawing case's colours (core/pixels.h) */
+    const Uint32 *palette;    /* a drawing case's colours (grading/pixels.h) */
 } QuizExpect;
 
 #define QUIZ_CANVAS_ROWS (WINDOW_HEIGHT + 2 * QUIZ_GUARD_ROWS)

@@ -163,7 +163,7 @@ static void appendExpectation(Text *out, const Check *check, const TestCase *tes
     if (drawing) {
         textAppend(out, "static const Uint32 PALETTE[] = {");
         for (int i = 0; i < CANVAS_PALETTE_SIZE; i++)
-            textPrintf(out, "%s0x%08Xu, ", i % 6 == 0 ? "\n    " : "", test->input.draw.palette[i]);
+            textPrintf(out, "%s0x%08Xu, ", i % 6 == 0 ? "\n    " : "", test->expect.palette[i]);
         textAppend(out, "\n};\n");
     }
     char expected[2048];
