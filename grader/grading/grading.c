@@ -393,7 +393,7 @@ static int runCyclesOnTheirOwn(const GradeOptions *options, const CheckSet *set,
     char probe[PATH_LIMIT];
     joinPath(probe, sizeof probe, options->probeDir, TOGETHER_PROBE_NAME);
     if (runCyclesTogether(probe, &result->build, set, options->caseSeconds > 0 ? options->caseSeconds : 0.5,
-                          &together, result->output, result->runs, arena, error, errorSize) != 0)
+                          &together, result->output, arena, error, errorSize) != 0)
         return -1;
     for (int s = 0; s < STAGE_COUNT; s++)
         for (int c = 0; c < result->stages[s].checkCount; c++) {

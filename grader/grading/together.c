@@ -219,8 +219,7 @@ static int answerRight(const Check *check, const CaseOutcome *outcome, Arena *ar
 }
 
 int runCyclesTogether(const char *probePath, const Build *build, const CheckSet *set, double caseSeconds,
-                      TogetherVerdict *verdict, Capture *outputs, RunSummary *summaries, Arena *arena, char *error,
-                      size_t errorSize)
+                      TogetherVerdict *verdict, Capture *outputs, Arena *arena, char *error, size_t errorSize)
 {
     const char *libraries[STUDENT_FILE_COUNT];
     RunOptions run;
@@ -246,8 +245,6 @@ int runCyclesTogether(const char *probePath, const Build *build, const CheckSet 
         if (runFunctionCases(&run, (FunctionId)f, checks, 1, &outcome, &outputs[f], &summary, arena, error,
                              errorSize) != 0)
             return -1;
-        summaries[f].crashes += summary.crashes;
-        summaries[f].timeouts += summary.timeouts;
         verdict->endless[f] = outcome.status == CASE_CRASHED || outcome.status == CASE_TIMED_OUT;
         spent[f] = outcome.status == CASE_NOT_RUN && !summary.loadFailure[0];
         if (outcome.status == CASE_ANSWERED && !answerRight(&only, &outcome, arena))

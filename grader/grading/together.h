@@ -50,12 +50,13 @@ int findCallCycles(const Build *build, const CheckSet *set, TogetherVerdict *ver
 /*
  * Calls each function findCallCycles found, on its first case, in the
  * probe at probePath (one holding no reference), within TOGETHER_SECONDS in
- * all, and judges the answer; sets verdict->endless, ->wrong and ->hint. What the code printed goes to the
- * function's output, and its crashes and hangs are added to its summary.
- * Returns 0, or -1 when the grader itself could not run the probe.
+ * all, and judges the answer; sets verdict->endless, ->wrong and ->hint.
+ * What the code printed goes to the function's output. The verdict is the
+ * checks' to carry: a crash here is not one of the function's own cases, so
+ * it leaves the submission's status as it is. Returns 0, or -1 when the
+ * grader itself could not run the probe.
  */
 int runCyclesTogether(const char *probePath, const Build *build, const CheckSet *set, double caseSeconds,
-                      TogetherVerdict *verdict, Capture *outputs, RunSummary *summaries, Arena *arena, char *error,
-                      size_t errorSize);
+                      TogetherVerdict *verdict, Capture *outputs, Arena *arena, char *error, size_t errorSize);
 
 #endif
