@@ -113,7 +113,8 @@ int gradeClass(Run *run)
 int mergeShards(Run *run)
 {
     const Options *options = run->options;
-    BatchOptions merge = {.outDir = options->outDir, .mergeDirs = options->mergeDirs, .mergeCount = options->mergeCount};
+    BatchOptions merge = {.outDir = options->outDir, .mergeDirs = options->mergeDirs, .mergeCount = options->mergeCount,
+                          .mergeParts = options->partGiven ? options->parts : 0};
     return runBatch(&merge, run->set, run->grade, run->error, sizeof run->error);
 }
 

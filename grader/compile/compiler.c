@@ -15,10 +15,11 @@
 #include <string.h>
 #include <unistd.h>
 #include "compile/builder.h"
+#include "core/limits.h"
 #include "core/memory.h"
 #include "core/text_buffer.h"
 
-#define DIAGNOSTICS_LIMIT (48 * 1024)
+#define DIAGNOSTICS_LIMIT DIAGNOSTICS_BYTES
 
 /* Takes a program name; finds it on PATH (or takes it as a path) and writes its full path. */
 int findProgram(const char *name, char *path, size_t size)
@@ -92,6 +93,13 @@ int readableByCompiler(const Builder *builder, const char *path)
 void prepareCompiler(Builder *builder)
 {
     listReadablePaths(builder);
+    const char *shown[2] = {builder->options->kitDir, builder->build->workDir};
+    for (int i = 0; i < 2; i++) {
+        char resolved[PATH_LIMIT];
+        formatPath(builder->hidden[2 * i], sizeof builder->hidden[0], "%s/", shown[i]);
+        if (realpath(shown[i], resolved))
+            formatPath(builder->hidden[2 * i + 1], sizeof builder->hidden[0], "%s/", resolved);
+    }
     char compilerDir[PATH_LIMIT];
     formatPath(compilerDir, sizeof compilerDir, "%s", builder->compiler);
     *strrchr(compilerDir, '/') = '\0';
@@ -104,8 +112,21 @@ void prepareCompiler(Builder *builder)
     builder->envp[4] = NULL;
 }
 
+/* Takes a job about to run; returns the seconds it may run (what is left of its file's budget and of the
+   build's), and notes in job->outOfTime which of them ends first. */
+static double secondsLeft(const Builder *builder, Job *job)
+{
+    double fileLeft = builder->options->fileSeconds - builder->build->files[job->file].seconds;
+    double buildLeft = builder->deadline - monotonicSeconds();
+    job->outOfTime = fileLeft <= buildLeft ? TIME_FILE : TIME_BUILD;
+    return fileLeft <= buildLeft ? fileLeft : buildLeft;
+}
+
 int startCompiler(Builder *builder, Job *job, char **argv, const char *logName)
 {
+    double seconds = secondsLeft(builder, job);
+    if (seconds <= 0)
+        return OUT_OF_TIME;
     char log[PATH_LIMIT], error[256];
     joinPath(log, sizeof log, builder->build->workDir, logName);
     int output = open(log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
@@ -119,10 +140,10 @@ int startCompiler(Builder *builder, Job *job, char **argv, const char *logName)
     spec.workDir = builder->build->workDir;
     spec.stdinFd = -1;
     spec.outputFd = output;
-    spec.limits.cpuSeconds = builder->options->compileSeconds;
-    spec.limits.memoryBytes = (size_t)2 << 30;
-    spec.limits.fileBytes = (size_t)64 << 20;
-    spec.limits.openFiles = 256;
+    spec.limits.cpuSeconds = seconds;
+    spec.limits.memoryBytes = COMPILER_MEMORY_BYTES;
+    spec.limits.fileBytes = COMPILER_FILE_BYTES;
+    spec.limits.openFiles = COMPILER_OPEN_FILES;
     spec.confinement = CONFINE_FILES;
     spec.readablePaths = builder->readable;
     spec.writablePath = builder->build->workDir;
@@ -132,7 +153,7 @@ int startCompiler(Builder *builder, Job *job, char **argv, const char *logName)
         return -1;
     job->running = 1;
     job->started = monotonicSeconds();
-    job->deadline = job->started + builder->options->compileSeconds;
+    job->deadline = job->started + seconds;
     return 0;
 }
 
@@ -162,6 +183,35 @@ int countOccurrences(const char *text, const char *needle)
     for (const char *at = text; at && (at = strstr(at, needle)); at += strlen(needle))
         count++;
     return count;
+}
+
+/*
+ * Takes compiler messages (or a line quoting them); returns a copy to free in
+ * which paths are relative to the submission or the kit, never where the
+ * grader is installed (".../build/../skeleton/linalg.h" is "linalg.h"), and a
+ * file the sandbox kept the compiler from reading reads as missing, as a file
+ * that is not there does.
+ */
+char *hideGraderPaths(const Builder *builder, const char *text)
+{
+    static const char unreadable[] = ": Permission denied", missing[] = ": No such file or directory";
+    Text shown = {0};
+    textAppend(&shown, "");
+    for (const char *at = text; *at;) {
+        size_t skip = 0;
+        for (int i = 0; i < 4 && !skip; i++)
+            if (builder->hidden[i][0] && strncmp(at, builder->hidden[i], strlen(builder->hidden[i])) == 0)
+                skip = strlen(builder->hidden[i]);
+        if (skip) {
+            at += skip;
+        } else if (strncmp(at, unreadable, sizeof unreadable - 1) == 0) {
+            textAppend(&shown, missing);
+            at += sizeof unreadable - 1;
+        } else {
+            textAppendBytes(&shown, at++, 1);
+        }
+    }
+    return shown.data;
 }
 
 void appendName(char *list, size_t size, const char *name)

@@ -198,6 +198,23 @@ static int hasChecks(const CheckSet *set, int function)
     return 0;
 }
 
+/*
+ * The bound on one grade that the documents promise (core/limits.h): the
+ * build's budget, then every graded stage's budget, each stage spending no
+ * more than its own. Part 1's stages come before STAGE_HEIGHT.
+ */
+enum {
+#define PART1_FUNCTION(id, name, file, stage, call, returns, parameters) +1
+    PART1_FUNCTION_COUNT = 0
+#include "kit_api.def"
+};
+_Static_assert(BUILD_SECONDS * 1000 + STAGE_HEIGHT * STAGE_BASE_MILLISECONDS +
+                       PART1_FUNCTION_COUNT * FUNCTION_MILLISECONDS <= PART1_GRADE_SECONDS * 1000,
+               "Part 1's build and stage budgets must add up to no more than PART1_GRADE_SECONDS");
+_Static_assert(BUILD_SECONDS * 1000 + STAGE_COUNT * STAGE_BASE_MILLISECONDS + FUNCTION_COUNT * FUNCTION_MILLISECONDS <=
+                       GRADE_SECONDS * 1000,
+               "the build and every stage's budget must add up to no more than GRADE_SECONDS");
+
 double stageBudget(const CheckSet *set, StageId stage)
 {
     double seconds = STAGE_BASE_SECONDS;
@@ -235,7 +252,7 @@ static int runFunction(const GradeOptions *options, FunctionId function, const C
         formatPath(probe, sizeof probe, "%s", options->probePath);
     run.probePath = probe;
     run.workDir = result->build.workDir;
-    run.caseSeconds = options->caseSeconds > 0 ? options->caseSeconds : 0.5;
+    run.caseSeconds = options->caseSeconds > 0 ? options->caseSeconds : CASE_MILLISECONDS / 1000.0;
     run.deadline = deadline;
     run.stageSeconds = stageSeconds;
     run.crashesPerCheck = 5;
@@ -381,8 +398,8 @@ static FunctionVerdict verdictOf(const StageResult *stage, FunctionId function)
  * the functions on call cycles with each other run once more together
  * (together.h), and each that never ends there loses its checks.
  */
-static int runCyclesOnTheirOwn(const GradeOptions *options, const CheckSet *set, GradeResult *result, Arena *arena,
-                               char *error, size_t errorSize)
+static int runCyclesOnTheirOwn(const GradeOptions *options, const CheckSet *set, GradeResult *result,
+                               double secondsLeft, Arena *arena, char *error, size_t errorSize)
 {
     TogetherVerdict together;
     if (!options->isolated || !options->probeDir || findCallCycles(&result->build, set, &together, arena) == 0)
@@ -393,7 +410,7 @@ static int runCyclesOnTheirOwn(const GradeOptions *options, const CheckSet *set,
     char probe[PATH_LIMIT];
     joinPath(probe, sizeof probe, options->probeDir, TOGETHER_PROBE_NAME);
     if (runCyclesTogether(probe, &result->build, set, options->caseSeconds > 0 ? options->caseSeconds : 0.5,
-                          &together, result->output, arena, error, errorSize) != 0)
+                          secondsLeft, &together, result->output, arena, error, errorSize) != 0)
         return -1;
     for (int s = 0; s < STAGE_COUNT; s++)
         for (int c = 0; c < result->stages[s].checkCount; c++) {
@@ -425,6 +442,7 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
     if (buildSubmission(dir, &options->build, &result->build, error, errorSize) != 0)
         return -1;
     result->buildSeconds = monotonicSeconds() - start;
+    double runsStart = monotonicSeconds();
     int runningStage = -1;
     double stageDeadline = 0;
 
@@ -472,7 +490,13 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
             at += check->check->caseCount;
         }
     }
-    if (runCyclesOnTheirOwn(options, set, result, arena, error, errorSize) != 0)
+    /* What the stages left of their budgets, which the calls together may spend. */
+    double budgets = 0;
+    for (int s = 0; s < STAGE_COUNT; s++)
+        if (stageGraded(result, s) && stageAsked(options, s))
+            budgets += stageBudget(set, (StageId)s);
+    double secondsLeft = budgets - (monotonicSeconds() - runsStart);
+    if (runCyclesOnTheirOwn(options, set, result, secondsLeft, arena, error, errorSize) != 0)
         return -1;
     for (int s = 0; s < STAGE_COUNT; s++)
         applyDependencies(&result->stages[s], arena);

@@ -219,7 +219,8 @@ static int answerRight(const Check *check, const CaseOutcome *outcome, Arena *ar
 }
 
 int runCyclesTogether(const char *probePath, const Build *build, const CheckSet *set, double caseSeconds,
-                      TogetherVerdict *verdict, Capture *outputs, Arena *arena, char *error, size_t errorSize)
+                      double secondsLeft, TogetherVerdict *verdict, Capture *outputs, Arena *arena, char *error,
+                      size_t errorSize)
 {
     const char *libraries[STUDENT_FILE_COUNT];
     RunOptions run;
@@ -229,8 +230,9 @@ int runCyclesTogether(const char *probePath, const Build *build, const CheckSet 
     run.libraries = libraries;
     run.workDir = build->workDir;
     run.caseSeconds = caseSeconds;
-    run.deadline = monotonicSeconds() + TOGETHER_SECONDS;
-    run.stageSeconds = TOGETHER_SECONDS;
+    double seconds = secondsLeft < TOGETHER_SECONDS ? secondsLeft : TOGETHER_SECONDS;
+    run.deadline = monotonicSeconds() + (seconds > 0 ? seconds : 0);
+    run.stageSeconds = seconds > 0 ? seconds : 0;
     run.crashesPerCheck = 1;
     run.timeoutsPerFunction = 1;
     int spent[FUNCTION_COUNT] = {0};
@@ -250,10 +252,10 @@ int runCyclesTogether(const char *probePath, const Build *build, const CheckSet 
         if (outcome.status == CASE_ANSWERED && !answerRight(&only, &outcome, arena))
             verdict->wrong[f] = 1;
     }
-    /* One left unrun because its partners' calls used up the time is as endless as they are. */
+    /* One left unrun because the time was used up (by its partners, or by the stages' hangs) is not shown to
+       end: it counts as endless. */
     for (int f = 0; f < FUNCTION_COUNT; f++)
-        for (int g = 0; spent[f] && g < FUNCTION_COUNT; g++)
-            verdict->endless[f] |= verdict->endless[g] && (verdict->partners[f] >> g & 1);
+        verdict->endless[f] |= spent[f];
     for (int f = 0; f < FUNCTION_COUNT; f++)
         if (!verdict->endless[f] && !verdict->wrong[f])
             verdict->hint[f] = NULL;

@@ -27,7 +27,8 @@
 #include "grading/check_set.h"
 #include "grading/runner.h"
 
-/* The wall time the calls together may take in all, per submission. */
+/* The wall time the calls together may take in all, per submission, at most: they spend what the stages
+   left of their budgets, so that a grade stays within the build's and the stages' budgets (core/limits.h). */
 #define TOGETHER_SECONDS 1.5
 /* The probe beside the grader's per-function ones that holds none of the reference (the Makefile builds it). */
 #define TOGETHER_PROBE_NAME "together"
@@ -49,14 +50,16 @@ int findCallCycles(const Build *build, const CheckSet *set, TogetherVerdict *ver
 
 /*
  * Calls each function findCallCycles found, on its first case, in the
- * probe at probePath (one holding no reference), within TOGETHER_SECONDS in
- * all, and judges the answer; sets verdict->endless, ->wrong and ->hint.
+ * probe at probePath (one holding no reference), within TOGETHER_SECONDS and
+ * secondsLeft, and judges the answer; sets verdict->endless, ->wrong and
+ * ->hint (one not run for want of time counts as endless).
  * What the code printed goes to the function's output. The verdict is the
  * checks' to carry: a crash here is not one of the function's own cases, so
  * it leaves the submission's status as it is. Returns 0, or -1 when the
  * grader itself could not run the probe.
  */
 int runCyclesTogether(const char *probePath, const Build *build, const CheckSet *set, double caseSeconds,
-                      TogetherVerdict *verdict, Capture *outputs, Arena *arena, char *error, size_t errorSize);
+                      double secondsLeft, TogetherVerdict *verdict, Capture *outputs, Arena *arena, char *error,
+                      size_t errorSize);
 
 #endif
