@@ -54,6 +54,9 @@ typedef struct {
     Mistake mistakes[MAX_MISTAKES];
     /* A drawing case's colours, which its pixels are read against (pixels.h); unused by the others. */
     uint32_t palette[CANVAS_PALETTE_SIZE];
+    /* The known mistake that never returns on this case (a loop that cannot end here), or NULL: a case that
+       times out gets this hint. */
+    const char *hangHint;
 } Expectation;
 
 /* How many numbers an aspect observes. */

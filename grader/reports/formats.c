@@ -44,7 +44,7 @@ const ReportFormat REPORT_FORMATS[] = {
     {"text", writeText, .forPeople = 1, .fileName = "report.txt", .offered = FORMAT_FOR_GRADE | FORMAT_FOR_SELF_CHECK,
      .about = "a report to act on (the default)"},
     {"json", writeJson, .fileName = "result.json", .offered = FORMAT_FOR_GRADE | FORMAT_FOR_SELF_CHECK,
-     .about = "one object, as the kit's SPEC says"},
+     .about = "one object, as handout/contracts.md says"},
     {"gradescope", writeGradescope, .studentsRead = 1, .fileName = "results.json", .offered = FORMAT_FOR_GRADE,
      .about = "Gradescope's results.json"},
     {"prairielearn", writePrairieLearn, .studentsRead = 1, .offered = FORMAT_FOR_GRADE,

@@ -1,6 +1,7 @@
 /*
  * reports.h - one graded submission, written for people and for programs:
- * the text report a student acts on, SPEC's JSON, the results.json files of
+ * the text report a student acts on, the JSON of handout/contracts.md
+ * (section 4), the results.json files of
  * Gradescope and PrairieLearn, and a batch's record (formats.h is their table).
  *
  * Nothing the student's code printed goes into a report unescaped; in the
@@ -18,6 +19,7 @@ typedef struct {
     int showOutput;   /* include (escaped) what the code printed */
     int selfCheck;    /* the student kit: public checks, stages on the student's own earlier stages */
     const char *compareHint; /* where comparison pictures are, or how to make them; NULL for none */
+    int onPlatform;   /* a platform's page for students: no grader flags, which they cannot give */
 } TextReportOptions;
 
 void writeTextReport(const GradeResult *result, const TextReportOptions *options, Text *out);
