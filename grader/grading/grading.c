@@ -10,6 +10,7 @@
 #include "core/text_buffer.h"
 #include "core/memory.h"
 #include "core/paths.h"
+#include "grading/together.h"
 
 #define OUTPUT_KEPT 4096
 
@@ -145,7 +146,7 @@ static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckRes
         const CaseOutcome *outcome = &outcomes[i];
         int accepted = 0;
         if (outcome->status == CASE_ANSWERED) {
-            observe(check->aspect, &test->input, &outcome->result, outcome->extra, values);
+            observe(check->aspect, &test->input, &test->expect, &outcome->result, outcome->extra, values);
             accepted = answerAccepted(&test->expect, check->aspect, values);
             for (int m = 0; !accepted && m < test->expect.mistakeCount; m++)
                 if (valuesFit(test->expect.mistakes[m].values, values, size))
@@ -171,7 +172,7 @@ static void judgeCheck(const Check *check, const CaseOutcome *outcomes, CheckRes
     const CaseOutcome *outcome = &outcomes[shown];
     const TestCase *test = &check->cases[shown];
     if (outcome->status == CASE_ANSWERED) {
-        observe(check->aspect, &test->input, &outcome->result, outcome->extra, values);
+        observe(check->aspect, &test->input, &test->expect, &outcome->result, outcome->extra, values);
         /* A global left as the probe filled it says more than the check's general advice. */
         int focus = test->expect.accepted ? firstMisfit(check->aspect, test->expect.answers[0], values) : 0;
         if (!hint)
@@ -205,7 +206,7 @@ static int hasChecks(const CheckSet *set, int function)
  * more than its own. Part 1's stages come before STAGE_HEIGHT.
  */
 enum {
-#define PART1_FUNCTION(id, name, file, stage, returns, parameters) +1
+#define PART1_FUNCTION(id, name, file, stage, call, returns, parameters) +1
     PART1_FUNCTION_COUNT = 0
 #include "kit_api.def"
 };
@@ -394,6 +395,43 @@ static FunctionVerdict verdictOf(const StageResult *stage, FunctionId function)
     return any ? FUNCTION_PASSED : FUNCTION_NOT_RUN;
 }
 
+/*
+ * In the grader, where each function ran against the reference's others:
+ * the functions on call cycles with each other run once more together
+ * (together.h), and each that never ends there loses its checks.
+ */
+static int runCyclesOnTheirOwn(const GradeOptions *options, const CheckSet *set, GradeResult *result,
+                               double secondsLeft, Arena *arena, char *error, size_t errorSize)
+{
+    TogetherVerdict together;
+    if (!options->isolated || !options->probeDir || findCallCycles(&result->build, set, &together, arena) == 0)
+        return 0;
+    for (int f = 0; f < FUNCTION_COUNT; f++)
+        together.onCycle[f] &= functionNeeded(options, (FunctionId)f) &&
+                               stageGraded(result, STUDENT_FUNCTIONS[f].stage);
+    char probe[PATH_LIMIT];
+    joinPath(probe, sizeof probe, options->probeDir, TOGETHER_PROBE_NAME);
+    if (runCyclesTogether(probe, &result->build, set, options->caseSeconds > 0 ? options->caseSeconds : 0.5,
+                          secondsLeft, &together, result->output, arena, error, errorSize) != 0)
+        return -1;
+    for (int s = 0; s < STAGE_COUNT; s++)
+        for (int c = 0; c < result->stages[s].checkCount; c++) {
+            CheckResult *check = &result->stages[s].checks[c];
+            FunctionId function = check->check->function;
+            const char *hint = together.hint[function];
+            if (!hint || check->notAsked)
+                continue;
+            check->passed = 0;
+            check->passedCases = 0;
+            check->hint = hint;
+            check->message = check->studentMessage =
+                arenaPrintf(arena, "not marked: with your own functions together, %s %s\nhint: %s",
+                            STUDENT_FUNCTIONS[function].name,
+                            together.endless[function] ? "never returned" : "returned a wrong answer", hint);
+        }
+    return 0;
+}
+
 int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *options, uint64_t seed,
                     GradeResult *result, Arena *arena, char *error, size_t errorSize)
 {
@@ -406,6 +444,7 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
     if (buildSubmission(dir, &options->build, &result->build, error, errorSize) != 0)
         return -1;
     result->buildSeconds = monotonicSeconds() - start;
+    double runsStart = monotonicSeconds();
     int runningStage = -1;
     double stageDeadline = 0;
 
@@ -453,6 +492,14 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
             at += check->check->caseCount;
         }
     }
+    /* What the stages left of their budgets, which the calls together may spend. */
+    double budgets = 0;
+    for (int s = 0; s < STAGE_COUNT; s++)
+        if (stageGraded(result, s) && stageAsked(options, s))
+            budgets += stageBudget(set, (StageId)s);
+    double secondsLeft = budgets - (monotonicSeconds() - runsStart);
+    if (runCyclesOnTheirOwn(options, set, result, secondsLeft, arena, error, errorSize) != 0)
+        return -1;
     for (int s = 0; s < STAGE_COUNT; s++)
         applyDependencies(&result->stages[s], arena);
     for (int f = 0; f < FUNCTION_COUNT; f++) {
