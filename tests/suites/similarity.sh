@@ -28,7 +28,9 @@ ok "--help states the default threshold ($threshold)"
 for seed in 1 2 3; do
     python3 tests/similarity/classes.py planted "$work/planted-$seed" "$seed" || fail "cannot make the planted class"
     expect_status 0 $grade --similarity "$work/planted-$seed" --out "$work/planted-$seed-out"
-    expect_output "16 submissions, 120 pairs compared"
+    # As many submissions as the class has folders (the correct samples, the planted copies, two skeletons).
+    n=$(find "$work/planted-$seed" -mindepth 1 -maxdepth 1 -type d | wc -l)
+    expect_output "$n submissions, $((n * (n - 1) / 2)) pairs compared"
     out=$($check planted "$work/planted-$seed-out" "$work/planted-$seed.meta" "$threshold") || fail "$out"
     $check pages "$work/planted-$seed-out" >/dev/null || fail "seed $seed: $($check pages "$work/planted-$seed-out")"
 done
@@ -49,7 +51,7 @@ ok "a copy with its neighbouring statements swapped scores 1.000"
 # Several DIRs: two submission folders and a class; the same name in two places is told apart by path.
 expect_status 0 $grade --similarity "$work/planted-1/correct-doubles" "$work/planted-1/planted-renamed" \
     "$work/planted-2" --out "$work/several"
-expect_output "18 submissions"
+expect_output "$(($(find "$work/planted-2" -mindepth 1 -maxdepth 1 -type d | wc -l) + 2)) submissions"
 grep -q "^$work/planted-1/correct-doubles,$work/planted-1/planted-renamed,1.000," "$work/several/similarity.csv" ||
     fail "two folders given on their own were not compared by their paths: $(head -3 "$work/several/similarity.csv")"
 ok "--similarity takes submission folders and class folders together; same names are told apart by path"
