@@ -168,7 +168,7 @@ static int parseThreshold(const char *value, void *threshold, char *takes, size_
  */
 static int readSeedFile(const char *path, unsigned long long *seed)
 {
-    char *text = readWholeFile(path, 4096, NULL);
+    char *text = readInstructorInput(path, 4096, NULL);
     if (!text) {
         fprintf(stderr, "grade: %s: cannot read the seed: %s\n", path, errno ? strerror(errno) : "too long");
         return -1;

@@ -153,6 +153,16 @@ static void finishCompile(Builder *builder, Job *job, int timedOut)
             return;
         }
     }
+    if (!compiled && result->errors == 0) {
+        /* No error of the file's own: a limit stopped the compiler ("virtual memory exhausted", a signal). */
+        result->outcome = FILE_REFUSED;
+        formatText(result->reason, sizeof result->reason,
+                   "%s did not compile: the compiler stopped without naming an error in it (it may have run out "
+                   "of its %d MiB of memory or %d MiB of output)",
+                   STUDENT_FILE_NAMES[job->file], (int)(COMPILER_MEMORY_BYTES / MIB), (int)(COMPILER_FILE_BYTES / MIB));
+        job->step = STEP_DONE;
+        return;
+    }
     if (!compiled) {
         result->outcome = FILE_FAILED;
         formatText(result->reason, sizeof result->reason, "%s did not compile (%d error%s)",

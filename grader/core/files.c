@@ -45,6 +45,24 @@ int writeFileAtomically(const char *path, const char *data, size_t length)
     return 0;
 }
 
+/* Reads what is left of file, up to limit bytes, and closes it; NULL if it holds more or a read fails. */
+static char *readToEnd(FILE *file, size_t limit, size_t *length)
+{
+    char *data = allocate(limit + 1);
+    size_t got = fread(data, 1, limit, file);
+    int failed = ferror(file) || fgetc(file) != EOF;
+
+    fclose(file);
+    if (failed) {
+        free(data);
+        return NULL;
+    }
+    data[got] = '\0';
+    if (length)
+        *length = got;
+    return data;
+}
+
 char *readWholeFile(const char *path, size_t limit, size_t *length)
 {
     /* Only a regular file is read: a FIFO or a device a student named linalg.c would block or worse. */
@@ -61,19 +79,13 @@ char *readWholeFile(const char *path, size_t limit, size_t *length)
             close(fd);
         return NULL;
     }
-    char *data = allocate(limit + 1);
-    size_t got = fread(data, 1, limit, file);
-    int failed = ferror(file) || fgetc(file) != EOF;
+    return readToEnd(file, limit, length);
+}
 
-    fclose(file);
-    if (failed) {
-        free(data);
-        return NULL;
-    }
-    data[got] = '\0';
-    if (length)
-        *length = got;
-    return data;
+char *readInstructorInput(const char *path, size_t limit, size_t *length)
+{
+    FILE *file = fopen(path, "rb");
+    return file ? readToEnd(file, limit, length) : NULL;
 }
 
 int makeDirectories(const char *path)

@@ -17,6 +17,9 @@ int writeFileAtomically(const char *path, const char *data, size_t length);
  * (a FIFO or device is never read: EINVAL).
  */
 char *readWholeFile(const char *path, size_t limit, size_t *length);
+/* The same for a file the instructor names on the command line (a seed file): a pipe such as
+   <(echo 42) is read too, since no student chose it. */
+char *readInstructorInput(const char *path, size_t limit, size_t *length);
 
 /* Makes a directory and its parents; returns 0, or -1 with errno set. */
 int makeDirectories(const char *path);

@@ -137,6 +137,17 @@ usage_error "grade: --reveal-hidden changes what students see: *" --reveal-hidde
 usage_error "grade: --stage names a stage of the other part: height" --stage height --part 1 "$correct"
 ok "each rule between options, broken: exit 2 and its own line"
 
+# A seed file is the instructor's own: a pipe (the shell's <(...), which keeps the seed out of history) is read,
+# and gives the same marks as --seed.
+mkfifo "$work/seed-pipe"
+(echo 8814 >"$work/seed-pipe") &
+$grade --seed-file "$work/seed-pipe" --format json "$correct" >"$work/seed-pipe.json" ||
+    fail "--seed-file on a pipe did not grade"
+wait
+$grade --seed 8814 --format json "$correct" >"$work/seed-number.json"
+cmp -s "$work/seed-pipe.json" "$work/seed-number.json" || fail "--seed-file on a pipe gave other marks than --seed"
+ok "--seed-file reads a pipe, with the same marks as --seed"
+
 # JSON: the contract's shape exactly (handout/contracts.md, section 4), and the marks the sample deserves.
 $grade --format json $correct >"$work/correct.json" || fail "grading the correct sample failed"
 $grade --format json $buggy >"$work/buggy.json" || fail "grading a buggy sample failed"

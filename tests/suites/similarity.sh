@@ -69,11 +69,14 @@ expect_status 0 $grade --similarity build/samples --out "$work/samples"
 python3 - "$work/samples/similarity.csv" "$threshold" <<'PY' || fail "the sample submissions flag each other"
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1], encoding="utf-8")))
-# Two families of samples were written as variants of a few files, by one author each, so they are alike
-# by construction: the 2015-layout ones and Part 2's (the reference's renderer.c, one function rewritten).
+# Three families of samples were written as variants of a few files, by one author each, so they are alike
+# by construction: the 2015-layout ones, Part 2's (the reference's renderer.c, one function rewritten) and the
+# functions that call each other (one delegating linalg.c, its cycle hidden a different way in each).
 def family(name):
     with open("build/samples/%s/EXPECT" % name, encoding="utf-8") as f:
         part2 = any(line.strip() == "part 2" for line in f)
+    if "-cycle-" in name or "-delegates-" in name:
+        return "cycles"
     return "variants" if part2 or "-2015-" in name else name
 high = [r for r in rows if float(r["score"]) >= float(sys.argv[2]) and family(r["a"]) != family(r["b"])]
 assert not high, high
