@@ -195,8 +195,15 @@ work = sys.argv[1]
 ids = ["linalg", "setup", "rotation", "rayinit", "steps", "raycast"]
 grader = {row["submission"]: row for row in csv.DictReader(open(os.path.join(work, "class-marks", "marks.csv")))}
 compared = 0
+timed = []
 for path in sorted(glob.glob(os.path.join(work, "kit-*.txt"))):
     name = os.path.basename(path)[4:-4]
+    # A function that hangs is stopped by the stage's time on the clock, so how many of its cases finish
+    # first depends on the machine's load: such a sample's marks are compared by the submissions suite's
+    # EXPECT ("lost"), not here.
+    if grader[name]["status"].startswith("timeout"):
+        timed.append(name)
+        continue
     stages = re.split(r"^Stage \d: ", open(path).read(), flags=re.M)[1:]
     assert len(stages) == 6, (name, len(stages))
     for stage_id, text in zip(ids, stages):
@@ -207,7 +214,7 @@ for path in sorted(glob.glob(os.path.join(work, "kit-*.txt"))):
         assert (score >= top) == (marked >= top), f"{name} {stage_id}: the self-check gives {score}, the grader {marked}"
         assert abs(score - marked) <= top / 10 + 1e-9, f"{name} {stage_id}: the self-check gives {score}, the grader {marked}"
         compared += 1
-print(f"compared {compared} stages of {len(grader)} samples")
+print(f"compared {compared} stages of {len(grader) - len(timed)} samples (left out, for hanging: {', '.join(timed)})")
 assert compared > 150, compared
 PY
 ok "the self-check's stage marks are the grader's (within a tenth) on every buggy sample, except where it says 'fix ... first'"
