@@ -55,10 +55,13 @@
 /* A case's time on the clock may be this many times its processor time (a busy machine), within the
    stage's budget. */
 #define CASE_WALL_FACTOR 10
-/* Each stage's budget on the clock: STAGE_BASE_MILLISECONDS, and FUNCTION_MILLISECONDS for each function
-   it checks, so that a function that hangs or floods costs its own stage only. */
+/* Each stage's budget of its probes' processor time: STAGE_BASE_MILLISECONDS, and FUNCTION_MILLISECONDS for
+   each function it checks, so that a function that hangs or floods costs its own stage only. */
 #define STAGE_BASE_MILLISECONDS 600
 #define FUNCTION_MILLISECONDS 200
+/* The backstop on the clock: a stage ends after this many times its budget, even if its probes were waiting
+   for a processor (a busy machine) rather than running. */
+#define STAGE_WALL_FACTOR 3
 
 /* The bound on grading one submission: the build's budget and every stage's. Part 1 alone (six stages,
    fifteen functions) and both parts (ten stages, twenty functions); grading.c asserts both. */

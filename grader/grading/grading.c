@@ -228,8 +228,8 @@ double stageBudget(const CheckSet *set, StageId stage)
 
 /* Runs or refuses every case of the checks of one function. */
 static int runFunction(const GradeOptions *options, FunctionId function, const Check **checks, int count,
-                       CaseOutcome *outcomes, GradeResult *result, double deadline, double stageSeconds,
-                       Arena *arena, char *error, size_t errorSize)
+                       CaseOutcome *outcomes, GradeResult *result, StageClock *clock, double reserveSeconds,
+                       double deadline, Arena *arena, char *error, size_t errorSize)
 {
     int total = 0;
     for (int c = 0; c < count; c++)
@@ -255,8 +255,10 @@ static int runFunction(const GradeOptions *options, FunctionId function, const C
     run.probePath = probe;
     run.workDir = result->build.workDir;
     run.caseSeconds = options->caseSeconds > 0 ? options->caseSeconds : CASE_MILLISECONDS / 1000.0;
+    run.clock = clock;
+    run.reserveSeconds = reserveSeconds;
     run.deadline = deadline;
-    run.stageSeconds = stageSeconds;
+    run.stageSeconds = clock->budget;
     run.crashesPerCheck = 5;
     run.timeoutsPerFunction = 2;
     captureInit(&result->output[function], OUTPUT_KEPT);
@@ -444,9 +446,10 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
     if (buildSubmission(dir, &options->build, &result->build, error, errorSize) != 0)
         return -1;
     result->buildSeconds = monotonicSeconds() - start;
-    double runsStart = monotonicSeconds();
     int runningStage = -1;
     double stageDeadline = 0;
+    StageClock clocks[STAGE_COUNT];
+    memset(clocks, 0, sizeof clocks);
 
     for (int s = 0; s < STAGE_COUNT; s++) {
         StageResult *stage = &result->stages[s];
@@ -471,15 +474,16 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
         /* A stage's functions are consecutive: its budget starts with its first. */
         if (needed && (int)stageId != runningStage) {
             runningStage = (int)stageId;
-            stageDeadline = monotonicSeconds() + stageBudget(set, stageId);
+            clocks[stageId].budget = stageBudget(set, stageId);
+            stageDeadline = monotonicSeconds() + STAGE_WALL_FACTOR * clocks[stageId].budget;
         }
         int later = 0;
         for (int g = f + 1; g < FUNCTION_COUNT && STUDENT_FUNCTIONS[g].stage == stageId; g++)
             later += hasChecks(set, g);
         CaseOutcome *outcomes = arenaAlloc(arena, sizeof(CaseOutcome) * (size_t)(total + 1));
-        if (needed && runFunction(options, (FunctionId)f, checks, count, outcomes, result,
-                                  stageDeadline - later * FUNCTION_SECONDS, stageBudget(set, stageId), arena, error,
-                                  errorSize) != 0)
+        if (needed && runFunction(options, (FunctionId)f, checks, count, outcomes, result, &clocks[stageId],
+                                  later * FUNCTION_SECONDS, stageDeadline - STAGE_WALL_FACTOR * later * FUNCTION_SECONDS,
+                                  arena, error, errorSize) != 0)
             return -1;
         for (int c = 0, at = 0; c < stage->checkCount; c++) {
             CheckResult *check = &stage->checks[c];
@@ -493,11 +497,10 @@ int gradeSubmission(const char *dir, const CheckSet *set, const GradeOptions *op
         }
     }
     /* What the stages left of their budgets, which the calls together may spend. */
-    double budgets = 0;
+    double secondsLeft = 0;
     for (int s = 0; s < STAGE_COUNT; s++)
         if (stageGraded(result, s) && stageAsked(options, s))
-            budgets += stageBudget(set, (StageId)s);
-    double secondsLeft = budgets - (monotonicSeconds() - runsStart);
+            secondsLeft += stageBudget(set, (StageId)s) - clocks[s].spent;
     if (runCyclesOnTheirOwn(options, set, result, secondsLeft, arena, error, errorSize) != 0)
         return -1;
     for (int s = 0; s < STAGE_COUNT; s++)

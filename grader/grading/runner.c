@@ -25,6 +25,7 @@ typedef struct {
     Capture *output;
     RunSummary *summary;
     Arena *arena;
+    Child *current;             /* the probe running now, whose processor time counts as it goes */
     char requestPath[PATH_LIMIT];
 } Run;
 
@@ -79,11 +80,38 @@ static int startProbe(Run *run, int firstCase, Child *child, char *error, size_t
     return started;
 }
 
-/* Seconds left of the stage's budget (0 once it is spent). */
-static double stageSecondsLeft(const Run *run)
+/* Seconds of processor time left to this function in its stage's budget (0 once it is spent). */
+static double stageCpuLeft(const Run *run)
+{
+    const StageClock *clock = run->options->clock;
+    double running = run->current ? childCpuSeconds(run->current) : 0;
+    double left = clock->budget - run->options->reserveSeconds - clock->spent - (running > 0 ? running : 0);
+    return left > 0 ? left : 0;
+}
+
+/* Seconds left on the clock's backstop (0 once it has passed). */
+static double stageWallLeft(const Run *run)
 {
     double left = run->options->deadline - monotonicSeconds();
     return left > 0 ? left : 0;
+}
+
+/* Whether the stage's time is up, by its processor time or by the backstop. */
+static int stageSpent(const Run *run)
+{
+    return stageCpuLeft(run) <= 0 || stageWallLeft(run) <= 0;
+}
+
+/* Ends the current probe and adds the processor time it used to its stage's. */
+static void endProbe(Run *run, Child *child)
+{
+    killChild(child);
+    if (run->current != child)
+        return; /* ended already: its time is counted */
+    double used = childCpuSeconds(child);
+    if (used > 0)
+        run->options->clock->spent += used;
+    run->current = NULL;
 }
 
 static const char *stageSpentNote(const Run *run)
@@ -96,8 +124,8 @@ static const char *stageSpentNote(const Run *run)
 static const char *describeEnd(Run *run, Child *child, ReadOutcome outcome)
 {
     if (outcome == READ_TIMEOUT) {
-        killChild(child);
-        if (stageSecondsLeft(run) <= 0)
+        endProbe(run, child);
+        if (stageSpent(run))
             return arenaPrintf(run->arena, "no answer before its time in the stage's %.1f s was up (an endless "
                                            "loop, or flooding output?)", run->options->stageSeconds);
         return arenaPrintf(run->arena, "no answer within %.1f s of processor time (an endless loop?)",
@@ -139,9 +167,13 @@ static int readRecord(Run *run, Child *child, RecordKind kind, int caseIndex, vo
                       double cpuSeconds, ReadOutcome *outcome)
 {
     RecordHeader header;
-    /* A starved child gets up to ten times its processor time on the clock, but never past the stage's end. */
-    double wallCap = CASE_WALL_FACTOR * cpuSeconds < stageSecondsLeft(run) ? CASE_WALL_FACTOR * cpuSeconds
-                                                                          : stageSecondsLeft(run);
+    /* No more processor time than the stage has left; a starved child gets up to ten times that on the
+       clock, but never past the backstop. */
+    double cpuLeft = stageCpuLeft(run);
+    if (cpuSeconds > cpuLeft)
+        cpuSeconds = cpuLeft > 0.01 ? cpuLeft : 0.01;
+    double wallCap = CASE_WALL_FACTOR * cpuSeconds < stageWallLeft(run) ? CASE_WALL_FACTOR * cpuSeconds
+                                                                       : stageWallLeft(run);
     double deadline = monotonicSeconds() + wallCap;
     *outcome = readFromChildWithinCpu(child, &header, sizeof header, cpuSeconds, wallCap, run->output);
     if (*outcome != READ_OK)
@@ -173,13 +205,14 @@ static int readRecord(Run *run, Child *child, RecordKind kind, int caseIndex, vo
 /* Runs one probe from case `first` until it finishes or stops; returns the next case to run, or -1. */
 static int runProbeFrom(Run *run, int first, char *error, size_t errorSize)
 {
-    if (stageSecondsLeft(run) <= 0) {
+    if (stageSpent(run)) {
         markRest(run, first, -1, CASE_NOT_RUN, stageSpentNote(run));
         return -1;
     }
     Child child;
     if (startProbe(run, first, &child, error, errorSize) != 0)
         return -2;
+    run->current = &child;
     ReadOutcome outcome;
     int got = readRecord(run, &child, RECORD_READY, 0, NULL, 0, PROBE_START_SECONDS, &outcome);
     if (got != 1) {
@@ -187,7 +220,7 @@ static int runProbeFrom(Run *run, int first, char *error, size_t errorSize)
                          : got == 0 ? arenaPrintf(run->arena, "not run: the code could not be started (%s)",
                                                   describeEnd(run, &child, outcome))
                                     : "not run: the probe's channel was corrupted while loading";
-        killChild(&child);
+        endProbe(run, &child);
         if (got != -2)
             formatText(run->summary->loadFailure, sizeof run->summary->loadFailure, "%s", note + 9);
         markRest(run, first, -1, CASE_NOT_RUN, note);
@@ -199,7 +232,7 @@ static int runProbeFrom(Run *run, int first, char *error, size_t errorSize)
 
     int next = -1;
     for (int i = first; i < run->count; i++) {
-        if (stageSecondsLeft(run) <= 0) {
+        if (stageSpent(run)) {
             markRest(run, i, -1, CASE_NOT_RUN, stageSpentNote(run));
             break;
         }
@@ -222,7 +255,7 @@ static int runProbeFrom(Run *run, int first, char *error, size_t errorSize)
         break;
     }
     free(payload);
-    killChild(&child);
+    endProbe(run, &child);
     return next;
 }
 

@@ -28,15 +28,25 @@ typedef struct {
     const char *note;   /* why it crashed or was not run */
 } CaseOutcome;
 
+/* A stage's budget of processor time, shared by the probes of all its functions. Counting the probes'
+   processor time, not the clock's, makes a slow or endless function lose the same cases on a busy
+   machine as on an idle one: the same submission and seed, the same marks. */
+typedef struct {
+    double budget;           /* seconds of processor time the stage's probes may use together */
+    double spent;            /* what its finished probes used */
+} StageClock;
+
 typedef struct {
     const char *probePath;
     const char *const *libraries;
     int libraryCount;
     const char *workDir;     /* where request files go */
     double caseSeconds;      /* wall time one case may take (default 0.5 s) */
-    double deadline;         /* absolute time (monotonicSeconds) when this function's time in its stage's
-                                budget ends: nothing runs past it, whatever the case limits would allow */
-    double stageSeconds;     /* the length of that budget, for the report's words */
+    StageClock *clock;       /* the stage's processor time; its probes add what they use */
+    double reserveSeconds;   /* of it, what is kept for the stage's later functions */
+    double deadline;         /* absolute time (monotonicSeconds): the backstop on the clock, for probes that
+                                wait instead of running; nothing runs past it */
+    double stageSeconds;     /* the stage's budget, for the report's words */
     int crashesPerCheck;     /* restarts allowed within one check after crashes (default 5) */
     int timeoutsPerFunction; /* timed-out checks before the function is given up (default 2) */
 } RunOptions;

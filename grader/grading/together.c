@@ -4,6 +4,7 @@
  */
 #include <stdlib.h>
 #include <string.h>
+#include "core/limits.h"
 #include "core/memory.h"
 #include "core/paths.h"
 #include "core/text_buffer.h"
@@ -231,8 +232,10 @@ int runCyclesTogether(const char *probePath, const Build *build, const CheckSet 
     run.workDir = build->workDir;
     run.caseSeconds = caseSeconds;
     double seconds = secondsLeft < TOGETHER_SECONDS ? secondsLeft : TOGETHER_SECONDS;
-    run.deadline = monotonicSeconds() + (seconds > 0 ? seconds : 0);
-    run.stageSeconds = seconds > 0 ? seconds : 0;
+    StageClock clock = {seconds > 0 ? seconds : 0, 0};
+    run.clock = &clock;
+    run.deadline = monotonicSeconds() + STAGE_WALL_FACTOR * clock.budget;
+    run.stageSeconds = clock.budget;
     run.crashesPerCheck = 1;
     run.timeoutsPerFunction = 1;
     int spent[FUNCTION_COUNT] = {0};

@@ -248,6 +248,8 @@ static int millisecondsUntil(double deadline)
 
 double childCpuSeconds(const Child *child)
 {
+    if (child->reaped)
+        return child->cpuSeconds;
 #ifdef __linux__
     char path[64], text[1024];
     snprintf(path, sizeof path, "/proc/%d/stat", (int)child->pid);
@@ -341,9 +343,20 @@ static void closeChildPipes(Child *child)
     child->resultFd = child->outputFd = -1;
 }
 
+/* waitpid that also keeps the child's processor time, which the stage's budget is counted in. */
+static pid_t reapChild(Child *child, int flags)
+{
+    struct rusage usage;
+    pid_t done = wait4(child->pid, &child->status, flags, &usage);
+    if (done == child->pid)
+        child->cpuSeconds = (double)usage.ru_utime.tv_sec + usage.ru_utime.tv_usec / 1e6 +
+                            (double)usage.ru_stime.tv_sec + usage.ru_stime.tv_usec / 1e6;
+    return done;
+}
+
 int childHasExited(Child *child)
 {
-    if (!child->reaped && waitpid(child->pid, &child->status, WNOHANG) == child->pid) {
+    if (!child->reaped && reapChild(child, WNOHANG) == child->pid) {
         child->reaped = 1;
         kill(-child->pid, SIGKILL); /* anything it left behind in its group */
         closeChildPipes(child);
@@ -357,7 +370,7 @@ int killChild(Child *child)
         /* The child is a session leader, so its process group holds whatever it started. */
         kill(-child->pid, SIGKILL);
         kill(child->pid, SIGKILL);
-        while (waitpid(child->pid, &child->status, 0) < 0 && errno == EINTR)
+        while (reapChild(child, 0) < 0 && errno == EINTR)
             ;
         child->reaped = 1;
     }
@@ -369,7 +382,7 @@ int waitForChild(Child *child, double deadline, Capture *capture, int *timedOut)
 {
     *timedOut = 0;
     while (!child->reaped) {
-        pid_t done = waitpid(child->pid, &child->status, WNOHANG);
+        pid_t done = reapChild(child, WNOHANG);
         if (done == child->pid) {
             child->reaped = 1;
             break;

@@ -56,6 +56,7 @@ typedef struct {
     int outputFd;            /* read end of its stdout and stderr, -1 once drained */
     int reaped;
     int status;              /* wait status once reaped */
+    double cpuSeconds;       /* its processor time (user and system), once reaped */
 } Child;
 
 typedef enum { READ_OK, READ_CLOSED, READ_TIMEOUT } ReadOutcome;
