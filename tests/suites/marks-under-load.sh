@@ -2,11 +2,11 @@
 # marks-under-load: the same submission and seed get the same marks on a busy machine as on an idle
 # one. A stage's budget counts its probes' processor time (grading/runner.c), so a function that
 # hangs loses the same cases whoever else wants the processors. Each sample whose function hangs is
-# graded, then again while one more busy loop, in a session of its own (as another user's
-# jobs would be, so that the scheduler's per-session sharing cannot hide it), competes for the
+# graded, then again while two more busy loops, each in a session of its own (as another user's
+# jobs would be, so that the scheduler's per-session sharing cannot hide them), compete for the
 # cores; the marks must be equal, stage by stage (a probe starved below a third of a core would meet the
 # clock's backstop, STAGE_WALL_FACTOR, so the load is kept light). Before the budget counted processor time,
-# buggy-raycast-far-edge's raycast fell from 0.11 to 0 here.
+# buggy-raycast-far-edge's raycast fell from 0.11 to 0 here about every other run on an idle machine.
 . tests/suites/lib.sh
 work=$(scratch marks-under-load)
 samples=$(assembled_samples)
@@ -31,7 +31,7 @@ for sample in $hanging; do
     $grade --format json "$samples/$sample" >"$work/$sample-first.json" || fail "$sample: grading it failed"
 done
 
-for n in 1; do
+for n in 1 2; do
     # Bounded: each loop ends by itself within a minute if the trap never runs.
     setsid timeout 60 sh -c 'while :; do :; done' </dev/null >/dev/null 2>&1 &
     busy_pids="$busy_pids $!"
@@ -46,4 +46,4 @@ for sample in $hanging; do
     busy=$(stage_scores "$work/$sample-busy.json")
     [ "$first" = "$busy" ] || fail "$sample: other marks on a busy machine: first $first; busy $busy"
 done
-ok "samples that hang get the same marks, stage by stage, with a busy loop competing for the cores ($hanging)"
+ok "samples that hang get the same marks, stage by stage, with two busy loops competing for the cores ($hanging)"
